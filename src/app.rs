@@ -1,0 +1,259 @@
+//! What every chapter binary does: read the shared command line, render the chapter's
+//! scene with the chapter's stage, write the image and the diagram, and report.
+
+use std::io::IsTerminal;
+use std::path::Path;
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+use crate::camera::Camera;
+use crate::cli::{self, Command, Options, Uses};
+use crate::diagram;
+use crate::output::{self, PngColor};
+use crate::raylog;
+use crate::render::{Render, RenderOptions};
+use crate::scene::Scene;
+use crate::stage::Stage;
+
+/// A chapter, as its binary declares it.
+#[derive(Clone, Copy, Debug)]
+pub struct Chapter {
+    /// The binary's name, e.g. `ch02_intersection`.
+    pub name: &'static str,
+    /// One line for `--help`.
+    pub title: &'static str,
+    pub stage: Stage,
+    pub scene: fn() -> Scene,
+    /// The pixel the diagram and `--explain` show when none is named, as a fraction of the
+    /// image's width and height.
+    pub probe: (f32, f32),
+    pub uses: Uses,
+}
+
+impl Chapter {
+    /// The default probe pixel for an image of `width × height`.
+    pub fn default_probe(&self, width: u32, height: u32) -> (u32, u32) {
+        let at = |f: f32, n: u32| ((f * n as f32) as u32).min(n - 1);
+        (at(self.probe.0, width), at(self.probe.1, height))
+    }
+}
+
+/// Runs a chapter binary with the process's arguments.
+pub fn main(chapter: &Chapter) -> ExitCode {
+    run(chapter, std::env::args_os().skip(1))
+}
+
+/// Runs a chapter with the given arguments: 0 done, 1 an output could not be written, 2 bad
+/// arguments (nothing written).
+pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: I) -> ExitCode {
+    let bad_arguments = |reason: String| {
+        eprintln!("{}: {reason} (see --help)", chapter.name);
+        ExitCode::from(2)
+    };
+    let options = match cli::parse(chapter.name, chapter.uses, args) {
+        Ok(Command::Run(o)) => o,
+        Ok(Command::Help) => {
+            print!("{}", cli::help(chapter.name, chapter.title, chapter.uses));
+            return ExitCode::SUCCESS;
+        }
+        Err(reason) => return bad_arguments(reason),
+    };
+    if options.default_paths {
+        let _ = std::fs::create_dir_all("out");
+    }
+    for (flag, path) in [("--out", &options.out), ("--diagram", &options.diagram)] {
+        if let Err(reason) = output::check_writable(path) {
+            return bad_arguments(format!("{flag} {}: {reason}", path.display()));
+        }
+    }
+
+    let scene = (chapter.scene)();
+    let camera = match Camera::new(&scene.camera, options.width, options.height) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("{}: the scene's camera is unusable: {e}", chapter.name);
+            return ExitCode::FAILURE;
+        }
+    };
+    let probe = options
+        .explain
+        .unwrap_or_else(|| chapter.default_probe(options.width, options.height));
+
+    let render = render_with_progress(chapter, &scene, &camera, &options, probe);
+
+    let image = output::to_srgb8(render.width, render.height, &render.pixels);
+    if let Err(e) = output::write_png_atomic(
+        &options.out,
+        image.width,
+        image.height,
+        PngColor::Rgb8,
+        &image.bytes,
+    ) {
+        eprintln!(
+            "{}: could not write {}: {e}",
+            chapter.name,
+            options.out.display()
+        );
+        return ExitCode::FAILURE;
+    }
+    let pixmap = chapter.stage.diagram(&scene, &camera, &render);
+    if let Err(e) = diagram::write(&pixmap, &options.diagram) {
+        eprintln!(
+            "{}: could not write {}: {e}",
+            chapter.name,
+            options.diagram.display()
+        );
+        return ExitCode::FAILURE;
+    }
+
+    if options.explain.is_some() {
+        if let Some(p) = render.probes.first() {
+            let text = raylog::explain(p, &scene);
+            // Keep stdout pure JSON when --json is given.
+            if options.json {
+                eprint!("{text}")
+            } else {
+                print!("{text}")
+            }
+        }
+    }
+    if options.json {
+        println!(
+            "{}",
+            summary_json(chapter.name, &render, &options, image.nonfinite_pixels)
+        );
+    }
+    if !options.quiet {
+        eprintln!(
+            "{}",
+            summary_line(chapter.name, &render, image.nonfinite_pixels)
+        );
+        eprintln!("  image:   {}", options.out.display());
+        eprintln!("  diagram: {}", options.diagram.display());
+        if image.nonfinite_pixels > 0 {
+            eprintln!(
+                "  warning: {} pixels were NaN or infinite (painted magenta)",
+                image.nonfinite_pixels
+            );
+        }
+    }
+    ExitCode::SUCCESS
+}
+
+/// Renders, showing a progress line on a terminal when the render takes over a second.
+fn render_with_progress(
+    chapter: &Chapter,
+    scene: &Scene,
+    camera: &Camera,
+    options: &Options,
+    probe: (u32, u32),
+) -> Render {
+    let rows_done = AtomicUsize::new(0);
+    let finished = AtomicBool::new(false);
+    let show = !options.quiet && std::io::stderr().is_terminal();
+    let render_options = RenderOptions {
+        spp: options.spp,
+        threads: options.threads,
+        probes: chapter.stage.probes(camera, probe),
+        progress: Some(&rows_done),
+    };
+    std::thread::scope(|s| {
+        if show {
+            s.spawn(|| {
+                let start = Instant::now();
+                let mut shown = false;
+                while !finished.load(Ordering::Relaxed) {
+                    std::thread::sleep(Duration::from_millis(100));
+                    if start.elapsed() > Duration::from_secs(1) {
+                        let done = rows_done.load(Ordering::Relaxed) as f64 / camera.height as f64;
+                        eprint!("\r{}: rendering {:>3.0} %", chapter.name, 100.0 * done);
+                        shown = true;
+                    }
+                }
+                if shown {
+                    eprint!("\r{}\r", " ".repeat(40));
+                }
+            });
+        }
+        let render = chapter.stage.render(scene, camera, &render_options);
+        finished.store(true, Ordering::Relaxed);
+        render
+    })
+}
+
+/// Rays per second, or 0 when the render was too quick to time.
+fn rays_per_second(render: &Render) -> f64 {
+    if render.seconds > 0.0 {
+        render.counts.total() as f64 / render.seconds
+    } else {
+        0.0
+    }
+}
+
+/// The one-line summary printed on stderr.
+pub fn summary_line(chapter: &str, render: &Render, nonfinite: usize) -> String {
+    let c = &render.counts;
+    format!(
+        "{chapter}: {}×{}, {} ray{}/pixel, {:.3} s on {} thread{}, rays: {} primary, {} shadow, {} reflection, {} refraction, {} total, {:.2} M rays/s, max depth {}, {} non-finite pixels",
+        render.width,
+        render.height,
+        render.spp,
+        if render.spp == 1 { "" } else { "s" },
+        render.seconds,
+        render.threads,
+        if render.threads == 1 { "" } else { "s" },
+        c.primary,
+        c.shadow,
+        c.reflection,
+        c.refraction,
+        c.total(),
+        rays_per_second(render) / 1e6,
+        render.max_depth_reached,
+        nonfinite,
+    )
+}
+
+fn json_string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for ch in s.chars() {
+        match ch {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn json_path(p: &Path) -> String {
+    json_string(&p.to_string_lossy())
+}
+
+/// The summary as one JSON object (the `--json` output).
+pub fn summary_json(chapter: &str, render: &Render, options: &Options, nonfinite: usize) -> String {
+    let c = &render.counts;
+    format!(
+        "{{\"chapter\":{},\"width\":{},\"height\":{},\"spp\":{},\"threads\":{},\"seconds\":{:.6},\
+         \"rays\":{{\"primary\":{},\"shadow\":{},\"reflection\":{},\"refraction\":{},\"total\":{}}},\
+         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{}}}",
+        json_string(chapter),
+        render.width,
+        render.height,
+        render.spp,
+        render.threads,
+        render.seconds,
+        c.primary,
+        c.shadow,
+        c.reflection,
+        c.refraction,
+        c.total(),
+        rays_per_second(render),
+        render.max_depth_reached,
+        json_path(&options.out),
+        json_path(&options.diagram),
+        nonfinite,
+    )
+}

@@ -1,0 +1,259 @@
+//! Chapter 1 — the camera and its primary rays.
+//!
+//! Rays are followed *backwards*, from the eye into the scene. The camera is given as the
+//! course gives it: resolution, vertical field of view, position, direction and up.
+//!
+//! ## The basis
+//! From the view direction `d` and the up hint `up`:
+//!
+//! ```text
+//! w = d / |d|            forward
+//! u = (w × up) / |w × up|  right
+//! v = u × w              true up (unit, since u ⟂ w)
+//! ```
+//!
+//! `up` need not be perpendicular to `d`, only not parallel to it: when `|w × up|` vanishes
+//! there is no "right", and [`Camera::new`] returns [`CameraError::UpParallelToDirection`]
+//! instead of a camera full of NaN.
+//!
+//! ## The image plane
+//! The image plane sits at distance 1 in front of the eye. With vertical field of view `φ`,
+//! its half height is `h = tan(φ/2)` and its half width is `h · width / height`, so pixels are
+//! square for every aspect ratio. A point given in *continuous pixel coordinates* `(x, y)`,
+//! `x ∈ [0, width]`, `y ∈ [0, height]` (row 0 at the top), maps to
+//!
+//! ```text
+//! s = (2x / width − 1) · h · width/height      (right of centre)
+//! t = (1 − 2y / height) · h                      (above centre)
+//! ray direction = normalize(w + s·u + t·v)
+//! ```
+//!
+//! Pixel `(i, j)` has its centre at `(i + ½, j + ½)`. With more than one ray per pixel, sample
+//! `k` sits at `(i, j) + offset(k)`, where [`sample_offset`] is a fixed low-discrepancy sequence
+//! whose sample 0 is the centre: the same pixel and sample index always give the same ray.
+
+use glam::{DVec2, Vec3};
+
+use crate::ray::{Ray, RayKind, TRange};
+use crate::raylog::TraceContext;
+
+/// Where the camera is and where it looks. Image size comes separately (it is a command-line
+/// option, the rest belongs to the scene).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CameraSettings {
+    /// The eye.
+    pub position: Vec3,
+    /// The view direction; need not be unit length, must not be zero.
+    pub direction: Vec3,
+    /// Which way is up; need not be perpendicular to `direction`, must not be parallel to it.
+    pub up: Vec3,
+    /// Vertical field of view in degrees, in the open interval (0, 180).
+    pub vfov_degrees: f32,
+}
+
+impl CameraSettings {
+    /// A camera at `position` looking at `target`, with `+y` up.
+    pub fn look_at(position: Vec3, target: Vec3, vfov_degrees: f32) -> CameraSettings {
+        CameraSettings {
+            position,
+            direction: target - position,
+            up: Vec3::Y,
+            vfov_degrees,
+        }
+    }
+}
+
+/// Why a camera could not be built.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CameraError {
+    /// The view direction is zero or not finite.
+    BadDirection,
+    /// `up` is zero, not finite, or parallel to the view direction: there is no "right".
+    UpParallelToDirection,
+    /// The field of view is not in the open interval (0°, 180°).
+    BadFieldOfView,
+    /// Width or height is zero.
+    EmptyImage,
+}
+
+impl std::fmt::Display for CameraError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            CameraError::BadDirection => "the view direction is zero or not finite",
+            CameraError::UpParallelToDirection => {
+                "the up vector is zero or parallel to the view direction, so the camera has no right-hand side"
+            }
+            CameraError::BadFieldOfView => "the vertical field of view must be between 0 and 180 degrees",
+            CameraError::EmptyImage => "the image must be at least 1×1 pixel",
+        })
+    }
+}
+
+impl std::error::Error for CameraError {}
+
+/// A camera ready to spawn primary rays for an image of `width × height` pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    pub position: Vec3,
+    /// Forward (unit).
+    pub w: Vec3,
+    /// Right (unit).
+    pub u: Vec3,
+    /// Up (unit, perpendicular to `u` and `w`).
+    pub v: Vec3,
+    /// Half height of the image plane at distance 1: `tan(vfov / 2)`.
+    pub half_height: f32,
+    /// Half width of the image plane at distance 1: `half_height · width / height`.
+    pub half_width: f32,
+    pub width: u32,
+    pub height: u32,
+    pub vfov_degrees: f32,
+}
+
+/// How far `w × up` may shrink (relative to `|up|`) before `up` counts as parallel: below
+/// about 1e-6 the right vector is mostly rounding noise.
+const PARALLEL_TOLERANCE: f32 = 1e-6;
+
+impl Camera {
+    /// Builds the camera basis, or says why it cannot.
+    pub fn new(settings: &CameraSettings, width: u32, height: u32) -> Result<Camera, CameraError> {
+        if width == 0 || height == 0 {
+            return Err(CameraError::EmptyImage);
+        }
+        let fov = settings.vfov_degrees;
+        if !(fov > 0.0 && fov < 180.0) {
+            return Err(CameraError::BadFieldOfView);
+        }
+        let d = settings.direction;
+        if !d.is_finite() || d.length_squared() == 0.0 {
+            return Err(CameraError::BadDirection);
+        }
+        let up = settings.up;
+        if !up.is_finite() || up.length_squared() == 0.0 {
+            return Err(CameraError::UpParallelToDirection);
+        }
+        // ANCHOR: basis
+        // Forward, right and true up, from the view direction and the up hint.
+        let w = d.normalize();
+        let right = w.cross(up.normalize());
+        if !(right.length() > PARALLEL_TOLERANCE) {
+            return Err(CameraError::UpParallelToDirection);
+        }
+        let u = right.normalize();
+        let v = u.cross(w);
+        // ANCHOR_END: basis
+        // tan(φ/2) in f64, then rounded: an f32 `tan` of a constant can be folded at compile
+        // time in release one ulp away from the run-time result in debug, and move pixels.
+        let half_height = (f64::from(fov).to_radians() / 2.0).tan() as f32;
+        let half_width = half_height * width as f32 / height as f32;
+        Ok(Camera {
+            position: settings.position,
+            w,
+            u,
+            v,
+            half_height,
+            half_width,
+            width,
+            height,
+            vfov_degrees: fov,
+        })
+    }
+
+    // ANCHOR: ray_at
+    /// The primary ray through the point `(x, y)` of the image, in continuous pixel
+    /// coordinates: `x ∈ [0, width]` from the left, `y ∈ [0, height]` from the top. The centre
+    /// of pixel `(i, j)` is `(i + 0.5, j + 0.5)`.
+    pub fn ray_at(&self, x: f32, y: f32) -> Ray {
+        // Where the point lies on the image plane at distance 1, in units of u and v.
+        let s = (2.0 * x / self.width as f32 - 1.0) * self.half_width;
+        let t = (1.0 - 2.0 * y / self.height as f32) * self.half_height;
+        // From the eye through that point.
+        Ray::new(self.position, self.w + s * self.u + t * self.v)
+    }
+    // ANCHOR_END: ray_at
+
+    /// The primary ray of sample `sample` of pixel `(i, j)` (see [`sample_offset`]).
+    pub fn primary_ray(&self, i: u32, j: u32, sample: u32) -> Ray {
+        let o = sample_offset(sample);
+        self.ray_at(i as f32 + o.x as f32, j as f32 + o.y as f32)
+    }
+
+    /// Where a direction from the eye pierces the image plane, in continuous pixel
+    /// coordinates (the inverse of [`Camera::ray_at`]); `None` if it points backwards or along
+    /// the plane. The diagrams use it to draw where each traced sample went.
+    pub fn pixel_of(&self, dir: Vec3) -> Option<(f32, f32)> {
+        let forward = dir.dot(self.w);
+        if !(forward > 0.0) {
+            return None;
+        }
+        let p = dir / forward;
+        let s = p.dot(self.u) / self.half_width;
+        let t = p.dot(self.v) / self.half_height;
+        Some((
+            (s + 1.0) * 0.5 * self.width as f32,
+            (1.0 - t) * 0.5 * self.height as f32,
+        ))
+    }
+}
+
+// ANCHOR: sample_offset
+/// The sub-pixel position of sample `k`, in `[0, 1)²`.
+///
+/// The R2 sequence (Roberts 2018), `frac(½ + k·(1/g, 1/g²))` with `g` the plastic number
+/// (the real root of `g³ = g + 1`): sample 0 is the pixel centre, and any first `n` samples
+/// cover the pixel evenly. It depends on `k` alone, so renders are reproducible.
+pub fn sample_offset(k: u32) -> DVec2 {
+    const G: f64 = 1.324_717_957_244_746;
+    let a = DVec2::new(1.0 / G, 1.0 / (G * G));
+    (DVec2::splat(0.5) + f64::from(k) * a).fract()
+}
+// ANCHOR_END: sample_offset
+
+// ANCHOR: trace_direction
+/// Chapter 1's `trace()`: there is nothing to hit yet, so a ray's colour is its direction,
+/// `(d + 1) / 2` per channel, with a darker line every 10° of elevation and of azimuth (the
+/// angle around `+y`, 0 along `−z`) so that the perspective of the camera shows.
+pub fn trace_direction(ray: &Ray, ctx: &mut TraceContext) -> Vec3 {
+    ctx.record(RayKind::Primary, 0, None, ray, TRange::FORWARD, None);
+    let d = ray.dir;
+    let color = (d + Vec3::ONE) * 0.5;
+    let elevation = d.y.clamp(-1.0, 1.0).asin().to_degrees();
+    let azimuth = d.x.atan2(-d.z).to_degrees();
+    let on_line = |angle: f32| (angle - (angle / 10.0).round() * 10.0).abs() < GRID_LINE_HALF_WIDTH;
+    if on_line(elevation) || on_line(azimuth) {
+        color * 0.35
+    } else {
+        color
+    }
+}
+// ANCHOR_END: trace_direction
+
+/// Half the width of chapter 1's 10° grid lines, in degrees (about one pixel at 640×480).
+const GRID_LINE_HALF_WIDTH: f32 = 0.1;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sample_zero_is_the_pixel_centre() {
+        assert_eq!(sample_offset(0), DVec2::splat(0.5));
+    }
+
+    #[test]
+    fn pixel_of_inverts_ray_at() {
+        let cam = Camera::new(
+            &CameraSettings::look_at(Vec3::new(1.0, 2.0, 3.0), Vec3::ZERO, 60.0),
+            64,
+            48,
+        )
+        .unwrap();
+        for &(x, y) in &[(0.0, 0.0), (64.0, 48.0), (10.25, 40.5), (32.0, 24.0)] {
+            let (px, py) = cam.pixel_of(cam.ray_at(x, y).dir).unwrap();
+            assert!(
+                (px - x).abs() < 1e-3 && (py - y).abs() < 1e-3,
+                "({x},{y}) -> ({px},{py})"
+            );
+        }
+    }
+}

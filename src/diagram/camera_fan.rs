@@ -1,0 +1,302 @@
+//! Chapter 1's diagram: the camera seen from the side.
+//!
+//! Left: the plane of one pixel column (it holds every primary ray of that column exactly),
+//! with the eye, the image plane at distance 1 and its row boundaries, a fan of the traced
+//! primary rays, and the vertical field of view. Right: the image plane around the probe
+//! pixel, with the pixel grid and where each of its samples pierced it.
+
+use glam::Vec2;
+use tiny_skia::Pixmap;
+
+use super::{Anchor, Area, Canvas, LABEL_SIZE, Pen, Section, Swatch, palette};
+use crate::camera::Camera;
+use crate::ray::RayKind;
+use crate::raylog::PixelLog;
+
+/// Where the two panels go on the canvas.
+const SIDE_VIEW: Area = (30.0, 60.0, 790.0, 780.0);
+const ZOOM: Area = (840.0, 380.0, 1160.0, 700.0);
+
+/// The rows of a pixel column whose rays the fan shows: nine, evenly spread, none at the
+/// very edge (where a ray would hide the edge of the field of view).
+pub fn fan_rows(height: u32) -> Vec<u32> {
+    (0..9)
+        .map(|k| ((k as f32 + 0.5) * height as f32 / 9.0) as u32)
+        .collect()
+}
+
+/// Draws the diagram from the logs of the probe pixel (`probes[0]`) and of the fan.
+pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Pixmap {
+    let mut canvas = Canvas::new();
+    let Some(probe) = probes.first() else {
+        return canvas.into_pixmap();
+    };
+    let Some(probe_ray) = probe.log.nodes.first().map(|n| n.ray) else {
+        return canvas.into_pixmap();
+    };
+    canvas.title(&format!(
+        "ch01 rays — the primary rays of pixel column {}, seen from the side",
+        probe.x
+    ));
+
+    // The plane of the column: forward within it, and the camera's up.
+    let d = probe_ray.dir;
+    let forward = (d - d.dot(camera.v) * camera.v).normalize();
+    let section = Section {
+        origin: camera.position,
+        x: forward,
+        y: camera.v,
+    };
+    // Where the image plane (distance 1 along w) lies in this plane, and its half height.
+    let plane_x = 1.0 / forward.dot(camera.w);
+    let h = camera.half_height;
+    let reach = 1.45 * plane_x;
+    canvas.set_view(
+        Vec2::new(-0.12 * plane_x, -1.18 * h.max(0.3 * plane_x)),
+        Vec2::new(reach * 1.04, 1.18 * h.max(0.3 * plane_x)),
+        SIDE_VIEW,
+    );
+
+    // Field of view: the lines from the eye through the top and bottom edges of the image.
+    let top = Vec2::new(plane_x, h);
+    let bottom = Vec2::new(plane_x, -h);
+    let edge = Pen::dashed(palette::GREY, 1.5);
+    canvas.line(Vec2::ZERO, top * (reach / plane_x), edge);
+    canvas.line(Vec2::ZERO, bottom * (reach / plane_x), edge);
+    let half_angle = (h / plane_x).atan();
+    canvas.arc(
+        Vec2::ZERO,
+        95.0,
+        -half_angle,
+        half_angle,
+        Pen::solid(palette::ORANGE, 2.5),
+    );
+    let fov_here = 2.0 * half_angle.to_degrees();
+    // Above the top edge of the field of view, clear of the fan.
+    let above = Vec2::new(20.0, -(20.0 + 200.0 * half_angle.tan()).max(60.0));
+    canvas.label(
+        &format!("vertical FOV {fov_here:.1}°"),
+        Vec2::ZERO,
+        &[(above, Anchor::Left)],
+        palette::ORANGE,
+    );
+
+    // The image plane with its row boundaries (every one, or every k-th if they crowd).
+    canvas.line(bottom, top, Pen::solid(palette::BLACK, 3.0));
+    let rows = camera.height;
+    let spacing = 2.0 * h / rows as f32 * canvas.scale();
+    let every = [1, 2, 5, 10, 20, 40, 50, 100, 200, 500, 1000]
+        .into_iter()
+        .find(|&k| spacing * k as f32 >= 6.0)
+        .unwrap_or(rows.max(1));
+    for k in (0..=rows).step_by(every as usize) {
+        let y = h * (1.0 - 2.0 * k as f32 / rows as f32);
+        let p = canvas.px(Vec2::new(plane_x, y));
+        canvas.polyline_px(
+            &[p - Vec2::new(7.0, 0.0), p + Vec2::new(7.0, 0.0)],
+            Pen::solid(palette::BLACK, 1.5),
+            true,
+        );
+    }
+    let grid_note = if every == 1 {
+        "ticks: pixel row boundaries".to_string()
+    } else {
+        format!("ticks: every {every}th row boundary")
+    };
+    canvas.label(
+        "image plane",
+        top,
+        &[
+            (Vec2::new(0.0, -22.0), Anchor::Center),
+            (Vec2::new(14.0, 12.0), Anchor::Left),
+        ],
+        palette::BLACK,
+    );
+    canvas.label(
+        &grid_note,
+        bottom,
+        &[(Vec2::new(0.0, 22.0), Anchor::Center)],
+        palette::GREY,
+    );
+
+    // The fan: each traced primary ray of the column (sample 0), to beyond the image plane.
+    for (i, pixel) in probes.iter().enumerate() {
+        let Some(node) = pixel.log.nodes.iter().find(|n| n.kind == RayKind::Primary) else {
+            continue;
+        };
+        let dir = section.project(node.ray.origin + node.ray.dir);
+        let probe_ray = i == 0;
+        let pen = if probe_ray {
+            Pen::solid(palette::VERMILION, 3.0)
+        } else {
+            Pen::solid(palette::BLUE, 1.8)
+        };
+        canvas.arrow(Vec2::ZERO, dir * (reach / dir.x), pen);
+        let pierce = dir * (plane_x / dir.x);
+        canvas.dot(pierce, 4.0, pen.color);
+        let text = if probe_ray {
+            format!("probe: row {}", pixel.y)
+        } else {
+            format!("row {}", pixel.y)
+        };
+        canvas.label(
+            &text,
+            pierce,
+            &[
+                (Vec2::new(24.0, -12.0), Anchor::Left),
+                (Vec2::new(24.0, 12.0), Anchor::Left),
+                (Vec2::new(-24.0, -12.0), Anchor::Right),
+            ],
+            pen.color,
+        );
+    }
+
+    // The eye, and the camera's axes w (forward) and v (up) in an inset, as this plane sees
+    // them.
+    canvas.dot(Vec2::ZERO, 7.0, palette::BLACK);
+    canvas.label(
+        "eye",
+        Vec2::ZERO,
+        &[
+            (Vec2::new(-12.0, 0.0), Anchor::Right),
+            (Vec2::new(0.0, 20.0), Anchor::Center),
+        ],
+        palette::BLACK,
+    );
+    let inset = Vec2::new(SIDE_VIEW.0 + 40.0, SIDE_VIEW.3 - 40.0);
+    let axes = Pen::solid(palette::GREEN, 2.5);
+    let w = section.project(camera.position + camera.w);
+    canvas.arrow_px(inset, inset + Vec2::new(w.x, -w.y) * 70.0, axes, false);
+    canvas.arrow_px(inset, inset + Vec2::new(0.0, -70.0), axes, false);
+    canvas.text_px(
+        "w (forward)",
+        LABEL_SIZE,
+        inset + Vec2::new(78.0, 0.0),
+        Anchor::Left,
+        palette::GREEN,
+    );
+    canvas.text_px(
+        "v (up)",
+        LABEL_SIZE,
+        inset + Vec2::new(8.0, -82.0),
+        Anchor::Left,
+        palette::GREEN,
+    );
+    canvas.reserve((
+        inset.x - 10.0,
+        inset.y - 95.0,
+        inset.x + 200.0,
+        inset.y + 10.0,
+    ));
+    canvas.scale_bar();
+    canvas.frame(SIDE_VIEW);
+
+    draw_zoom(&mut canvas, camera, probe);
+
+    canvas.legend(
+        Vec2::new(830.0, 60.0),
+        &[
+            (
+                Swatch::Arrow(Pen::solid(palette::BLUE, 1.8)),
+                "primary ray (pixel centre)",
+            ),
+            (
+                Swatch::Arrow(Pen::solid(palette::VERMILION, 3.0)),
+                "the probe pixel's ray",
+            ),
+            (
+                Swatch::Line(Pen::solid(palette::BLACK, 3.0)),
+                "image plane, distance 1",
+            ),
+            (
+                Swatch::Line(Pen::dashed(palette::GREY, 1.5)),
+                "edge of the field of view",
+            ),
+            (
+                Swatch::Arrow(Pen::solid(palette::GREEN, 2.5)),
+                "camera axes w, v",
+            ),
+            (
+                Swatch::Dot(palette::VERMILION),
+                "pixel centre on image plane",
+            ),
+        ],
+    );
+    canvas.into_pixmap()
+}
+
+/// The image plane around the probe pixel, in pixel units, with its samples.
+fn draw_zoom(canvas: &mut Canvas, camera: &Camera, probe: &PixelLog) {
+    let (x, y) = (probe.x as f32, probe.y as f32);
+    // Pixel coordinates have y down; the view has y up, so draw at (x, −y).
+    let at = |px: f32, py: f32| Vec2::new(px, -py);
+    canvas.set_view(at(x - 1.0, y + 2.0), at(x + 2.0, y - 1.0), ZOOM);
+    for k in 0..=3 {
+        let pen = Pen::solid(palette::GREY, 1.0);
+        let k = k as f32;
+        canvas.line(at(x - 1.0 + k, y - 1.0), at(x - 1.0 + k, y + 2.0), pen);
+        canvas.line(at(x - 1.0, y - 1.0 + k), at(x + 2.0, y - 1.0 + k), pen);
+    }
+    canvas.line(
+        at(x, y),
+        at(x + 1.0, y),
+        Pen::solid(palette::VERMILION, 2.5),
+    );
+    canvas.line(
+        at(x, y + 1.0),
+        at(x + 1.0, y + 1.0),
+        Pen::solid(palette::VERMILION, 2.5),
+    );
+    canvas.line(
+        at(x, y),
+        at(x, y + 1.0),
+        Pen::solid(palette::VERMILION, 2.5),
+    );
+    canvas.line(
+        at(x + 1.0, y),
+        at(x + 1.0, y + 1.0),
+        Pen::solid(palette::VERMILION, 2.5),
+    );
+    canvas.frame(ZOOM);
+    let heading = format!("image plane at pixel ({}, {})", probe.x, probe.y);
+    canvas.text_px(
+        &heading,
+        LABEL_SIZE,
+        Vec2::new(ZOOM.0, ZOOM.1 - 40.0),
+        Anchor::Left,
+        palette::BLACK,
+    );
+    let note = format!(
+        "dots: its {} sample ray{}",
+        probe.samples,
+        if probe.samples == 1 { "" } else { "s" }
+    );
+    canvas.text_px(
+        &note,
+        LABEL_SIZE,
+        Vec2::new(ZOOM.0, ZOOM.1 - 16.0),
+        Anchor::Left,
+        palette::BLACK,
+    );
+    for node in probe
+        .log
+        .nodes
+        .iter()
+        .filter(|n| n.kind == RayKind::Primary)
+    {
+        if let Some((px, py)) = camera.pixel_of(node.ray.dir) {
+            canvas.dot(at(px, py), 4.5, palette::VERMILION);
+            if probe.samples <= 16 {
+                canvas.label(
+                    &node.sample.to_string(),
+                    at(px, py),
+                    &[
+                        (Vec2::new(9.0, -9.0), Anchor::Left),
+                        (Vec2::new(-9.0, 9.0), Anchor::Right),
+                    ],
+                    palette::BLACK,
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,53 @@
+//! Ray–plane intersection.
+//!
+//! A plane through `p₀` with unit normal `n` holds the points with `n·(p − p₀) = 0`. With
+//! `p = o + t·d`:
+//!
+//! ```text
+//! t = n·(p₀ − o) / (n·d)
+//! ```
+//!
+//! When `n·d = 0` the ray runs parallel to the plane: no hit — including the ray that lies
+//! *in* the plane, which would otherwise give `0/0 = NaN`. A denominator so small that `t`
+//! overflows to `±∞` fails the range test, so no infinity escapes either. Planes are
+//! two-sided: [`super::Hit::front_face`] tells which side was hit.
+
+use glam::Vec3;
+
+use super::ShapeHit;
+use crate::ray::{Ray, TRange};
+
+/// An infinite plane through `point` with unit `normal` (the "outward" side).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Plane {
+    pub point: Vec3,
+    /// Unit normal.
+    pub normal: Vec3,
+}
+
+impl Plane {
+    /// A plane through `point` with normal `normal` (normalised here).
+    pub fn new(point: Vec3, normal: Vec3) -> Plane {
+        Plane {
+            point,
+            normal: normal.normalize(),
+        }
+    }
+
+    // ANCHOR: plane_intersect
+    /// The hit with `t` strictly inside `range`, or `None` (parallel rays never hit).
+    pub fn intersect(&self, ray: &Ray, range: TRange) -> Option<ShapeHit> {
+        // How fast the ray approaches the plane; zero when it runs parallel.
+        let denom = self.normal.dot(ray.dir);
+        if denom == 0.0 {
+            return None;
+        }
+        // t = n·(p₀ − o) / (n·d).
+        let t = self.normal.dot(self.point - ray.origin) / denom;
+        range.surrounds(t).then_some(ShapeHit {
+            t,
+            normal: self.normal,
+        })
+    }
+    // ANCHOR_END: plane_intersect
+}

@@ -1,0 +1,55 @@
+//! # whitted — a workbook that builds a Whitted-style ray tracer one idea at a time
+//!
+//! Each chapter of the workbook (`chapters/chNN_name.rs`, `docs/chNN_name.md`) adds one idea
+//! to this one library. The functions carry the course's names — [`render::compute_image`],
+//! [`intersection::trace_first_hit`] and, in later chapters, `trace`, `direct_illumination`,
+//! `in_shadow`, `reflect`, `refract` — so the course's pseudo-code can be found in them line
+//! for line, with the robustness the course leaves out added and explained.
+//!
+//! ## Conventions (stated once, here)
+//! - **Space**: right-handed, `+y` is up. Units are arbitrary ("scene units").
+//! - **Camera**: looks along its `direction`; `+x` of the image is the camera's right, rows are
+//!   numbered from the top (row 0 is the top of the image), columns from the left.
+//!   The field of view is vertical and given in **degrees**; everything inside works in radians.
+//! - **Rays**: `r(t) = o + t·d` with `d` of unit length ([`ray::Ray`]). A hit counts only for
+//!   `t` strictly inside the open interval `(t_min, t_max)` ([`ray::TRange`]); the closest
+//!   such hit wins.
+//! - **Normals**: [`intersection::Hit::normal`] is the shape's *outward* unit normal, whatever
+//!   side the ray came from; [`intersection::Hit::front_face`] says whether the ray hit the
+//!   outside (`d·n < 0`).
+//! - **Colour**: linear RGB in `f32` inside; converted to sRGB only when a PNG is written
+//!   ([`output`]). A pixel that is not finite is counted and painted magenta, never written
+//!   as a silent black.
+//! - **Determinism**: the same arguments give the same bytes, whatever the number of threads.
+//!   Sub-pixel sample positions come from the pixel and sample index only ([`camera`]).
+//!
+//! ## Map
+//! | module | idea | chapter |
+//! |---|---|---|
+//! | [`camera`] | camera basis, field of view, primary rays through pixel centres | ch01 |
+//! | [`intersection`] | ray–sphere and ray–plane, closest hit, front/back face | ch02 |
+//! | [`render`] | `compute_image`: one or more rays per pixel, in parallel, counted | all |
+//! | [`raylog`] | the rays the tracer really traced, for `--explain` and the diagrams | all |
+//! | [`diagram`] | ray diagrams drawn with tiny-skia from a [`raylog::RayLog`] | all |
+//! | [`output`] | linear → sRGB, PNG written whole or not at all | all |
+//! | [`cli`], [`app`] | the command line every chapter binary shares | all |
+
+// `!(x > 0.0)` is written on purpose throughout: unlike `x <= 0.0` it is true for NaN, so a
+// NaN fails the check instead of slipping through it (HARD_CASES: "write range checks so
+// that NaN fails them"). Clippy's lint against negated float comparisons says the opposite.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod app;
+pub mod camera;
+pub mod cli;
+pub mod diagram;
+pub mod intersection;
+pub mod output;
+pub mod ray;
+pub mod raylog;
+pub mod render;
+pub mod scene;
+pub mod scenes;
+pub mod stage;
+
+pub use glam::Vec3;

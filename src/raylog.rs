@@ -1,0 +1,195 @@
+//! The rays the tracer really traced.
+//!
+//! Every ray the tracer follows passes through [`TraceContext::record`], which counts it by
+//! kind for the summary and, for the few *probe* pixels a diagram or `--explain` asks about,
+//! keeps a copy in a [`RayLog`]. The diagrams draw only from these logs, never from rays
+//! recomputed in the drawing code, so a diagram shows what the tracer did, bugs included.
+
+use std::fmt::Write as _;
+
+use glam::Vec3;
+
+use crate::intersection::Hit;
+use crate::ray::{Ray, RayKind, TRange};
+use crate::scene::Scene;
+
+/// How many rays of each kind were traced.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RayCounts {
+    pub primary: u64,
+    pub shadow: u64,
+    pub reflection: u64,
+    pub refraction: u64,
+}
+
+impl RayCounts {
+    pub fn total(&self) -> u64 {
+        self.primary + self.shadow + self.reflection + self.refraction
+    }
+
+    pub fn add(&mut self, other: &RayCounts) {
+        self.primary += other.primary;
+        self.shadow += other.shadow;
+        self.reflection += other.reflection;
+        self.refraction += other.refraction;
+    }
+
+    fn count(&mut self, kind: RayKind) {
+        match kind {
+            RayKind::Primary => self.primary += 1,
+            RayKind::Shadow => self.shadow += 1,
+            RayKind::Reflection => self.reflection += 1,
+            RayKind::Refraction => self.refraction += 1,
+        }
+    }
+}
+
+/// One traced ray, as the log keeps it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RayNode {
+    /// Which sample of the pixel this ray belongs to.
+    pub sample: u32,
+    /// Index of the ray that spawned this one (in [`RayLog::nodes`]); `None` for a primary ray.
+    pub parent: Option<usize>,
+    /// 0 for a primary ray, parent's depth + 1 otherwise.
+    pub depth: u32,
+    pub kind: RayKind,
+    pub ray: Ray,
+    pub range: TRange,
+    /// What it hit, or `None` for a miss.
+    pub hit: Option<Hit>,
+}
+
+/// The rays of one pixel, in the order they were traced.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RayLog {
+    pub nodes: Vec<RayNode>,
+}
+
+/// What every `trace()` carries: the ray counts, the deepest recursion so far, and — for a
+/// probe pixel only — the log.
+#[derive(Debug, Default)]
+pub struct TraceContext {
+    pub counts: RayCounts,
+    pub max_depth_reached: u32,
+    /// The sample being traced (set by the render loop).
+    pub sample: u32,
+    /// `Some` only while a probe pixel is traced.
+    pub log: Option<RayLog>,
+}
+
+impl TraceContext {
+    /// A context that counts but does not log.
+    pub fn counting() -> TraceContext {
+        TraceContext::default()
+    }
+
+    /// A context that counts and logs every ray.
+    pub fn logging() -> TraceContext {
+        TraceContext {
+            log: Some(RayLog::default()),
+            ..TraceContext::default()
+        }
+    }
+
+    /// Notes that `ray` was traced at recursion `depth` (0 for a primary ray): counts it
+    /// and, when logging, keeps it. Returns the ray's index in the log, to pass as `parent`
+    /// to the rays it spawns (`None` when not logging).
+    pub fn record(
+        &mut self,
+        kind: RayKind,
+        depth: u32,
+        parent: Option<usize>,
+        ray: &Ray,
+        range: TRange,
+        hit: Option<&Hit>,
+    ) -> Option<usize> {
+        self.counts.count(kind);
+        self.max_depth_reached = self.max_depth_reached.max(depth);
+        let log = self.log.as_mut()?;
+        log.nodes.push(RayNode {
+            sample: self.sample,
+            parent,
+            depth,
+            kind,
+            ray: *ray,
+            range,
+            hit: hit.copied(),
+        });
+        Some(log.nodes.len() - 1)
+    }
+}
+
+/// A probe pixel's log together with what it came to.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PixelLog {
+    pub x: u32,
+    pub y: u32,
+    pub samples: u32,
+    /// The pixel's linear colour (the mean of its samples).
+    pub color: Vec3,
+    pub log: RayLog,
+}
+
+/// A number with 4 decimals, `-0.0000` written as `0.0000`, so that text snapshots change
+/// only when something real changes.
+pub fn num(x: f32) -> String {
+    let s = format!("{x:.4}");
+    if s == "-0.0000" {
+        "0.0000".to_string()
+    } else {
+        s
+    }
+}
+
+/// A vector as `(x, y, z)` with [`num`].
+pub fn vec3(v: Vec3) -> String {
+    format!("({}, {}, {})", num(v.x), num(v.y), num(v.z))
+}
+
+/// The ray tree of a probe pixel as text: what `--explain X,Y` prints and what the snapshot
+/// tests keep.
+pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "pixel ({}, {}): {} sample{}, colour (linear RGB) {}",
+        pixel.x,
+        pixel.y,
+        pixel.samples,
+        if pixel.samples == 1 { "" } else { "s" },
+        vec3(pixel.color)
+    );
+    for (index, node) in pixel.log.nodes.iter().enumerate() {
+        let indent = "  ".repeat(node.depth as usize + 1);
+        if node.parent.is_none() {
+            let _ = writeln!(out, "{indent}sample {}", node.sample);
+        }
+        let _ = writeln!(
+            out,
+            "{indent}#{index} {} ray from {} dir {}, t in ({}, {})",
+            node.kind.name(),
+            vec3(node.ray.origin),
+            vec3(node.ray.dir),
+            num(node.range.min),
+            num(node.range.max),
+        );
+        match &node.hit {
+            Some(h) => {
+                let _ = writeln!(
+                    out,
+                    "{indent}   hit \"{}\" at t = {}, point {}, normal {}, {} face",
+                    scene.objects[h.object].name,
+                    num(h.t),
+                    vec3(h.point),
+                    vec3(h.normal),
+                    if h.front_face { "front" } else { "back" }
+                );
+            }
+            None => {
+                let _ = writeln!(out, "{indent}   miss");
+            }
+        }
+    }
+    out
+}

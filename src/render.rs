@@ -1,0 +1,173 @@
+//! `compute_image`: spawn one or more primary rays per pixel from the camera, trace each,
+//! and average — in parallel, with the same bytes for any number of threads.
+//!
+//! Rows are independent: each is rendered by one thread into its own buffer with its own
+//! ray counts, and the rows are put together in order. Nothing depends on which thread ran
+//! which row, so `--threads 1` and `--threads 8` give identical images and counts.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use glam::Vec3;
+use rayon::prelude::*;
+
+use crate::camera::Camera;
+use crate::ray::Ray;
+use crate::raylog::{PixelLog, RayCounts, TraceContext};
+
+/// How to render, apart from the scene and the camera.
+#[derive(Clone, Debug)]
+pub struct RenderOptions<'a> {
+    /// Rays per pixel, at least 1.
+    pub spp: u32,
+    /// Worker threads; 0 means one per core.
+    pub threads: usize,
+    /// Pixels `(x, y)` whose rays are logged for `--explain` and the diagram.
+    pub probes: Vec<(u32, u32)>,
+    /// Counts finished rows, for a progress indicator; `None` for no progress.
+    pub progress: Option<&'a AtomicUsize>,
+}
+
+impl Default for RenderOptions<'_> {
+    fn default() -> Self {
+        RenderOptions {
+            spp: 1,
+            threads: 0,
+            probes: Vec::new(),
+            progress: None,
+        }
+    }
+}
+
+/// A finished render: linear pixels, what it cost, and the logs of the probe pixels.
+#[derive(Clone, Debug)]
+pub struct Render {
+    pub width: u32,
+    pub height: u32,
+    pub spp: u32,
+    /// Row-major, top row first, linear RGB.
+    pub pixels: Vec<Vec3>,
+    pub counts: RayCounts,
+    pub max_depth_reached: u32,
+    /// One per probe pixel, in the order asked.
+    pub probes: Vec<PixelLog>,
+    /// Wall-clock time of the render alone.
+    pub seconds: f64,
+    /// Worker threads actually used.
+    pub threads: usize,
+}
+
+impl Render {
+    pub fn pixel(&self, x: u32, y: u32) -> Vec3 {
+        self.pixels[(y * self.width + x) as usize]
+    }
+}
+
+struct Row {
+    pixels: Vec<Vec3>,
+    counts: RayCounts,
+    max_depth_reached: u32,
+    probes: Vec<(usize, PixelLog)>,
+}
+
+// ANCHOR: compute_image
+/// Renders the image: for every pixel, `spp` primary rays from the camera, each followed by
+/// `trace`, and the mean of their colours.
+///
+/// `trace` is the chapter's `trace()`; it must record every ray it traces in the
+/// [`TraceContext`] (that is how rays are counted and probe pixels logged).
+pub fn compute_image<F>(camera: &Camera, options: &RenderOptions, trace: F) -> Render
+where
+    F: Fn(&Ray, &mut TraceContext) -> Vec3 + Sync,
+{
+    let (width, height, spp) = (camera.width, camera.height, options.spp.max(1));
+    let render_row = |y: u32| -> Row {
+        let mut row = Row {
+            pixels: Vec::with_capacity(width as usize),
+            counts: RayCounts::default(),
+            max_depth_reached: 0,
+            probes: Vec::new(),
+        };
+        // The mean of spp primary rays through pixel (x, y).
+        let shade_pixel = |x: u32, ctx: &mut TraceContext| -> Vec3 {
+            let mut sum = Vec3::ZERO;
+            for sample in 0..spp {
+                ctx.sample = sample;
+                sum += trace(&camera.primary_ray(x, y, sample), ctx);
+            }
+            sum / spp as f32
+        };
+        let mut ctx = TraceContext::counting();
+        let probes_in_row: Vec<usize> = (0..options.probes.len())
+            .filter(|&i| options.probes[i].1 == y)
+            .collect();
+        for x in 0..width {
+            let probe = probes_in_row.iter().find(|&&i| options.probes[i].0 == x);
+            let color = match probe {
+                None => shade_pixel(x, &mut ctx),
+                Some(&index) => {
+                    let mut logging = TraceContext::logging();
+                    let color = shade_pixel(x, &mut logging);
+                    row.counts.add(&logging.counts);
+                    row.max_depth_reached = row.max_depth_reached.max(logging.max_depth_reached);
+                    let log = logging.log.unwrap_or_default();
+                    row.probes.push((
+                        index,
+                        PixelLog {
+                            x,
+                            y,
+                            samples: spp,
+                            color,
+                            log,
+                        },
+                    ));
+                    color
+                }
+            };
+            row.pixels.push(color);
+        }
+        row.counts.add(&ctx.counts);
+        row.max_depth_reached = row.max_depth_reached.max(ctx.max_depth_reached);
+        if let Some(done) = options.progress {
+            done.fetch_add(1, Ordering::Relaxed);
+        }
+        row
+    };
+
+    let start = Instant::now();
+    // Parallel over rows; `collect` keeps them in order. Without a pool, serially.
+    let (rows, threads): (Vec<Row>, usize) = match rayon::ThreadPoolBuilder::new()
+        .num_threads(options.threads)
+        .build()
+    {
+        Ok(pool) => (
+            pool.install(|| (0..height).into_par_iter().map(render_row).collect()),
+            pool.current_num_threads(),
+        ),
+        Err(_) => ((0..height).map(render_row).collect(), 1),
+    };
+    let seconds = start.elapsed().as_secs_f64();
+    // ANCHOR_END: compute_image
+
+    let mut render = Render {
+        width,
+        height,
+        spp,
+        pixels: Vec::with_capacity(width as usize * height as usize),
+        counts: RayCounts::default(),
+        max_depth_reached: 0,
+        probes: Vec::new(),
+        seconds,
+        threads,
+    };
+    let mut probes = Vec::new();
+    for row in rows {
+        render.pixels.extend(row.pixels);
+        render.counts.add(&row.counts);
+        render.max_depth_reached = render.max_depth_reached.max(row.max_depth_reached);
+        probes.extend(row.probes);
+    }
+    probes.sort_by_key(|(index, _)| *index);
+    render.probes = probes.into_iter().map(|(_, log)| log).collect();
+    render
+}
