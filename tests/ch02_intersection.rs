@@ -1,0 +1,511 @@
+//! Chapter 2: ray–sphere and ray–plane intersection, the closest hit.
+//!
+//! Known answers worked out by hand, the hard cases of `shared/HARD_CASES.md` against an
+//! f64 oracle (with the textbook form's errors shown beside the stable form's), snapshots
+//! of probe pixels' ray trees, and the image and diagram against the references.
+
+mod common;
+
+use common::{IMAGE_TOLERANCE, Rng, assert_matches_reference, run_chapter, scratch_dir};
+use glam::DVec3;
+use whitted::Vec3;
+use whitted::camera::CameraSettings;
+use whitted::intersection::{Plane, Shape, Sphere, SphereFormula, closest_hit};
+use whitted::ray::{Ray, TRange};
+use whitted::scene::{Material, Scene};
+
+const EXE: &str = env!("CARGO_BIN_EXE_ch02_intersection");
+const BOTH: [SphereFormula; 2] = [SphereFormula::Stable, SphereFormula::Textbook];
+
+fn ray(o: [f32; 3], d: [f32; 3]) -> Ray {
+    Ray::new(Vec3::from(o), Vec3::from(d))
+}
+
+fn unit_sphere_at(z: f32) -> Sphere {
+    Sphere::new(Vec3::new(0.0, 0.0, z), 1.0)
+}
+
+#[test]
+fn a_unit_sphere_five_away_is_hit_at_4_and_6() {
+    // From the origin along −z, the sphere |p − (0,0,−5)| = 1 is entered at z = −4 and left
+    // at z = −6: t = 4 and t = 6. Every step is exact in f32, so both forms must give exactly
+    // these numbers.
+    for formula in BOTH {
+        let s = unit_sphere_at(-5.0);
+        let r = ray([0.0; 3], [0.0, 0.0, -1.0]);
+        let roots = match formula {
+            SphereFormula::Stable => s.roots_stable(&r),
+            SphereFormula::Textbook => s.roots_textbook(&r),
+        };
+        assert_eq!(roots, Some((4.0, 6.0)), "{formula:?}");
+        let near = s
+            .intersect(&r, TRange::FORWARD, formula)
+            .expect("the near side is hit");
+        assert_eq!(
+            (near.t, near.normal),
+            (4.0, Vec3::Z),
+            "{formula:?}: near hit, normal towards the ray"
+        );
+        // Starting past the near hit, the far side is next; its outward normal points away.
+        let far = s
+            .intersect(&r, TRange::new(4.5, f32::INFINITY), formula)
+            .expect("the far side is hit");
+        assert_eq!((far.t, far.normal), (6.0, -Vec3::Z), "{formula:?}: far hit");
+        // And nothing when t_max stops short of the sphere.
+        assert_eq!(
+            s.intersect(&r, TRange::new(0.0, 3.9), formula),
+            None,
+            "{formula:?}"
+        );
+    }
+}
+
+#[test]
+fn a_tangent_ray_touches_once_at_t_5() {
+    // The ray (0, 1, 0) + t(0, 0, −1) passes at distance 1 from the centre (0, 0, −5): the
+    // discriminant is exactly 0 and both roots are t = 5, at the point (0, 1, −5).
+    let s = unit_sphere_at(-5.0);
+    let r = ray([0.0, 1.0, 0.0], [0.0, 0.0, -1.0]);
+    assert_eq!(s.roots_stable(&r), Some((5.0, 5.0)));
+    assert_eq!(s.roots_textbook(&r), Some((5.0, 5.0)));
+}
+
+#[test]
+fn a_ray_that_passes_by_misses() {
+    // Closest approach 1.5 > r = 1.
+    let r = ray([0.0, 1.5, 0.0], [0.0, 0.0, -1.0]);
+    for formula in BOTH {
+        assert_eq!(
+            unit_sphere_at(-5.0).intersect(&r, TRange::FORWARD, formula),
+            None,
+            "{formula:?}"
+        );
+    }
+}
+
+#[test]
+fn a_ray_starting_inside_the_sphere_hits_the_far_side() {
+    // From the centre, the roots are −1 and 1: the first one in (0, ∞) is 1, and the ray
+    // meets the surface from inside, so it is a back-face hit with the normal along the ray.
+    let s = unit_sphere_at(-5.0);
+    let r = ray([0.0, 0.0, -5.0], [0.0, 1.0, 0.0]);
+    assert_eq!(s.roots_stable(&r), Some((-1.0, 1.0)));
+    let scene = Scene::new(
+        CameraSettings::look_at(Vec3::ZERO, -Vec3::Z, 45.0),
+        Vec3::ZERO,
+    )
+    .with("ball", Shape::Sphere(s), Material::matte(Vec3::ONE));
+    let hit = closest_hit(&scene, &r, TRange::FORWARD).expect("the inside of the sphere is hit");
+    assert_eq!(hit.t, 1.0);
+    assert_eq!(hit.normal, Vec3::Y, "the normal is outward, along the ray");
+    assert!(!hit.front_face, "hit from inside: back face");
+    assert_eq!(
+        hit.facing_normal(),
+        -Vec3::Y,
+        "the facing normal points back at the ray"
+    );
+}
+
+#[test]
+fn a_sphere_behind_the_ray_is_not_hit() {
+    // Roots −6 and −4: both behind the origin.
+    let r = ray([0.0; 3], [0.0, 0.0, -1.0]);
+    assert_eq!(unit_sphere_at(5.0).roots_stable(&r), Some((-6.0, -4.0)));
+    for formula in BOTH {
+        assert_eq!(
+            unit_sphere_at(5.0).intersect(&r, TRange::FORWARD, formula),
+            None,
+            "{formula:?}"
+        );
+    }
+}
+
+#[test]
+fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
+    let floor = Plane::new(Vec3::ZERO, Vec3::Y);
+    // From height 2 at 30° below the horizon: t = 2 / sin 30° = 4. Tolerance 1e-6.
+    let (s, c) = (30f32.to_radians().sin(), 30f32.to_radians().cos());
+    let hit = floor
+        .intersect(&ray([0.0, 2.0, 0.0], [c, -s, 0.0]), TRange::FORWARD)
+        .expect("hit");
+    assert!((hit.t - 4.0).abs() < 1e-6, "t = {}", hit.t);
+    // From below: hit, t = 4 as well, same outward normal (planes are two-sided).
+    let from_below = floor
+        .intersect(&ray([0.0, -2.0, 0.0], [c, s, 0.0]), TRange::FORWARD)
+        .expect("hit");
+    assert_eq!(from_below.normal, Vec3::Y);
+    // Parallel above the plane, and lying in it: no hit, and nothing infinite or NaN.
+    assert_eq!(
+        floor.intersect(&ray([0.0, 1.0, 0.0], [1.0, 0.0, 0.0]), TRange::FORWARD),
+        None
+    );
+    assert_eq!(
+        floor.intersect(&ray([0.0, 0.0, 0.0], [1.0, 0.0, 0.0]), TRange::FORWARD),
+        None
+    );
+    // Pointing away: the hit would be at t < 0.
+    assert_eq!(
+        floor.intersect(&ray([0.0, 2.0, 0.0], [0.0, 1.0, 0.0]), TRange::FORWARD),
+        None
+    );
+    // Almost parallel: d·n = −1e-39, a subnormal, so t = 1 / 1e-39 overflows f32 (max 3.4e38)
+    // to ∞, which the open range (0, ∞) rejects: no infinity escapes as a hit.
+    let r = Ray {
+        origin: Vec3::new(0.0, 1.0, 0.0),
+        dir: Vec3::new(1.0, -1e-39, 0.0),
+    };
+    assert_eq!(floor.intersect(&r, TRange::FORWARD), None);
+    // At d·n = −1e-30 the plane really is hit, at the finite t = 1e30.
+    let r = Ray {
+        origin: Vec3::new(0.0, 1.0, 0.0),
+        dir: Vec3::new(1.0, -1e-30, 0.0),
+    };
+    assert_eq!(
+        floor.intersect(&r, TRange::FORWARD).map(|h| h.t),
+        Some(1e30)
+    );
+}
+
+#[test]
+fn non_finite_rays_never_hit() {
+    let scene = whitted::scenes::three_spheres();
+    for dir in [Vec3::NAN, Vec3::ZERO, Vec3::new(f32::INFINITY, 0.0, 0.0)] {
+        let r = Ray::new(Vec3::new(0.0, 1.0, 6.0), dir);
+        assert_eq!(
+            closest_hit(&scene, &r, TRange::FORWARD),
+            None,
+            "direction {dir}"
+        );
+    }
+}
+
+#[test]
+fn the_closest_hit_wins_whatever_the_order_of_the_objects() {
+    // Spheres at z = −4, −8, −12 along the ray: the nearest is entered at t = 3.
+    let r = ray([0.0; 3], [0.0, 0.0, -1.0]);
+    let spheres = [
+        unit_sphere_at(-8.0),
+        unit_sphere_at(-4.0),
+        unit_sphere_at(-12.0),
+    ];
+    for rotation in 0..3 {
+        let mut scene = Scene::new(
+            CameraSettings::look_at(Vec3::ZERO, -Vec3::Z, 45.0),
+            Vec3::ZERO,
+        );
+        for k in 0..3 {
+            let s = spheres[(k + rotation) % 3];
+            scene = scene.with(
+                &format!("z{}", s.center.z),
+                Shape::Sphere(s),
+                Material::matte(Vec3::ONE),
+            );
+        }
+        let hit = closest_hit(&scene, &r, TRange::FORWARD).unwrap();
+        assert_eq!(
+            (hit.t, scene.objects[hit.object].name.as_str()),
+            (3.0, "z-4"),
+            "order {rotation}"
+        );
+    }
+}
+
+/// The oracle: the same ray and sphere, converted exactly to f64 and solved there. The ray
+/// is o + t·d with the f32 `d` exactly as given, which is unit length only to about 1e-7, so
+/// the oracle keeps a = d·d: a t² + 2b t + c = 0 with b = f·d, c = f·f − r², discriminant
+/// a·r² − |f × d|² (the closest-approach form), stable roots c/q and q/a. In f64 its error
+/// is about 1e-16 · |o − c|, far below anything f32 can show.
+fn oracle(s: &Sphere, r: &Ray) -> Option<f64> {
+    let (o, d, c, rad) = (
+        r.origin.as_dvec3(),
+        r.dir.as_dvec3(),
+        s.center.as_dvec3(),
+        f64::from(s.radius),
+    );
+    let f = o - c;
+    let (a, b) = (d.dot(d), f.dot(d));
+    let disc = a * rad * rad - f.cross(d).length_squared();
+    if disc < 0.0 {
+        return None;
+    }
+    let q = -(b + disc.sqrt().copysign(b));
+    let (t0, t1) = ((f.length_squared() - rad * rad) / q, q / a);
+    let (t0, t1) = (t0.min(t1), t0.max(t1));
+    [t0, t1].into_iter().find(|&t| t > 0.0)
+}
+
+/// Rays from the origin towards a unit sphere `distance` away, aimed to pass its centre at
+/// impact parameters uniform in [0, 1.3) (so about 3 in 4 hit), around a random axis.
+fn rays_at_a_far_sphere(distance: f64, n: usize, seed: u64) -> (Sphere, Vec<Ray>) {
+    let center = DVec3::new(0.3, -0.2, -1.0).normalize() * distance;
+    let sphere = Sphere::new(center.as_vec3(), 1.0);
+    let mut rng = Rng(seed);
+    let axis = center.normalize();
+    let side = axis.cross(DVec3::Y).normalize();
+    let up = side.cross(axis);
+    let rays = (0..n)
+        .map(|_| {
+            let (b, phi) = (rng.range(0.0, 1.3), rng.range(0.0, std::f64::consts::TAU));
+            let target = center + (side * phi.cos() + up * phi.sin()) * b;
+            Ray::new(Vec3::ZERO, target.as_vec3())
+        })
+        .collect();
+    (sphere, rays)
+}
+
+/// Does the ray pass the silhouette so closely that f32 cannot decide hit or miss? The
+/// closest-approach vector f − (f·d)d is made from products of size |f|, so its length is
+/// known only to a few ε·|f|: a ray whose true closest approach is within 8ε·|f| of r is in
+/// that band, whatever the formula.
+fn undecidable_in_f32(s: &Sphere, r: &Ray) -> bool {
+    let (f, d) = (r.origin.as_dvec3() - s.center.as_dvec3(), r.dir.as_dvec3());
+    let closest = f.cross(d).length() / d.length();
+    (closest - f64::from(s.radius)).abs() < 8.0 * f64::from(f32::EPSILON) * f.length()
+}
+
+/// For one formula: how many rays (outside the undecidable band) get hit-or-miss wrong
+/// against the oracle, and the largest error in t (relative to t) over the rays both call
+/// hits.
+fn errors(sphere: &Sphere, rays: &[Ray], formula: SphereFormula) -> (usize, f64) {
+    let (mut wrong, mut worst) = (0, 0.0f64);
+    for r in rays.iter().filter(|r| !undecidable_in_f32(sphere, r)) {
+        match (
+            sphere.intersect(r, TRange::FORWARD, formula),
+            oracle(sphere, r),
+        ) {
+            (Some(h), Some(t)) => worst = worst.max((f64::from(h.t) - t).abs() / t),
+            (None, None) => {}
+            _ => wrong += 1,
+        }
+    }
+    (wrong, worst)
+}
+
+#[test]
+fn far_and_small_spheres_stay_exact_with_the_stable_form() {
+    // HARD_CASES: the textbook discriminant b² − 4ac cancels catastrophically for a unit
+    // sphere 1e3 or 1e4 away. The stable form must agree with the f64 oracle on every ray's
+    // hit or miss, and put t within 16ε relative (ε = 2⁻²³). Why 16: t comes from f·d, a
+    // three-term dot product of numbers of size |f| ≈ t (three roundings of ε·t), a square
+    // root, a division and a few subtractions, and the f32 d is unit only to about 1e-7 —
+    // about eight roundings of size ε·t in all; 6.4ε was the worst seen over these 40 000
+    // rays. The textbook form is off by far more (the table below).
+    // Rays that pass within 8ε·|f| of the silhouette (see `undecidable_in_f32`) are left out
+    // of the count: no f32 formula can decide them; the table says how many there were.
+    let mut table =
+        String::from("distance  formula    wrong hit/miss (of 20000)  worst relative t error\n");
+    for (distance, seed) in [(1e3, 3), (1e4, 4)] {
+        let (sphere, rays) = rays_at_a_far_sphere(distance, 20_000, seed);
+        let band = rays
+            .iter()
+            .filter(|r| undecidable_in_f32(&sphere, r))
+            .count();
+        table.push_str(&format!(
+            "{distance:>8.0}  ({band} rays within 8ε·|f| of the silhouette left out)\n"
+        ));
+        let (wrong, worst) = errors(&sphere, &rays, SphereFormula::Stable);
+        let (tb_wrong, tb_worst) = errors(&sphere, &rays, SphereFormula::Textbook);
+        assert_eq!(
+            wrong, 0,
+            "stable form, sphere {distance} away: {wrong} rays get hit/miss wrong (textbook: {tb_wrong})"
+        );
+        assert!(
+            worst <= 16.0 * f64::from(f32::EPSILON),
+            "stable form, sphere {distance} away: t off by {worst:e} (relative)"
+        );
+        // The comparison only means something if the textbook form really fails here.
+        assert!(
+            tb_wrong > 100,
+            "the textbook form got only {tb_wrong} of 20000 wrong at {distance}: is it still the textbook form?"
+        );
+        table.push_str(&format!(
+            "{distance:>8.0}  stable     {wrong:>25}  {worst:>22.1e}\n"
+        ));
+        table.push_str(&format!(
+            "{distance:>8.0}  textbook   {tb_wrong:>25}  {tb_worst:>22.1e}\n"
+        ));
+    }
+    insta::assert_snapshot!("far_sphere_errors", table);
+}
+
+#[test]
+fn grazing_rays_just_outside_the_sphere_miss() {
+    // HARD_CASES: rays that pass a unit sphere at 1 + 1e-6 from its centre, starting 10
+    // away. They miss; the oracle confirms it for the rounded f32 inputs. The stable form
+    // computes the closest approach directly and must report no hit at all.
+    let sphere = Sphere::new(Vec3::ZERO, 1.0);
+    let mut rng = Rng(7);
+    let (mut n, mut stable_hits, mut textbook_hits) = (0, 0, 0);
+    for _ in 0..10_000 {
+        let toward = rng.unit_vector();
+        let side = toward.any_orthonormal_vector();
+        let start = -toward * 10.0 + side * (1.0 + 1e-6);
+        let r = Ray::new(start.as_vec3(), toward.as_vec3());
+        if oracle(&sphere, &r).is_some() {
+            continue; // rounding to f32 moved this one inside; not a grazing miss any more
+        }
+        n += 1;
+        stable_hits += usize::from(
+            sphere
+                .intersect(&r, TRange::FORWARD, SphereFormula::Stable)
+                .is_some(),
+        );
+        textbook_hits += usize::from(
+            sphere
+                .intersect(&r, TRange::FORWARD, SphereFormula::Textbook)
+                .is_some(),
+        );
+    }
+    assert!(
+        n > 9000,
+        "only {n} of the grazing rays stayed misses after rounding"
+    );
+    assert_eq!(
+        stable_hits, 0,
+        "stable form: {stable_hits} of {n} grazing misses reported as hits (textbook: {textbook_hits})"
+    );
+    assert!(
+        textbook_hits > n / 2,
+        "the textbook form should fail on most of these (HARD_CASES), got {textbook_hits} of {n}"
+    );
+    insta::assert_snapshot!(
+        "grazing_rays",
+        format!(
+            "{n} grazing misses: stable form reports {stable_hits} hits, textbook form {textbook_hits}"
+        )
+    );
+}
+
+#[test]
+fn a_camera_just_above_a_huge_sphere_gets_t_right() {
+    // HARD_CASES: radius 1e5, eye 1 above the surface. In f32, c = f·f − r² is the small
+    // difference of two numbers near 1e10 (ulp 1024): every pure-f32 form is ~1 % off. The
+    // stable form computes c in f64. Looking 2° to 85° below the horizon, the relative
+    // error in t must stay below 1e-4: near the horizon the f32 discriminant
+    // r² − |f − (f·d)d|² still loses a few digits (ulp 1024 out of Δ ≈ 3e6 at 2°).
+    let sphere = Sphere::new(Vec3::new(0.0, -1e5, 0.0), 1e5);
+    let (mut worst, mut worst_textbook) = (0.0f64, 0.0f64);
+    for k in 0..=83 {
+        let below = (2.0 + f64::from(k)).to_radians();
+        let r = Ray::new(
+            Vec3::new(0.0, 1.0, 0.0),
+            DVec3::new(below.cos(), -below.sin(), 0.0).as_vec3(),
+        );
+        let t = oracle(&sphere, &r).expect("looking down at the sphere must hit it");
+        let got = sphere
+            .intersect(&r, TRange::FORWARD, SphereFormula::Stable)
+            .expect("stable form must hit");
+        worst = worst.max((f64::from(got.t) - t).abs() / t);
+        if let Some(h) = sphere.intersect(&r, TRange::FORWARD, SphereFormula::Textbook) {
+            worst_textbook = worst_textbook.max((f64::from(h.t) - t).abs() / t);
+        }
+    }
+    assert!(
+        worst < 1e-4,
+        "stable form: t off by {worst:e} relative (textbook: {worst_textbook:e})"
+    );
+    assert!(
+        worst_textbook > 1e-3,
+        "the textbook form should be visibly off here, was {worst_textbook:e}"
+    );
+}
+
+#[test]
+fn sphere_hit_points_lie_on_the_sphere() {
+    // HARD_CASES invariant: ||p − c| − r| ≤ 8ε(|o − c| + r), over random spheres and rays
+    // (radius 1e-3 to 1e3, centre up to 1e4 away). p = o + t·d carries the error of t, which
+    // scales with |o − c| + r. HARD_CASES states it for scenes near the origin; away from it
+    // the point's own f32 coordinates round by half an ulp each, (√3/2)·ε·|p| in all, which no
+    // formula can avoid, so the bound here adds ε·|p|.
+    let mut rng = Rng(11);
+    let mut checked = 0;
+    for _ in 0..20_000 {
+        let radius = 10f64.powf(rng.range(-3.0, 3.0));
+        let center = rng.unit_vector() * 10f64.powf(rng.range(0.0, 4.0));
+        let origin = center + rng.unit_vector() * radius * rng.range(1.01, 50.0);
+        let aim = center + rng.unit_vector() * radius * rng.range(0.0, 0.99);
+        let sphere = Sphere::new(center.as_vec3(), radius as f32);
+        let r = Ray::new(origin.as_vec3(), (aim - origin).as_vec3());
+        let Some(h) = sphere.intersect(&r, TRange::FORWARD, SphereFormula::Stable) else {
+            continue;
+        };
+        checked += 1;
+        let p = r.at(h.t).as_dvec3();
+        let c = sphere.center.as_dvec3();
+        let residual = ((p - c).length() - f64::from(sphere.radius)).abs();
+        let eps = f64::from(f32::EPSILON);
+        let bound = 8.0 * eps * ((r.origin.as_dvec3() - c).length() + f64::from(sphere.radius))
+            + eps * p.length();
+        assert!(
+            residual <= bound,
+            "hit point off the sphere by {residual:e} (bound {bound:e}); sphere r = {radius:e} at {center}"
+        );
+    }
+    assert!(
+        checked > 15_000,
+        "only {checked} rays hit; the generator is off"
+    );
+}
+
+#[test]
+fn probe_pixel_rays_are_as_reviewed() {
+    // Reviewed by hand against the scene (src/scenes.rs; eye at (0, 1, 6)):
+    // - (320, 235) looks nearly straight ahead and hits the green sphere (centre z = −2.5,
+    //   radius 1) on its front, at t ≈ 8.5 − 1 ≈ 7.6;
+    // - (100, 240) hits the red sphere (centre (−2, 1, 0)) on its front, t ≈ 5.3;
+    // - (320, 60) looks up: no object, a miss (sky);
+    // - (400, 460) looks down and hits the floor from above (normal +y, front face).
+    let dir = scratch_dir("ch02_probe_rays");
+    let (out, diagram) = (dir.join("a.png"), dir.join("b.png"));
+    let mut text = String::new();
+    for probe in ["320,235", "100,240", "320,60", "400,460"] {
+        let run = run_chapter(
+            EXE,
+            &[
+                "--quiet",
+                "--explain",
+                probe,
+                "--out",
+                out.to_str().unwrap(),
+                "--diagram",
+                diagram.to_str().unwrap(),
+            ],
+        );
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        text.push_str(&format!(
+            "$ ch02_intersection --explain {probe}\n{}\n",
+            String::from_utf8_lossy(&run.stdout)
+        ));
+    }
+    insta::assert_snapshot!("ch02_probe_rays", text);
+}
+
+#[test]
+fn image_and_diagram_match_the_references() {
+    let dir = scratch_dir("ch02_images");
+    let (out, diagram) = (
+        dir.join("ch02_intersection.png"),
+        dir.join("ch02_intersection-diagram.png"),
+    );
+    let run = run_chapter(
+        EXE,
+        &[
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+            "--diagram",
+            diagram.to_str().unwrap(),
+        ],
+    );
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert_matches_reference(&out, "ch02_intersection", IMAGE_TOLERANCE);
+    assert_matches_reference(&diagram, "ch02_intersection-diagram", IMAGE_TOLERANCE);
+}

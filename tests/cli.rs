@@ -1,0 +1,297 @@
+//! The command line every chapter binary shares: bad input gets a one-line reason and exit
+//! status 2 (1 for a write failure), never a panic and never a file; the summary and its
+//! JSON form; output independent of the number of threads.
+
+mod common;
+
+use std::path::Path;
+
+use common::{run_chapter, scratch_dir};
+
+const CHAPTERS: [&str; 2] = [
+    env!("CARGO_BIN_EXE_ch01_rays"),
+    env!("CARGO_BIN_EXE_ch02_intersection"),
+];
+
+/// Runs with outputs in `dir` plus `args`; returns (status, stdout, stderr).
+fn run_in(exe: &str, dir: &Path, args: &[&str]) -> (Option<i32>, String, String) {
+    let (out, diagram) = (dir.join("image.png"), dir.join("diagram.png"));
+    let mut all = vec![
+        "--out",
+        out.to_str().unwrap(),
+        "--diagram",
+        diagram.to_str().unwrap(),
+    ];
+    all.extend_from_slice(args);
+    let run = run_chapter(exe, &all);
+    (
+        run.status.code(),
+        String::from_utf8_lossy(&run.stdout).into(),
+        String::from_utf8_lossy(&run.stderr).into(),
+    )
+}
+
+fn files_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .map(|entries| {
+            entries
+                .filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    names.sort();
+    names
+}
+
+#[test]
+fn bad_arguments_get_one_line_exit_2_and_no_file() {
+    let cases: &[&[&str]] = &[
+        &["--width", "0"],
+        &["--height", "0"],
+        &["--width", "-640"],
+        &["--width", "wide"],
+        &["--height", "4.5"],
+        &["--width", "100000"],
+        &["--width", "16384", "--height", "16384"],
+        &["--spp", "0"],
+        &["--spp", "many"],
+        &["--explain", "640,10"],
+        &["--explain", "10,480"],
+        &["--explain", "10"],
+        &["--explain", "-1,5"],
+        &["--threads", "-1"],
+        &["--frobnicate"],
+        &["--max-depth", "3"],
+        &["--min-weight", "0.01"],
+        &["--json=yes"],
+        &["--width"],
+        &["--spp", "2", "--spp", "2"],
+        &["picture.png"],
+    ];
+    for exe in CHAPTERS {
+        for args in cases {
+            let dir = scratch_dir("bad_arguments");
+            let (code, stdout, stderr) = run_in(exe, &dir, args);
+            assert_eq!(code, Some(2), "{args:?} should exit 2; stderr: {stderr}");
+            assert_eq!(
+                stderr.lines().count(),
+                1,
+                "{args:?}: expected a one-line reason, got:\n{stderr}"
+            );
+            assert!(
+                stderr.contains("--help"),
+                "{args:?}: the reason should point at --help: {stderr}"
+            );
+            assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
+            assert!(stdout.is_empty(), "{args:?} printed on stdout: {stdout}");
+            assert!(
+                files_in(&dir).is_empty(),
+                "{args:?} left files behind: {:?}",
+                files_in(&dir)
+            );
+        }
+    }
+}
+
+#[test]
+fn an_output_folder_that_does_not_exist_is_an_argument_error() {
+    for exe in CHAPTERS {
+        let dir = scratch_dir("missing_folder");
+        let missing = dir.join("no/such/folder/image.png");
+        let run = run_chapter(
+            exe,
+            &[
+                "--out",
+                missing.to_str().unwrap(),
+                "--diagram",
+                dir.join("d.png").to_str().unwrap(),
+            ],
+        );
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(2), "{stderr}");
+        assert!(
+            stderr.contains("does not exist") && stderr.lines().count() == 1,
+            "{stderr}"
+        );
+        assert!(
+            files_in(&dir).is_empty(),
+            "left behind: {:?}",
+            files_in(&dir)
+        );
+    }
+}
+
+#[test]
+fn an_output_folder_that_cannot_be_written_is_an_argument_error() {
+    // /proc/self is a folder nobody can create files in, not even root (tests may run as
+    // root, for whom file permissions are no obstacle).
+    for exe in CHAPTERS {
+        let dir = scratch_dir("unwritable_folder");
+        let run = run_chapter(
+            exe,
+            &[
+                "--out",
+                "/proc/self/image.png",
+                "--diagram",
+                dir.join("d.png").to_str().unwrap(),
+            ],
+        );
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(2), "{stderr}");
+        assert!(
+            stderr.contains("cannot write") && stderr.lines().count() == 1,
+            "{stderr}"
+        );
+        assert!(
+            files_in(&dir).is_empty(),
+            "left behind: {:?}",
+            files_in(&dir)
+        );
+    }
+}
+
+#[test]
+fn help_lists_the_options_this_chapter_uses_and_exits_0() {
+    for exe in CHAPTERS {
+        let run = run_chapter(exe, &["--help"]);
+        let text = String::from_utf8_lossy(&run.stdout);
+        assert_eq!(run.status.code(), Some(0));
+        for option in [
+            "--width",
+            "--height",
+            "--spp",
+            "--out",
+            "--diagram",
+            "--explain",
+            "--threads",
+            "--json",
+            "--quiet",
+        ] {
+            assert!(
+                text.contains(option),
+                "--help should list {option}:\n{text}"
+            );
+        }
+        assert!(
+            !text.contains("--max-depth"),
+            "chapters 1–2 do not recurse; --help should not offer --max-depth"
+        );
+    }
+}
+
+/// The value of `"key":` in a flat JSON object, as text (enough for these checks).
+fn json_field<'a>(json: &'a str, key: &str) -> &'a str {
+    let start = json
+        .find(&format!("\"{key}\":"))
+        .unwrap_or_else(|| panic!("no \"{key}\" in {json}"))
+        + key.len()
+        + 3;
+    let rest = &json[start..];
+    let end = rest.find([',', '}']).unwrap_or(rest.len());
+    &rest[..end]
+}
+
+#[test]
+fn json_summary_counts_one_primary_ray_per_sample() {
+    // 64 × 48 pixels × 3 samples = 9216 primary rays, and nothing else in chapters 1–2.
+    for exe in CHAPTERS {
+        let dir = scratch_dir("json_summary");
+        let (code, stdout, stderr) = run_in(
+            exe,
+            &dir,
+            &[
+                "--width", "64", "--height", "48", "--spp", "3", "--json", "--quiet",
+            ],
+        );
+        assert_eq!(code, Some(0), "{stderr}");
+        assert!(
+            stderr.is_empty(),
+            "--quiet should keep stderr empty: {stderr}"
+        );
+        let json = stdout.trim();
+        assert_eq!(
+            json.lines().count(),
+            1,
+            "one JSON object on one line: {json}"
+        );
+        for (key, want) in [
+            ("width", "64"),
+            ("height", "48"),
+            ("spp", "3"),
+            ("primary", "9216"),
+            ("shadow", "0"),
+            ("reflection", "0"),
+            ("refraction", "0"),
+            ("total", "9216"),
+            ("max_depth_reached", "0"),
+            ("nonfinite_pixels", "0"),
+        ] {
+            assert_eq!(json_field(json, key), want, "{key} in {json}");
+        }
+        for key in ["chapter", "seconds", "image", "diagram"] {
+            json_field(json, key);
+        }
+        assert_eq!(
+            files_in(&dir),
+            ["diagram.png", "image.png"],
+            "exactly the two outputs, no temporary files"
+        );
+    }
+}
+
+#[test]
+fn the_summary_line_names_size_rays_and_speed() {
+    let dir = scratch_dir("summary_line");
+    let (code, _, stderr) = run_in(CHAPTERS[1], &dir, &["--width", "32", "--height", "24"]);
+    assert_eq!(code, Some(0));
+    let line = stderr.lines().next().unwrap_or_default();
+    for part in [
+        "32×24",
+        "1 ray/pixel",
+        "768 primary",
+        "768 total",
+        "M rays/s",
+        "0 non-finite",
+    ] {
+        assert!(line.contains(part), "summary line lacks {part:?}: {line}");
+    }
+    assert!(
+        stderr.contains("image.png") && stderr.contains("diagram.png"),
+        "it should say where the files are: {stderr}"
+    );
+}
+
+#[test]
+fn output_bytes_do_not_depend_on_the_number_of_threads() {
+    for exe in CHAPTERS {
+        let mut images = Vec::new();
+        for threads in ["1", "2", "3", "0"] {
+            let dir = scratch_dir(&format!("threads_{threads}"));
+            let (code, _, stderr) = run_in(
+                exe,
+                &dir,
+                &[
+                    "--width",
+                    "97",
+                    "--height",
+                    "61",
+                    "--spp",
+                    "2",
+                    "--threads",
+                    threads,
+                    "--quiet",
+                ],
+            );
+            assert_eq!(code, Some(0), "{stderr}");
+            images.push((
+                std::fs::read(dir.join("image.png")).unwrap(),
+                std::fs::read(dir.join("diagram.png")).unwrap(),
+            ));
+        }
+        assert!(
+            images.windows(2).all(|w| w[0] == w[1]),
+            "{exe}: the outputs differ between --threads 1, 2, 3 and 0"
+        );
+    }
+}

@@ -1,0 +1,160 @@
+//! Helpers shared by the chapter tests: running a chapter binary, comparing an image with
+//! its committed reference, and a small deterministic random number generator.
+#![allow(dead_code)] // each test file uses a different part
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Runs a chapter binary (built by Cargo for the integration tests) with `args`.
+pub fn run_chapter(exe: &str, args: &[&str]) -> Output {
+    Command::new(exe)
+        .args(args)
+        .env_remove("CLICOLOR_FORCE")
+        .output()
+        .unwrap_or_else(|e| panic!("could not start {exe}: {e}"))
+}
+
+/// A fresh, empty folder for one test's output files.
+pub fn scratch_dir(test: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(test);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create the test's scratch folder");
+    dir
+}
+
+/// How far an image may drift from its reference before the test fails, and why.
+///
+/// Default: each channel within 2 of 255 everywhere, except at most 0.1 % of pixels.
+/// - ±2 levels: a one-ulp difference in `powf`, `tan`, `asin` between platforms' maths
+///   libraries, or an f32 constant folded at compile time, moves a colour by far less than
+///   one 8-bit level, but can round it to the neighbouring level (ECOSYSTEM.md measured
+///   1–14 % of inputs differing by one ulp between glibc and the libm crate).
+/// - 0.1 % outliers: a ray that grazes a silhouette can flip from hit to miss under the same
+///   one-ulp change and change a pixel completely; ECOSYSTEM.md saw 24 of 307 200 pixels
+///   (0.008 %) do that between a debug and a release build.
+///
+/// A real change to the tracer — a different formula, a moved object, a wrong normal —
+/// changes thousands of pixels by far more, and fails.
+#[derive(Clone, Copy, Debug)]
+pub struct Tolerance {
+    pub per_channel: u8,
+    pub outlier_fraction: f64,
+}
+
+pub const IMAGE_TOLERANCE: Tolerance = Tolerance {
+    per_channel: 2,
+    outlier_fraction: 0.001,
+};
+
+fn reference_path(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("docs/images")
+        .join(format!("{name}.png"))
+}
+
+fn failure_dir() -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("image-diffs");
+    let _ = std::fs::create_dir_all(&dir);
+    dir
+}
+
+/// Compares the PNG at `actual` with `docs/images/<name>.png`, pixel by pixel, within
+/// `tol`. On failure it writes `<name>-actual.png` and `<name>-diff.png` (changed pixels in
+/// red over a faded reference) and says where they are.
+///
+/// With `WHITTED_BLESS=1` it copies `actual` over the reference instead: do that only after
+/// looking at the new image and the diff, and say in the commit why it changed.
+pub fn assert_matches_reference(actual: &Path, name: &str, tol: Tolerance) {
+    let reference = reference_path(name);
+    if std::env::var_os("WHITTED_BLESS").is_some_and(|v| v == "1") {
+        std::fs::copy(actual, &reference).expect("bless: copy the new image over the reference");
+        eprintln!("blessed {}", reference.display());
+        return;
+    }
+    let got = image::open(actual)
+        .unwrap_or_else(|e| panic!("cannot read the image under test {}: {e}", actual.display()))
+        .to_rgb8();
+    let want = match image::open(&reference) {
+        Ok(i) => i.to_rgb8(),
+        Err(e) => panic!(
+            "no reference image {} ({e}). If this is a new chapter, look at {} and, if it is \
+             right, run `WHITTED_BLESS=1 cargo test` to make it the reference.",
+            reference.display(),
+            actual.display()
+        ),
+    };
+    assert_eq!(
+        got.dimensions(),
+        want.dimensions(),
+        "{name}: the image is {:?} but the reference {} is {:?}",
+        got.dimensions(),
+        reference.display(),
+        want.dimensions()
+    );
+    let mut diff = image::RgbImage::new(got.width(), got.height());
+    let (mut outliers, mut worst) = (0usize, 0u8);
+    for (x, y, g) in got.enumerate_pixels() {
+        let w = want.get_pixel(x, y);
+        let d = (0..3).map(|c| g[c].abs_diff(w[c])).max().unwrap_or(0);
+        worst = worst.max(d);
+        let faded = |c: u8| 255 - (255 - c) / 4;
+        diff.put_pixel(x, y, image::Rgb([faded(w[0]), faded(w[1]), faded(w[2])]));
+        if d > tol.per_channel {
+            outliers += 1;
+            diff.put_pixel(x, y, image::Rgb([255, 0, 0]));
+        }
+    }
+    let allowed = (tol.outlier_fraction * (got.width() * got.height()) as f64) as usize;
+    if outliers > allowed {
+        let dir = failure_dir();
+        let (actual_copy, diff_path) = (
+            dir.join(format!("{name}-actual.png")),
+            dir.join(format!("{name}-diff.png")),
+        );
+        let _ = std::fs::copy(actual, &actual_copy);
+        let _ = diff.save(&diff_path);
+        panic!(
+            "{name}: {outliers} pixels differ from the reference by more than {} levels \
+             (at most {allowed} may; the largest difference is {worst}).\n  reference: {}\n  \
+             this run:  {}\n  diff:      {} (changed pixels in red)\nIf the change is \
+             intended, look at both, then run `WHITTED_BLESS=1 cargo test` and say in the \
+             commit why the picture changed.",
+            tol.per_channel,
+            reference.display(),
+            actual_copy.display(),
+            diff_path.display()
+        );
+    }
+}
+
+/// SplitMix64: a tiny, fixed-seed generator, so property tests see the same cases on every
+/// run and every machine.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform in [lo, hi).
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+
+    /// A uniformly distributed unit vector.
+    pub fn unit_vector(&mut self) -> glam::DVec3 {
+        let z = self.range(-1.0, 1.0);
+        let phi = self.range(0.0, std::f64::consts::TAU);
+        let s = (1.0 - z * z).sqrt();
+        glam::DVec3::new(s * phi.cos(), s * phi.sin(), z)
+    }
+}
