@@ -1,0 +1,118 @@
+//! The docs quote the real code. A fenced block preceded by
+//! `<!-- quote: src/file.rs:name -->` must equal the lines between `// ANCHOR: name` and
+//! `// ANCHOR_END: name` in that file, so that a page can never drift from the code it
+//! explains (the Rust Book keeps its listings honest the same way). Every image a page
+//! shows must exist.
+
+use std::path::Path;
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// The lines of `file` between the anchor markers `name`, without the markers, with the
+/// common indentation removed.
+fn anchored(file: &str, name: &str) -> Option<String> {
+    let text = std::fs::read_to_string(Path::new(ROOT).join(file)).ok()?;
+    let start = format!("// ANCHOR: {name}");
+    let end = format!("// ANCHOR_END: {name}");
+    let lines: Vec<&str> = text
+        .lines()
+        .skip_while(|l| l.trim() != start)
+        .skip(1)
+        .take_while(|l| l.trim() != end)
+        .collect();
+    if lines.is_empty() {
+        return None;
+    }
+    let indent = lines
+        .iter()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| l.len() - l.trim_start().len())
+        .min()
+        .unwrap_or(0);
+    Some(
+        lines
+            .iter()
+            .map(|l| l.get(indent..).unwrap_or("").trim_end())
+            .collect::<Vec<_>>()
+            .join("\n"),
+    )
+}
+
+fn pages() -> Vec<(String, String)> {
+    let mut pages: Vec<(String, String)> = std::fs::read_dir(Path::new(ROOT).join("docs"))
+        .expect("docs/ exists")
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().extension().is_some_and(|x| x == "md"))
+        .map(|e| {
+            (
+                format!("docs/{}", e.file_name().to_string_lossy()),
+                std::fs::read_to_string(e.path()).unwrap(),
+            )
+        })
+        .collect();
+    pages.push((
+        "README.md".into(),
+        std::fs::read_to_string(Path::new(ROOT).join("README.md")).unwrap(),
+    ));
+    pages
+}
+
+#[test]
+fn quoted_code_matches_the_source() {
+    let mut quotes = 0;
+    for (page, text) in pages() {
+        let lines: Vec<&str> = text.lines().collect();
+        for (i, line) in lines.iter().enumerate() {
+            let Some(spec) = line
+                .trim()
+                .strip_prefix("<!-- quote: ")
+                .and_then(|s| s.strip_suffix(" -->"))
+            else {
+                continue;
+            };
+            let (file, name) = spec
+                .rsplit_once(':')
+                .unwrap_or_else(|| panic!("{page}:{}: bad quote marker {line}", i + 1));
+            let code = anchored(file, name)
+                .unwrap_or_else(|| panic!("{page}:{}: {file} has no anchor `{name}`", i + 1));
+            assert!(
+                lines.get(i + 1).is_some_and(|l| l.starts_with("```")),
+                "{page}:{}: a code block must follow the quote marker",
+                i + 1
+            );
+            let quoted: Vec<&str> = lines[i + 2..]
+                .iter()
+                .take_while(|l| !l.starts_with("```"))
+                .copied()
+                .collect();
+            assert_eq!(
+                quoted.join("\n"),
+                code,
+                "{page}:{} quotes {file}:{name}, but the code has changed since. Copy the code between \
+                 `// ANCHOR: {name}` and `// ANCHOR_END: {name}` into the page (and check the text around it still holds).",
+                i + 1
+            );
+            quotes += 1;
+        }
+    }
+    assert!(
+        quotes >= 6,
+        "expected the chapter pages to quote the code; found {quotes} quotes"
+    );
+}
+
+#[test]
+fn every_image_a_page_shows_exists() {
+    for (page, text) in pages() {
+        let dir = Path::new(ROOT).join(&page).parent().unwrap().to_path_buf();
+        for part in text.split("](").skip(1) {
+            let target = part.split(')').next().unwrap_or("");
+            if target.ends_with(".png") && !target.starts_with("http") {
+                assert!(
+                    dir.join(target).is_file(),
+                    "{page} shows {target}, which does not exist"
+                );
+            }
+        }
+    }
+}
