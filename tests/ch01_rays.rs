@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, assert_matches_reference, run_chapter, scratch_dir};
+use common::{IMAGE_TOLERANCE, assert_matches_reference, render_chapter};
 use whitted::Vec3;
 use whitted::camera::{Camera, CameraError, CameraSettings, sample_offset};
 
@@ -248,34 +248,14 @@ fn probe_pixel_rays_are_as_reviewed() {
     // - (0, 0): s = −(1 − 1/640)·0.55228 = −0.55142, t = (1 − 1/480)·0.41421 = 0.41335, and
     //   (−0.55142, 0.41335, −1) / 1.21447 = (−0.4540, 0.3404, −0.8234); colour (d + 1)/2;
     // - the 4 samples of (639, 479) differ only in the fourth decimal (a pixel is 0.0017 wide).
-    let dir = scratch_dir("ch01_probe_rays");
-    let out = dir.join("a.png");
-    let diagram = dir.join("b.png");
     let mut text = String::new();
     for args in [
         &["--explain", "320,240"][..],
         &["--explain", "0,0"],
         &["--explain", "639,479", "--spp", "4"],
     ] {
-        let mut all = vec![
-            "--quiet",
-            "--out",
-            out.to_str().unwrap(),
-            "--diagram",
-            diagram.to_str().unwrap(),
-        ];
-        all.extend_from_slice(args);
-        let run = run_chapter(EXE, &all);
-        assert!(
-            run.status.success(),
-            "{}",
-            String::from_utf8_lossy(&run.stderr)
-        );
-        text.push_str(&format!(
-            "$ ch01_rays {}\n{}\n",
-            args.join(" "),
-            String::from_utf8_lossy(&run.stdout)
-        ));
+        let (_, _, stdout) = render_chapter(EXE, "ch01_probe_rays", args);
+        text.push_str(&format!("$ ch01_rays {}\n{stdout}\n", args.join(" ")));
     }
     insta::assert_snapshot!("ch01_probe_rays", text);
 }
@@ -283,23 +263,7 @@ fn probe_pixel_rays_are_as_reviewed() {
 #[test]
 fn image_and_diagram_match_the_references() {
     // The default run of the chapter, exactly as `cargo run --bin ch01_rays` makes it.
-    let dir = scratch_dir("ch01_images");
-    let (out, diagram) = (dir.join("ch01_rays.png"), dir.join("ch01_rays-diagram.png"));
-    let run = run_chapter(
-        EXE,
-        &[
-            "--quiet",
-            "--out",
-            out.to_str().unwrap(),
-            "--diagram",
-            diagram.to_str().unwrap(),
-        ],
-    );
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    let (out, diagram, _) = render_chapter(EXE, "ch01_images", &[]);
     assert_matches_reference(&out, "ch01_rays", IMAGE_TOLERANCE);
     assert_matches_reference(&diagram, "ch01_rays-diagram", IMAGE_TOLERANCE);
 }

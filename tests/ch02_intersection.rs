@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, Rng, assert_matches_reference, run_chapter, scratch_dir};
+use common::{IMAGE_TOLERANCE, Rng, assert_matches_reference, render_chapter};
 use glam::DVec3;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
@@ -455,30 +455,11 @@ fn probe_pixel_rays_are_as_reviewed() {
     // - (100, 240) hits the red sphere (centre (−2, 1, 0)) on its front, t ≈ 5.3;
     // - (320, 60) looks up: no object, a miss (sky);
     // - (400, 460) looks down and hits the floor from above (normal +y, front face).
-    let dir = scratch_dir("ch02_probe_rays");
-    let (out, diagram) = (dir.join("a.png"), dir.join("b.png"));
     let mut text = String::new();
     for probe in ["320,235", "100,240", "320,60", "400,460"] {
-        let run = run_chapter(
-            EXE,
-            &[
-                "--quiet",
-                "--explain",
-                probe,
-                "--out",
-                out.to_str().unwrap(),
-                "--diagram",
-                diagram.to_str().unwrap(),
-            ],
-        );
-        assert!(
-            run.status.success(),
-            "{}",
-            String::from_utf8_lossy(&run.stderr)
-        );
+        let (_, _, stdout) = render_chapter(EXE, "ch02_probe_rays", &["--explain", probe]);
         text.push_str(&format!(
-            "$ ch02_intersection --explain {probe}\n{}\n",
-            String::from_utf8_lossy(&run.stdout)
+            "$ ch02_intersection --explain {probe}\n{stdout}\n"
         ));
     }
     insta::assert_snapshot!("ch02_probe_rays", text);
@@ -486,26 +467,7 @@ fn probe_pixel_rays_are_as_reviewed() {
 
 #[test]
 fn image_and_diagram_match_the_references() {
-    let dir = scratch_dir("ch02_images");
-    let (out, diagram) = (
-        dir.join("ch02_intersection.png"),
-        dir.join("ch02_intersection-diagram.png"),
-    );
-    let run = run_chapter(
-        EXE,
-        &[
-            "--quiet",
-            "--out",
-            out.to_str().unwrap(),
-            "--diagram",
-            diagram.to_str().unwrap(),
-        ],
-    );
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    let (out, diagram, _) = render_chapter(EXE, "ch02_images", &[]);
     assert_matches_reference(&out, "ch02_intersection", IMAGE_TOLERANCE);
     assert_matches_reference(&diagram, "ch02_intersection-diagram", IMAGE_TOLERANCE);
 }

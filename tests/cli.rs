@@ -95,59 +95,40 @@ fn bad_arguments_get_one_line_exit_2_and_no_file() {
 }
 
 #[test]
-fn an_output_folder_that_does_not_exist_is_an_argument_error() {
-    for exe in CHAPTERS {
-        let dir = scratch_dir("missing_folder");
-        let missing = dir.join("no/such/folder/image.png");
-        let run = run_chapter(
-            exe,
-            &[
-                "--out",
-                missing.to_str().unwrap(),
-                "--diagram",
-                dir.join("d.png").to_str().unwrap(),
-            ],
-        );
-        let stderr = String::from_utf8_lossy(&run.stderr);
-        assert_eq!(run.status.code(), Some(2), "{stderr}");
-        assert!(
-            stderr.contains("does not exist") && stderr.lines().count() == 1,
-            "{stderr}"
-        );
-        assert!(
-            files_in(&dir).is_empty(),
-            "left behind: {:?}",
-            files_in(&dir)
-        );
-    }
-}
-
-#[test]
-fn an_output_folder_that_cannot_be_written_is_an_argument_error() {
+fn an_output_folder_that_is_missing_or_unwritable_is_an_argument_error() {
     // /proc/self is a folder nobody can create files in, not even root (tests may run as
     // root, for whom file permissions are no obstacle).
     for exe in CHAPTERS {
-        let dir = scratch_dir("unwritable_folder");
-        let run = run_chapter(
-            exe,
-            &[
-                "--out",
-                "/proc/self/image.png",
-                "--diagram",
-                dir.join("d.png").to_str().unwrap(),
-            ],
-        );
-        let stderr = String::from_utf8_lossy(&run.stderr);
-        assert_eq!(run.status.code(), Some(2), "{stderr}");
-        assert!(
-            stderr.contains("cannot write") && stderr.lines().count() == 1,
-            "{stderr}"
-        );
-        assert!(
-            files_in(&dir).is_empty(),
-            "left behind: {:?}",
-            files_in(&dir)
-        );
+        for (case, expected) in [
+            ("missing", "does not exist"),
+            ("unwritable", "cannot write"),
+        ] {
+            let dir = scratch_dir(&format!("{case}_folder"));
+            let target = match case {
+                "missing" => dir.join("no/such/folder/image.png"),
+                _ => "/proc/self/image.png".into(),
+            };
+            let run = run_chapter(
+                exe,
+                &[
+                    "--out",
+                    target.to_str().unwrap(),
+                    "--diagram",
+                    dir.join("d.png").to_str().unwrap(),
+                ],
+            );
+            let stderr = String::from_utf8_lossy(&run.stderr);
+            assert_eq!(run.status.code(), Some(2), "{case} folder: {stderr}");
+            assert!(
+                stderr.contains(expected) && stderr.lines().count() == 1,
+                "{case} folder: {stderr}"
+            );
+            assert!(
+                files_in(&dir).is_empty(),
+                "{case} folder: left behind {:?}",
+                files_in(&dir)
+            );
+        }
     }
 }
 

@@ -28,10 +28,7 @@ pub fn fan_rows(height: u32) -> Vec<u32> {
 /// Draws the diagram from the logs of the probe pixel (`probes[0]`) and of the fan.
 pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Pixmap {
     let mut canvas = Canvas::new();
-    let Some(probe) = probes.first() else {
-        return canvas.into_pixmap();
-    };
-    let Some(probe_ray) = probe.log.nodes.first().map(|n| n.ray) else {
+    let Some((probe, probe_ray)) = super::probe_and_ray(probes) else {
         return canvas.into_pixmap();
     };
     canvas.title(&format!(
@@ -40,8 +37,7 @@ pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Pixmap {
     ));
 
     // The plane of the column: forward within it, and the camera's up.
-    let d = probe_ray.dir;
-    let forward = (d - d.dot(camera.v) * camera.v).normalize();
+    let forward = Section::forward_within(probe_ray.dir, camera.v);
     let section = Section {
         origin: camera.position,
         x: forward,

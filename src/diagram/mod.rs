@@ -23,6 +23,8 @@ use tiny_skia::{
 };
 
 use crate::output::{PngColor, write_png_atomic};
+use crate::ray::Ray;
+use crate::raylog::PixelLog;
 
 /// Width and height of every diagram, in pixels: 1200×800 reads well on a slide.
 pub const SIZE: (u32, u32) = (1200, 800);
@@ -63,6 +65,13 @@ pub struct Section {
 }
 
 impl Section {
+    /// The plane through `origin` that holds the ray direction `dir` and the unit vector
+    /// `axis` (perpendicular to `dir` or not): `axis` and the part of `dir` perpendicular to
+    /// it. Returns that perpendicular part, normalised: "forward" within the plane.
+    pub fn forward_within(dir: Vec3, axis: Vec3) -> Vec3 {
+        (dir - dir.dot(axis) * axis).normalize()
+    }
+
     pub fn project(&self, p: Vec3) -> Vec2 {
         let d = p - self.origin;
         Vec2::new(d.dot(self.x), d.dot(self.y))
@@ -542,6 +551,13 @@ pub fn trim_number(x: f32) -> String {
     let s = format!("{x:.4}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" { "0".into() } else { s.into() }
+}
+
+/// The probe pixel (`probes[0]`) and its first ray, which every diagram is built around;
+/// `None` if nothing was logged.
+pub fn probe_and_ray(probes: &[PixelLog]) -> Option<(&PixelLog, Ray)> {
+    let probe = probes.first()?;
+    Some((probe, probe.log.nodes.first()?.ray))
 }
 
 /// A colour for an object in a diagram: its material colour, lightened, as tiny-skia wants it.

@@ -28,18 +28,14 @@ pub fn row_columns(width: u32) -> Vec<u32> {
 /// Draws the section through the probe pixel's row from the logs (`probes[0]` is the probe).
 pub fn draw(scene: &Scene, camera: &Camera, probes: &[PixelLog]) -> Pixmap {
     let mut canvas = Canvas::new();
-    let Some(probe) = probes.first() else {
-        return canvas.into_pixmap();
-    };
-    let Some(probe_ray) = probe.log.nodes.first().map(|n| n.ray) else {
+    let Some((probe, probe_ray)) = super::probe_and_ray(probes) else {
         return canvas.into_pixmap();
     };
     canvas.title(&format!(
         "ch02 intersection — the rays of pixel row {}, in the plane they share",
         probe.y
     ));
-    let d = probe_ray.dir;
-    let forward = (d - d.dot(camera.u) * camera.u).normalize();
+    let forward = Section::forward_within(probe_ray.dir, camera.u);
     let section = Section {
         origin: camera.position,
         x: camera.u,

@@ -14,6 +14,32 @@ pub fn run_chapter(exe: &str, args: &[&str]) -> Output {
         .unwrap_or_else(|e| panic!("could not start {exe}: {e}"))
 }
 
+/// Runs a chapter quietly with its image and diagram written into a fresh scratch folder,
+/// plus `args`; checks that it succeeded. Returns (image path, diagram path, stdout).
+pub fn render_chapter(exe: &str, test: &str, args: &[&str]) -> (PathBuf, PathBuf, String) {
+    let dir = scratch_dir(test);
+    let (out, diagram) = (dir.join("image.png"), dir.join("diagram.png"));
+    let mut all = vec![
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+        "--diagram",
+        diagram.to_str().unwrap(),
+    ];
+    all.extend_from_slice(args);
+    let run = run_chapter(exe, &all);
+    assert!(
+        run.status.success(),
+        "{exe} {args:?} failed: {}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    (
+        out,
+        diagram,
+        String::from_utf8_lossy(&run.stdout).into_owned(),
+    )
+}
+
 /// A fresh, empty folder for one test's output files.
 pub fn scratch_dir(test: &str) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(test);
