@@ -6,7 +6,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{run_chapter, scratch_dir};
+use common::{run_chapter, run_into, scratch_dir};
 
 const CHAPTERS: [&str; 2] = [
     env!("CARGO_BIN_EXE_ch01_rays"),
@@ -15,15 +15,7 @@ const CHAPTERS: [&str; 2] = [
 
 /// Runs with outputs in `dir` plus `args`; returns (status, stdout, stderr).
 fn run_in(exe: &str, dir: &Path, args: &[&str]) -> (Option<i32>, String, String) {
-    let (out, diagram) = (dir.join("image.png"), dir.join("diagram.png"));
-    let mut all = vec![
-        "--out",
-        out.to_str().unwrap(),
-        "--diagram",
-        diagram.to_str().unwrap(),
-    ];
-    all.extend_from_slice(args);
-    let run = run_chapter(exe, &all);
+    let run = run_into(exe, dir, args);
     (
         run.status.code(),
         String::from_utf8_lossy(&run.stdout).into(),

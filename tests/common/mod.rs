@@ -18,26 +18,32 @@ pub fn run_chapter(exe: &str, args: &[&str]) -> Output {
 /// plus `args`; checks that it succeeded. Returns (image path, diagram path, stdout).
 pub fn render_chapter(exe: &str, test: &str, args: &[&str]) -> (PathBuf, PathBuf, String) {
     let dir = scratch_dir(test);
-    let (out, diagram) = (dir.join("image.png"), dir.join("diagram.png"));
-    let mut all = vec![
-        "--quiet",
-        "--out",
-        out.to_str().unwrap(),
-        "--diagram",
-        diagram.to_str().unwrap(),
-    ];
+    let mut all = vec!["--quiet"];
     all.extend_from_slice(args);
-    let run = run_chapter(exe, &all);
+    let run = run_into(exe, &dir, &all);
     assert!(
         run.status.success(),
         "{exe} {args:?} failed: {}",
         String::from_utf8_lossy(&run.stderr)
     );
     (
-        out,
-        diagram,
+        dir.join("image.png"),
+        dir.join("diagram.png"),
         String::from_utf8_lossy(&run.stdout).into_owned(),
     )
+}
+
+/// Runs a chapter with `--out DIR/image.png --diagram DIR/diagram.png` and then `args`.
+pub fn run_into(exe: &str, dir: &Path, args: &[&str]) -> Output {
+    let (out, diagram) = (dir.join("image.png"), dir.join("diagram.png"));
+    let mut all = vec![
+        "--out",
+        out.to_str().unwrap(),
+        "--diagram",
+        diagram.to_str().unwrap(),
+    ];
+    all.extend_from_slice(args);
+    run_chapter(exe, &all)
 }
 
 /// A fresh, empty folder for one test's output files.
