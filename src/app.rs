@@ -14,7 +14,7 @@ use crate::output::{self, PngColor};
 use crate::raylog;
 use crate::render::{Render, RenderOptions};
 use crate::scene::Scene;
-use crate::stage::Stage;
+use crate::stage::{Stage, TraceSettings};
 
 /// A chapter, as its binary declares it.
 #[derive(Clone, Copy, Debug)]
@@ -125,10 +125,7 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         );
     }
     if !options.quiet {
-        eprintln!(
-            "{}",
-            summary_line(chapter.name, &render, image.nonfinite_pixels)
-        );
+        eprintln!("{}", summary_line(chapter, &render, image.nonfinite_pixels));
         eprintln!("  image:   {}", options.out.display());
         eprintln!("  diagram: {}", options.diagram.display());
         if image.nonfinite_pixels > 0 {
@@ -176,7 +173,13 @@ fn render_with_progress(
                 }
             });
         }
-        let render = chapter.stage.render(scene, camera, &render_options);
+        let mut settings = TraceSettings::default();
+        if let Some(offset) = options.offset {
+            settings.offset = offset;
+        }
+        let render = chapter
+            .stage
+            .render(scene, camera, &render_options, &settings);
         finished.store(true, Ordering::Relaxed);
         render
     })
@@ -192,10 +195,16 @@ fn rays_per_second(render: &Render) -> f64 {
 }
 
 /// The one-line summary printed on stderr.
-pub fn summary_line(chapter: &str, render: &Render, nonfinite: usize) -> String {
+pub fn summary_line(chapter: &Chapter, render: &Render, nonfinite: usize) -> String {
     let c = &render.counts;
+    let acne = if chapter.stage.has_shadows() {
+        format!(", {} acne pixels", render.acne_pixels)
+    } else {
+        String::new()
+    };
+    let chapter = chapter.name;
     format!(
-        "{chapter}: {}×{}, {} ray{}/pixel, {:.3} s on {} thread{}, rays: {} primary, {} shadow, {} reflection, {} refraction, {} total, {:.2} M rays/s, max depth {}, {} non-finite pixels",
+        "{chapter}: {}×{}, {} ray{}/pixel, {:.3} s on {} thread{}, rays: {} primary, {} shadow, {} reflection, {} refraction, {} total, {:.2} M rays/s, max depth {}, {} non-finite pixels{acne}",
         render.width,
         render.height,
         render.spp,
@@ -238,7 +247,7 @@ pub fn summary_json(chapter: &str, render: &Render, options: &Options, nonfinite
     format!(
         "{{\"chapter\":{},\"width\":{},\"height\":{},\"spp\":{},\"threads\":{},\"seconds\":{:.6},\
          \"rays\":{{\"primary\":{},\"shadow\":{},\"reflection\":{},\"refraction\":{},\"total\":{}}},\
-         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{}}}",
+         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{}}}",
         json_string(chapter),
         render.width,
         render.height,
@@ -255,5 +264,6 @@ pub fn summary_json(chapter: &str, render: &Render, options: &Options, nonfinite
         json_path(&options.out),
         json_path(&options.diagram),
         nonfinite,
+        render.acne_pixels,
     )
 }

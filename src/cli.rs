@@ -8,6 +8,8 @@
 use std::ffi::OsString;
 use std::path::PathBuf;
 
+use crate::shadows::{FIXED_T_MIN, OffsetPolicy};
+
 /// The largest image side accepted: 16384 pixels.
 pub const MAX_SIDE: u32 = 16_384;
 /// The most pixels accepted in one image: 64 Mi (about 8192 × 8192; 1.5 GiB of linear colour).
@@ -22,6 +24,8 @@ pub const MAX_DEPTH: u32 = 1000;
 /// Which of the options that arrive in later chapters a chapter accepts.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Uses {
+    /// `--offset`, from chapter 4 on.
+    pub offset: bool,
     /// `--max-depth`, from chapter 5 on.
     pub max_depth: bool,
     /// `--min-weight`, from chapter 7 on.
@@ -40,6 +44,8 @@ pub struct Options {
     /// created if missing; a folder the user names must exist).
     pub default_paths: bool,
     pub explain: Option<(u32, u32)>,
+    /// `--offset`: where spawned rays start; `None` when not given (the default policy).
+    pub offset: Option<OffsetPolicy>,
     pub max_depth: Option<u32>,
     pub min_weight: Option<f32>,
     /// 0 = one per core.
@@ -68,6 +74,11 @@ pub fn help(chapter: &str, title: &str, uses: Uses) -> String {
          --diagram PATH     ray diagram, PNG (default out/{chapter}-diagram.png)\n  \
          --explain X,Y      print the ray tree of pixel (X,Y) and draw it in the diagram\n"
     );
+    if uses.offset {
+        s.push_str(
+            "  --offset POLICY    where shadow rays start: bound (error bound, default), fixed (t_min 1e-4), none\n",
+        );
+    }
     if uses.max_depth {
         s.push_str("  --max-depth N      deepest recursion (reflections and refractions)\n");
     }
@@ -125,6 +136,7 @@ where
     let mut out = None;
     let mut diagram = None;
     let mut explain_text = None;
+    let mut offset = None;
     let mut max_depth = None;
     let mut min_weight = None;
     let mut threads = 0;
@@ -151,7 +163,13 @@ where
         let takes_value = match name.as_str() {
             "--width" | "--height" | "--spp" | "--out" | "--diagram" | "--explain"
             | "--threads" => true,
+            "--offset" if uses.offset => true,
             "--max-depth" if uses.max_depth => true,
+            "--offset" => {
+                return Err(format!(
+                    "{name} is not used by {chapter}: spawned rays arrive in ch04_shadows"
+                ));
+            }
             "--min-weight" if uses.min_weight => true,
             "--max-depth" => {
                 return Err(format!(
@@ -196,6 +214,18 @@ where
             "--diagram" => diagram = Some(png_path(&name, &value)?),
             "--explain" => explain_text = Some(value),
             "--threads" => threads = in_range(&name, &value, 0, MAX_THREADS as u64)? as usize,
+            "--offset" => {
+                offset = Some(match value.as_str() {
+                    "bound" => OffsetPolicy::ErrorBound,
+                    "fixed" => OffsetPolicy::FixedTMin(FIXED_T_MIN),
+                    "none" => OffsetPolicy::None,
+                    _ => {
+                        return Err(format!(
+                            "--offset expects bound, fixed or none, got \"{value}\""
+                        ));
+                    }
+                })
+            }
             "--max-depth" => {
                 max_depth = Some(in_range(&name, &value, 0, u64::from(MAX_DEPTH))? as u32)
             }
@@ -246,6 +276,7 @@ where
         diagram,
         default_paths,
         explain,
+        offset,
         max_depth,
         min_weight,
         threads,
@@ -304,6 +335,7 @@ mod tests {
             &["--spp", "0"],
             &["--max-depth", "3"],
             &["--min-weight", "0.1"],
+            &["--offset", "none"],
             &["--bogus"],
             &["--json=1"],
             &["--out", "x.jpg"],

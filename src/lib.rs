@@ -28,6 +28,8 @@
 //! |---|---|---|
 //! | [`camera`] | camera basis, field of view, primary rays through pixel centres | ch01 |
 //! | [`intersection`] | ray–sphere and ray–plane, closest hit, front/back face | ch02 |
+//! | [`shading`] | `direct_illumination`: ambient + Phong diffuse and specular per light | ch03 |
+//! | [`shadows`] | `in_shadow`, shadow acne, where spawned rays start | ch04 |
 //! | [`render`] | `compute_image`: one or more rays per pixel, in parallel, counted | all |
 //! | [`raylog`] | the rays the tracer really traced, for `--explain` and the diagrams | all |
 //! | [`diagram`] | ray diagrams drawn with tiny-skia from a [`raylog::RayLog`] | all |
@@ -50,6 +52,8 @@ pub mod raylog;
 pub mod render;
 pub mod scene;
 pub mod scenes;
+pub mod shading;
+pub mod shadows;
 pub mod stage;
 
 pub use glam::Vec3;

@@ -60,10 +60,34 @@ pub struct RayNode {
     pub hit: Option<Hit>,
 }
 
-/// The rays of one pixel, in the order they were traced.
+/// What `direct_illumination` found for one light at one hit (chapter 3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LightNote {
+    /// Log index of the ray whose hit was lit.
+    pub ray: Option<usize>,
+    /// Index of the light in `Scene::lights`.
+    pub light: usize,
+    pub point: Vec3,
+    /// Unit normal, turned towards the viewer.
+    pub normal: Vec3,
+    /// Unit vector towards the eye (or the ray's origin).
+    pub view: Vec3,
+    /// Unit vector towards the light.
+    pub to_light: Vec3,
+    pub n_dot_l: f32,
+    /// 0 when the light is behind the surface or in shadow (no highlight was computed).
+    pub r_dot_v: f32,
+    pub diffuse: Vec3,
+    pub specular: Vec3,
+    pub shadowed: bool,
+}
+
+/// The rays of one pixel, in the order they were traced, and what the lights did at their
+/// hits.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct RayLog {
     pub nodes: Vec<RayNode>,
+    pub lights: Vec<LightNote>,
 }
 
 /// What every `trace()` carries: the ray counts, the deepest recursion so far, and — for a
@@ -71,7 +95,11 @@ pub struct RayLog {
 #[derive(Debug, Default)]
 pub struct TraceContext {
     pub counts: RayCounts,
+    /// The deepest reflection or refraction level reached (0: primary rays only). Shadow
+    /// rays do not count: they end the tree, they do not recurse.
     pub max_depth_reached: u32,
+    /// Shadow rays blocked by the surface they started on: shadow acne (chapter 4).
+    pub self_occluded: u64,
     /// The sample being traced (set by the render loop).
     pub sample: u32,
     /// `Some` only while a probe pixel is traced.
@@ -105,7 +133,9 @@ impl TraceContext {
         hit: Option<&Hit>,
     ) -> Option<usize> {
         self.counts.count(kind);
-        self.max_depth_reached = self.max_depth_reached.max(depth);
+        if kind != RayKind::Shadow {
+            self.max_depth_reached = self.max_depth_reached.max(depth);
+        }
         let log = self.log.as_mut()?;
         log.nodes.push(RayNode {
             sample: self.sample,
@@ -117,6 +147,15 @@ impl TraceContext {
             hit: hit.copied(),
         });
         Some(log.nodes.len() - 1)
+    }
+}
+
+impl TraceContext {
+    /// Keeps what a light did at a hit, when logging; `note` is not even built otherwise.
+    pub fn note_light(&mut self, note: impl FnOnce() -> LightNote) {
+        if let Some(log) = self.log.as_mut() {
+            log.lights.push(note());
+        }
     }
 }
 
@@ -189,6 +228,28 @@ pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
             None => {
                 let _ = writeln!(out, "{indent}   miss");
             }
+        }
+        for note in pixel.log.lights.iter().filter(|n| n.ray == Some(index)) {
+            let light = scene.lights.get(note.light);
+            let _ = writeln!(
+                out,
+                "{indent}   light {} at {}: n·l = {}, {}",
+                note.light,
+                light.map_or("?".into(), |l| vec3(l.position)),
+                num(note.n_dot_l),
+                if note.n_dot_l <= 0.0 {
+                    "behind the surface, adds nothing".to_string()
+                } else if note.shadowed {
+                    "in shadow, adds nothing".to_string()
+                } else {
+                    format!(
+                        "r·v = {}, diffuse {}, specular {}",
+                        num(note.r_dot_v),
+                        vec3(note.diffuse),
+                        vec3(note.specular)
+                    )
+                }
+            );
         }
     }
     out

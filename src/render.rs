@@ -49,6 +49,10 @@ pub struct Render {
     pub pixels: Vec<Vec3>,
     pub counts: RayCounts,
     pub max_depth_reached: u32,
+    /// Shadow rays blocked by the surface they started on (chapter 4; 0 before).
+    pub self_occluded_rays: u64,
+    /// Pixels with at least one such ray: the pixels shadow acne spoils.
+    pub acne_pixels: u64,
     /// One per probe pixel, in the order asked.
     pub probes: Vec<PixelLog>,
     /// Wall-clock time of the render alone.
@@ -67,6 +71,8 @@ struct Row {
     pixels: Vec<Vec3>,
     counts: RayCounts,
     max_depth_reached: u32,
+    self_occluded_rays: u64,
+    acne_pixels: u64,
     probes: Vec<(usize, PixelLog)>,
 }
 
@@ -86,6 +92,8 @@ where
             pixels: Vec::with_capacity(width as usize),
             counts: RayCounts::default(),
             max_depth_reached: 0,
+            self_occluded_rays: 0,
+            acne_pixels: 0,
             probes: Vec::new(),
         };
         // The mean of spp primary rays through pixel (x, y).
@@ -104,10 +112,17 @@ where
         for x in 0..width {
             let probe = probes_in_row.iter().find(|&&i| options.probes[i].0 == x);
             let color = match probe {
-                None => shade_pixel(x, &mut ctx),
+                None => {
+                    let before = ctx.self_occluded;
+                    let color = shade_pixel(x, &mut ctx);
+                    row.acne_pixels += u64::from(ctx.self_occluded > before);
+                    color
+                }
                 Some(&index) => {
                     let mut logging = TraceContext::logging();
                     let color = shade_pixel(x, &mut logging);
+                    row.acne_pixels += u64::from(logging.self_occluded > 0);
+                    row.self_occluded_rays += logging.self_occluded;
                     row.counts.add(&logging.counts);
                     row.max_depth_reached = row.max_depth_reached.max(logging.max_depth_reached);
                     let log = logging.log.unwrap_or_default();
@@ -127,6 +142,7 @@ where
             row.pixels.push(color);
         }
         row.counts.add(&ctx.counts);
+        row.self_occluded_rays += ctx.self_occluded;
         row.max_depth_reached = row.max_depth_reached.max(ctx.max_depth_reached);
         if let Some(done) = options.progress {
             done.fetch_add(1, Ordering::Relaxed);
@@ -156,6 +172,8 @@ where
         pixels: Vec::with_capacity(width as usize * height as usize),
         counts: RayCounts::default(),
         max_depth_reached: 0,
+        self_occluded_rays: 0,
+        acne_pixels: 0,
         probes: Vec::new(),
         seconds,
         threads,
@@ -164,6 +182,8 @@ where
     for row in rows {
         render.pixels.extend(row.pixels);
         render.counts.add(&row.counts);
+        render.self_occluded_rays += row.self_occluded_rays;
+        render.acne_pixels += row.acne_pixels;
         render.max_depth_reached = render.max_depth_reached.max(row.max_depth_reached);
         probes.extend(row.probes);
     }

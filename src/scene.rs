@@ -5,19 +5,61 @@ use glam::Vec3;
 use crate::camera::CameraSettings;
 use crate::intersection::{Shape, SphereFormula};
 
-/// What an object looks like. It holds only what the chapters so far need: a colour.
-/// Later chapters add the terms their shading needs, each with a named constructor.
+/// What an object looks like: its colour and the weights of the Phong terms
+/// (chapter 3). Later chapters add the terms their shading needs (mirror, glass), each with
+/// a named constructor.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Material {
-    /// Linear RGB, each channel in `[0, 1]`.
+    /// Linear RGB, each channel in `[0, 1]`: the colour diffuse and ambient light take on.
     pub color: Vec3,
+    /// `k_a`, the share of the scene's ambient light the surface returns.
+    pub ambient: f32,
+    /// `k_d`, the weight of Lambert's diffuse term.
+    pub diffuse: f32,
+    /// `k_s`, the weight of the highlight; 0 for a matte surface (no highlight is computed).
+    pub specular: f32,
+    /// The Phong exponent: large for a small, sharp highlight.
+    pub shininess: f32,
 }
 
 impl Material {
-    /// A surface that just has a colour.
+    /// A dull surface: ambient 0.1, diffuse 0.9, no highlight.
     pub const fn matte(color: Vec3) -> Material {
-        Material { color }
+        Material {
+            color,
+            ambient: 0.1,
+            diffuse: 0.9,
+            specular: 0.0,
+            shininess: 1.0,
+        }
     }
+
+    /// A glossy surface with a white highlight: ambient 0.1, diffuse 0.9, specular 0.9,
+    /// shininess 200 (the classic defaults whose known answers chapter 3 tests).
+    pub const fn plastic(color: Vec3) -> Material {
+        Material {
+            color,
+            ambient: 0.1,
+            diffuse: 0.9,
+            specular: 0.9,
+            shininess: 200.0,
+        }
+    }
+
+    /// This material with another highlight exponent.
+    pub const fn with_shininess(mut self, shininess: f32) -> Material {
+        self.shininess = shininess;
+        self
+    }
+}
+
+/// A point light: it shines equally in all directions, with no fall-off with distance (as
+/// the course's model has it), in the colour and intensity `color`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointLight {
+    pub position: Vec3,
+    /// Linear RGB intensity; may exceed 1.
+    pub color: Vec3,
 }
 
 /// One thing in the scene.
@@ -34,6 +76,9 @@ pub struct Object {
 pub struct Scene {
     pub camera: CameraSettings,
     pub objects: Vec<Object>,
+    pub lights: Vec<PointLight>,
+    /// Linear RGB of the ambient light, the stand-in for light bounced around the scene.
+    pub ambient: Vec3,
     /// Linear RGB seen by rays that hit nothing.
     pub sky: Vec3,
     /// How ray–sphere hits are solved; [`SphereFormula::Stable`] unless a comparison asks
@@ -47,6 +92,8 @@ impl Scene {
         Scene {
             camera,
             objects: Vec::new(),
+            lights: Vec::new(),
+            ambient: Vec3::ONE,
             sky,
             sphere_formula: SphereFormula::default(),
         }
@@ -59,6 +106,12 @@ impl Scene {
             shape,
             material,
         });
+        self
+    }
+
+    /// Adds a point light.
+    pub fn with_light(mut self, position: Vec3, color: Vec3) -> Scene {
+        self.lights.push(PointLight { position, color });
         self
     }
 }

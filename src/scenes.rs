@@ -36,3 +36,18 @@ pub fn three_spheres() -> Scene {
             Material::matte(Vec3::new(0.15, 0.35, 0.85)),
         )
 }
+
+/// Chapter 2's spheres, now plastic and lit: a warm light above and to the left, a cooler
+/// one to the right. Chapters 3 and 4 render it, without and with shadows, so that the cost
+/// of shadows can be read off their summaries.
+pub fn lit_spheres() -> Scene {
+    let mut scene = three_spheres()
+        .with_light(Vec3::new(-4.0, 6.0, 5.0), Vec3::new(0.85, 0.72, 0.55))
+        .with_light(Vec3::new(5.0, 3.5, 3.0), Vec3::new(0.40, 0.50, 0.75));
+    for object in &mut scene.objects {
+        if object.name != "floor" {
+            object.material = Material::plastic(object.material.color).with_shininess(60.0);
+        }
+    }
+    scene
+}

@@ -9,6 +9,8 @@ use crate::diagram;
 use crate::intersection;
 use crate::render::{Render, RenderOptions, compute_image};
 use crate::scene::Scene;
+use crate::shading;
+use crate::shadows::OffsetPolicy;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stage {
@@ -16,16 +18,55 @@ pub enum Stage {
     Rays,
     /// Chapter 2: the first hit; the image shows which object and how it faces the eye.
     Intersection,
+    /// Chapter 3: the first hit lit by `direct_illumination`, no shadows.
+    Shading,
+    /// Chapter 4: as chapter 3, with a shadow ray to every light in front of the surface.
+    Shadows,
+}
+
+/// The knobs of the tracer that a command line can turn, with the chapters' defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TraceSettings {
+    /// Where rays spawned from a surface start (chapter 4 on); `ErrorBound` by default.
+    pub offset: OffsetPolicy,
+}
+
+impl Default for TraceSettings {
+    fn default() -> Self {
+        TraceSettings {
+            offset: OffsetPolicy::ErrorBound,
+        }
+    }
 }
 
 impl Stage {
     /// Renders `scene` with this stage's `trace()`.
-    pub fn render(self, scene: &Scene, camera: &Camera, options: &RenderOptions) -> Render {
+    pub fn render(
+        self,
+        scene: &Scene,
+        camera: &Camera,
+        options: &RenderOptions,
+        settings: &TraceSettings,
+    ) -> Render {
         match self {
             Stage::Rays => compute_image(camera, options, camera::trace_direction),
             Stage::Intersection => compute_image(camera, options, |ray, ctx| {
                 intersection::trace_first_hit(scene, ray, ctx)
             }),
+            Stage::Shading => compute_image(camera, options, |ray, ctx| {
+                shading::trace_local(scene, ray, None, ctx)
+            }),
+            Stage::Shadows => compute_image(camera, options, |ray, ctx| {
+                shading::trace_local(scene, ray, Some(settings.offset), ctx)
+            }),
+        }
+    }
+
+    /// Does this stage trace shadow rays (so that acne can be counted)?
+    pub fn has_shadows(self) -> bool {
+        match self {
+            Stage::Rays | Stage::Intersection | Stage::Shading => false,
+            Stage::Shadows => true,
         }
     }
 
@@ -40,6 +81,8 @@ impl Stage {
                 .into_iter()
                 .map(|x| (x, probe.1))
                 .collect(),
+            // One hit is the whole story: its vectors, or its shadow rays.
+            Stage::Shading | Stage::Shadows => Vec::new(),
         };
         let mut probes = vec![probe];
         for p in others {
@@ -55,6 +98,8 @@ impl Stage {
         match self {
             Stage::Rays => diagram::camera_fan::draw(camera, &render.probes),
             Stage::Intersection => diagram::section::draw(scene, camera, &render.probes),
+            Stage::Shading => diagram::vectors::draw(scene, &render.probes),
+            Stage::Shadows => diagram::shadow_rays::draw(scene, &render.probes),
         }
     }
 }

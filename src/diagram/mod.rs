@@ -10,11 +10,15 @@
 //! - [`camera_fan`]: chapter 1, eye, image plane, pixel grid, a fan of primary rays, the
 //!   field of view;
 //! - [`section`]: chapter 2, objects cut by the plane of a pixel row, rays with their hit
-//!   points labelled with `t`, and misses.
+//!   points labelled with `t`, and misses;
+//! - [`vectors`]: chapter 3, N, L, V and R at one hit, with the numbers of each term;
+//! - [`shadow_rays`]: chapter 4, the shadow rays of one hit, lit or blocked, with `t_max`.
 
 pub mod camera_fan;
 pub mod section;
+pub mod shadow_rays;
 pub mod text;
+pub mod vectors;
 
 use glam::{Vec2, Vec3};
 use tiny_skia::{
@@ -317,6 +321,23 @@ impl Canvas {
         pb.close();
         if let Some(path) = pb.finish() {
             self.fill_px(&path, pen.color, clipped);
+        }
+    }
+
+    /// A filled polygon in section coordinates.
+    pub fn polygon(&mut self, points: &[Vec2], color: Color) {
+        let mut pb = PathBuilder::new();
+        for (i, p) in points.iter().enumerate() {
+            let p = self.px(*p);
+            if i == 0 {
+                pb.move_to(p.x, p.y)
+            } else {
+                pb.line_to(p.x, p.y)
+            }
+        }
+        pb.close();
+        if let Some(path) = pb.finish() {
+            self.fill_px(&path, color, true);
         }
     }
 

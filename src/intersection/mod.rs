@@ -42,12 +42,40 @@ pub struct ShapeHit {
     pub normal: Vec3,
 }
 
+/// A point on a surface, computed on the primitive itself, with a bound on its rounding
+/// error.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfacePoint {
+    pub point: Vec3,
+    /// Outward unit normal.
+    pub normal: Vec3,
+    /// A bound on the absolute rounding error of each coordinate of `point`: the true
+    /// surface point lies within `point ± error`. Chapter 4 offsets new rays by it.
+    pub error: Vec3,
+}
+
+/// γₙ = n·u / (1 − n·u), with u = 2⁻²⁴ the unit roundoff of f32: the relative error bound of
+/// n successive roundings (Higham; pbrt-v4 §6.8).
+pub fn gamma(n: u32) -> f32 {
+    let nu = n as f32 * (f32::EPSILON * 0.5);
+    nu / (1.0 - nu)
+}
+
 impl Shape {
     /// The nearest hit with `t` strictly inside `range`, or `None`.
     pub fn intersect(&self, ray: &Ray, range: TRange, formula: SphereFormula) -> Option<ShapeHit> {
         match self {
             Shape::Sphere(s) => s.intersect(ray, range, formula),
             Shape::Plane(p) => p.intersect(ray, range),
+        }
+    }
+
+    /// The surface point where `ray` meets the shape at `t`, moved onto the surface and with
+    /// its error bound (see [`Sphere::surface_at`], [`Plane::surface_at`]).
+    pub fn surface_at(&self, ray: &Ray, t: f32) -> SurfacePoint {
+        match self {
+            Shape::Sphere(s) => s.surface_at(ray.at(t)),
+            Shape::Plane(p) => p.surface_at(ray.at(t)),
         }
     }
 }
@@ -57,9 +85,13 @@ impl Shape {
 pub struct Hit {
     /// Ray parameter of the hit: the point is `o + t·d`.
     pub t: f32,
+    /// The hit point, computed on the primitive (not just `o + t·d`; see
+    /// [`Shape::surface_at`]).
     pub point: Vec3,
     /// The shape's **outward** unit normal, whichever side the ray came from.
     pub normal: Vec3,
+    /// Bound on the rounding error of each coordinate of `point`.
+    pub error: Vec3,
     /// `true` when the ray hit the outside of the surface (`d·n < 0`), `false` when it hit
     /// it from inside (a ray leaving a sphere) or the back of a plane.
     pub front_face: bool,
@@ -91,15 +123,38 @@ pub fn closest_hit(scene: &Scene, ray: &Ray, range: TRange) -> Option<Hit> {
         }
     }
     let (object, h) = best?;
+    // Only the winner pays for an accurate hit point.
+    let surface = scene.objects[object].shape.surface_at(ray, h.t);
     Some(Hit {
         t: h.t,
-        point: ray.at(h.t),
-        normal: h.normal,
-        front_face: ray.dir.dot(h.normal) < 0.0,
+        point: surface.point,
+        normal: surface.normal,
+        error: surface.error,
+        front_face: ray.dir.dot(surface.normal) < 0.0,
         object,
     })
 }
 // ANCHOR_END: closest_hit
+
+// ANCHOR: any_hit
+/// *Some* hit of `ray` with `t` in `range`, not necessarily the closest: enough to know that
+/// something is in the way (shadow rays). It stops at the first object that reports a hit.
+/// The returned hit's point is plain `o + t·d`, with no error bound: it is for logs and
+/// diagrams, not for spawning rays.
+pub fn any_hit(scene: &Scene, ray: &Ray, range: TRange) -> Option<Hit> {
+    scene.objects.iter().enumerate().find_map(|(object, o)| {
+        let h = o.shape.intersect(ray, range, scene.sphere_formula)?;
+        Some(Hit {
+            t: h.t,
+            point: ray.at(h.t),
+            normal: h.normal,
+            error: Vec3::ZERO,
+            front_face: ray.dir.dot(h.normal) < 0.0,
+            object,
+        })
+    })
+}
+// ANCHOR_END: any_hit
 
 // ANCHOR: trace_first_hit
 /// Chapter 2's `trace()`: follow a primary ray to its first hit and show *which object* it

@@ -14,7 +14,7 @@
 
 use glam::Vec3;
 
-use super::ShapeHit;
+use super::{ShapeHit, SurfacePoint, gamma};
 use crate::ray::{Ray, TRange};
 
 /// An infinite plane through `point` with unit `normal` (the "outward" side).
@@ -31,6 +31,19 @@ impl Plane {
         Plane {
             point,
             normal: normal.normalize(),
+        }
+    }
+
+    /// The point near `p` that is on the plane (`p` moved along `n` by its signed distance),
+    /// with its error bound: about seven roundings of numbers no larger than `|p| + |p₀|`,
+    /// so γ₇·(max|p| + max|p₀|) per coordinate.
+    pub fn surface_at(&self, p: Vec3) -> SurfacePoint {
+        let point = p - self.normal * self.normal.dot(p - self.point);
+        let size = point.abs().max_element() + self.point.abs().max_element();
+        SurfacePoint {
+            point,
+            normal: self.normal,
+            error: Vec3::splat(gamma(7) * size),
         }
     }
 

@@ -27,7 +27,7 @@
 
 use glam::Vec3;
 
-use super::ShapeHit;
+use super::{ShapeHit, SurfacePoint, gamma};
 use crate::ray::{Ray, TRange};
 
 /// A sphere with centre and radius.
@@ -72,6 +72,25 @@ impl Sphere {
         let normal = (ray.at(t) - self.center) / self.radius;
         Some(ShapeHit { t, normal })
     }
+
+    // ANCHOR: surface_at_sphere
+    /// The point near `p` that is on the sphere, with its error bound (pbrt-v4 §6.8.5).
+    ///
+    /// `o + t·d` is off the sphere by the error of `t`, which grows with the distance from
+    /// the ray's origin. Re-projecting, `c + r·(p − c)/|p − c|`, leaves only the error of a
+    /// few roundings of the point relative to the centre: at most γ₅·|p − c| per coordinate,
+    /// plus half an ulp of each world coordinate for adding `c` back.
+    pub fn surface_at(&self, p: Vec3) -> SurfacePoint {
+        let local = p - self.center;
+        let local = local * (self.radius / local.length());
+        let point = self.center + local;
+        SurfacePoint {
+            point,
+            normal: local / self.radius,
+            error: gamma(5) * local.abs() + gamma(1) * point.abs(),
+        }
+    }
+    // ANCHOR_END: surface_at_sphere
 
     // ANCHOR: roots_stable
     /// Both roots `t0 ≤ t1` of the quadratic, stable form; `None` if the line misses.

@@ -1,0 +1,29 @@
+//! Chapter 3 — direct illumination: ambient, diffuse and specular light (Phong).
+//!
+//! Read `docs/ch03_shading.md` and `src/shading.rs`. The image shows the spheres lit by two
+//! coloured lights, without shadows; the diagram shows N, L, V and R at one hit, with the
+//! numbers of each term.
+//!
+//!     cargo run --bin ch03_shading
+//!     cargo run --bin ch03_shading -- --explain 300,300
+
+use std::process::ExitCode;
+
+use whitted::app::{self, Chapter};
+use whitted::cli::Uses;
+use whitted::scenes;
+use whitted::stage::Stage;
+
+fn main() -> ExitCode {
+    app::main(&Chapter {
+        name: "ch03_shading",
+        title: "direct illumination: ambient + Phong diffuse and specular, two lights",
+        // The first hit, lit by every light in front of it; nothing casts a shadow yet.
+        stage: Stage::Shading,
+        // Chapter 2's spheres, plastic, with a warm and a cool light.
+        scene: scenes::lit_spheres,
+        // Pixel (100, 200) at 640×480: on the red sphere, in the warm light's highlight.
+        probe: (0.15625, 0.4167),
+        uses: Uses::default(),
+    })
+}

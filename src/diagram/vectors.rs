@@ -1,0 +1,334 @@
+//! Chapter 3's diagram: the vectors of the Phong model at the probe pixel's hit.
+//!
+//! The figure is the plane through the hit point that holds the normal N and the direction
+//! to the eye V. L (to each light) and R (its mirror image about N) are drawn projected onto
+//! that plane; the angles printed are the true 3-D angles. Beside it, the numbers
+//! `direct_illumination` computed, term by term, from its log.
+
+use glam::{Vec2, Vec3};
+use tiny_skia::{Color, Pixmap};
+
+use super::{Anchor, Area, Canvas, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
+use crate::intersection::Shape;
+use crate::raylog::{PixelLog, vec3};
+use crate::scene::Scene;
+
+const PLOT: Area = (24.0, 56.0, 720.0, 780.0);
+
+/// A colour per light, in order.
+pub fn light_color(index: usize) -> Color {
+    [
+        palette::ORANGE,
+        palette::BLUE,
+        palette::PURPLE,
+        palette::SKY_BLUE,
+    ][index % 4]
+}
+
+/// A unit vector perpendicular to `n`, for when V gives no direction within the plane.
+fn any_perpendicular(n: Vec3) -> Vec3 {
+    n.any_orthonormal_vector()
+}
+
+pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
+    let mut canvas = Canvas::new();
+    let Some(probe) = probes.first() else {
+        return canvas.into_pixmap();
+    };
+    let Some(primary) = probe.log.nodes.first() else {
+        return canvas.into_pixmap();
+    };
+    canvas.title(&format!(
+        "ch03 shading — N, L, V and R where pixel ({}, {}) hits",
+        probe.x, probe.y
+    ));
+    let Some(hit) = primary.hit else {
+        canvas.text_px(
+            "This pixel's ray hits nothing; choose another with --explain X,Y.",
+            LABEL_SIZE,
+            Vec2::new(40.0, 120.0),
+            Anchor::Left,
+            palette::BLACK,
+        );
+        return canvas.into_pixmap();
+    };
+    let notes: Vec<_> = probe
+        .log
+        .lights
+        .iter()
+        .filter(|n| n.ray == Some(0))
+        .collect();
+    let n = hit.facing_normal();
+    let v = -primary.ray.dir;
+    let along = v - v.dot(n) * n;
+    let x = if along.length() > 1e-4 {
+        along.normalize()
+    } else {
+        any_perpendicular(n)
+    };
+    let section = Section {
+        origin: hit.point,
+        x,
+        y: n,
+    };
+    canvas.set_view(Vec2::new(-1.55, -0.7), Vec2::new(1.55, 1.45), PLOT);
+
+    // The surface: the object cut by the plane, and the tangent line.
+    let object = &scene.objects[hit.object];
+    let fill = Some(tint(object.material.color, 0.65));
+    match object.shape {
+        Shape::Sphere(s) => {
+            if let Some((c, r)) = section.cut_sphere(s.center, s.radius) {
+                canvas.circle(
+                    c,
+                    r,
+                    fill,
+                    Some(Pen::solid(tint(object.material.color, 0.0), 2.0)),
+                );
+            }
+        }
+        Shape::Plane(_) => {
+            // The half-plane below the surface.
+            canvas.polygon(
+                &[
+                    Vec2::new(-3.0, 0.0),
+                    Vec2::new(3.0, 0.0),
+                    Vec2::new(3.0, -3.0),
+                    Vec2::new(-3.0, -3.0),
+                ],
+                tint(object.material.color, 0.65),
+            );
+        }
+    }
+    canvas.line(
+        Vec2::new(-3.0, 0.0),
+        Vec2::new(3.0, 0.0),
+        Pen::dashed(palette::GREY, 1.5),
+    );
+    canvas.label(
+        &format!("{} (surface)", object.name),
+        Vec2::new(1.5, 0.0),
+        &[(Vec2::new(-8.0, 18.0), Anchor::Right)],
+        palette::BLACK,
+    );
+
+    // N and V.
+    let p = |w: Vec3| section.project(hit.point + w);
+    canvas.arrow(Vec2::ZERO, p(n), Pen::solid(palette::GREEN, 3.0));
+    canvas.label(
+        "N",
+        p(n),
+        &[(Vec2::new(0.0, -16.0), Anchor::Center)],
+        palette::GREEN,
+    );
+    canvas.arrow(Vec2::ZERO, p(v), Pen::solid(palette::BLACK, 3.0));
+    canvas.label(
+        "V (to the eye)",
+        p(v),
+        &[
+            (Vec2::new(10.0, -14.0), Anchor::Left),
+            (Vec2::new(-10.0, -14.0), Anchor::Right),
+        ],
+        palette::BLACK,
+    );
+
+    // Each light's L and R, with the angles that matter.
+    for (k, note) in notes.iter().enumerate() {
+        let color = light_color(note.light);
+        let lit = note.n_dot_l > 0.0;
+        let pen = if lit {
+            Pen::solid(color, 2.5)
+        } else {
+            Pen::dashed(palette::GREY, 2.0)
+        };
+        let l = p(note.to_light);
+        canvas.arrow(Vec2::ZERO, l, pen);
+        let name = if lit {
+            format!("L{}", note.light)
+        } else {
+            format!("L{} (behind)", note.light)
+        };
+        canvas.label(
+            &name,
+            l,
+            &[
+                (Vec2::new(0.0, -16.0), Anchor::Center),
+                (Vec2::new(14.0, 0.0), Anchor::Left),
+                (Vec2::new(-14.0, 0.0), Anchor::Right),
+            ],
+            pen.color,
+        );
+        if !lit {
+            continue;
+        }
+        let r = p(crate::shading::reflect(note.to_light, n));
+        canvas.arrow(Vec2::ZERO, r, Pen::dashed(color, 2.0));
+        canvas.label(
+            &format!("R{}", note.light),
+            r,
+            &[
+                (Vec2::new(0.0, -16.0), Anchor::Center),
+                (Vec2::new(14.0, 0.0), Anchor::Left),
+            ],
+            color,
+        );
+        // θ between N and L; α between R and V (true 3-D angles).
+        let theta = note.n_dot_l.clamp(-1.0, 1.0).acos().to_degrees();
+        let alpha = note.r_dot_v.clamp(-1.0, 1.0).acos().to_degrees();
+        let radius = 70.0 + 34.0 * k as f32;
+        let angle = |w: Vec2| w.y.atan2(w.x);
+        let (a_n, a_l) = (angle(p(n)), angle(l));
+        canvas.arc(
+            Vec2::ZERO,
+            radius,
+            a_n.min(a_l),
+            a_n.max(a_l),
+            Pen::solid(color, 1.5),
+        );
+        let mid = 0.5 * (a_n + a_l);
+        let at = Vec2::new(mid.cos(), mid.sin()) * (radius + 12.0) / canvas.scale();
+        canvas.label(
+            &format!("θ{} {theta:.1}°", note.light),
+            at,
+            &[
+                (
+                    Vec2::ZERO,
+                    if mid.cos() >= 0.0 {
+                        Anchor::Left
+                    } else {
+                        Anchor::Right
+                    },
+                ),
+                (Vec2::new(0.0, -18.0), Anchor::Center),
+            ],
+            color,
+        );
+        let (a_r, a_v) = (angle(r), angle(p(v)));
+        let radius = 150.0 + 34.0 * k as f32;
+        canvas.arc(
+            Vec2::ZERO,
+            radius,
+            a_r.min(a_v),
+            a_r.max(a_v),
+            Pen::dashed(color, 1.5),
+        );
+        let mid = 0.5 * (a_r + a_v);
+        let at = Vec2::new(mid.cos(), mid.sin()) * (radius + 12.0) / canvas.scale();
+        let side = if mid.cos() >= 0.0 {
+            Anchor::Left
+        } else {
+            Anchor::Right
+        };
+        canvas.label(
+            &format!("α{} {alpha:.1}°", note.light),
+            at,
+            &[
+                (Vec2::ZERO, side),
+                (Vec2::new(0.0, 18.0), side),
+                (Vec2::new(0.0, -18.0), side),
+                (Vec2::new(0.0, 36.0), side),
+            ],
+            color,
+        );
+    }
+    canvas.dot(Vec2::ZERO, 6.0, palette::BLACK);
+    canvas.frame(PLOT);
+
+    // The numbers, term by term.
+    let m = &object.material;
+    let mut lines: Vec<(String, Color)> = vec![
+        (format!("{}, t = {:.3}", object.name, hit.t), palette::BLACK),
+        (
+            format!(
+                "k_a {} k_d {} k_s {} shininess {}",
+                m.ambient, m.diffuse, m.specular, m.shininess
+            ),
+            palette::GREY,
+        ),
+        (
+            format!("ambient {}", vec3(m.ambient * m.color * scene.ambient)),
+            palette::BLACK,
+        ),
+    ];
+    for note in &notes {
+        let color = light_color(note.light);
+        lines.push((
+            format!("light {}: n·l = {:.4}", note.light, note.n_dot_l),
+            color,
+        ));
+        if note.n_dot_l <= 0.0 {
+            lines.push(("  behind the surface: adds 0".into(), palette::GREY));
+            continue;
+        }
+        lines.push((format!("  diffuse  {}", vec3(note.diffuse)), color));
+        lines.push((
+            format!(
+                "  r·v = {:.4}, (r·v)^{} = {:.4}",
+                note.r_dot_v,
+                m.shininess,
+                note.r_dot_v.max(0.0).powf(m.shininess)
+            ),
+            color,
+        ));
+        lines.push((format!("  specular {}", vec3(note.specular)), color));
+    }
+    lines.push((format!("pixel    {}", vec3(probe.color)), palette::BLACK));
+    let x0 = PLOT.2 + 24.0;
+    canvas.text_px(
+        "what direct_illumination computed",
+        LABEL_SIZE,
+        Vec2::new(x0, 72.0),
+        Anchor::Left,
+        palette::BLACK,
+    );
+    for (i, (text, color)) in lines.iter().enumerate() {
+        canvas.text_px(
+            text,
+            15.0,
+            Vec2::new(x0, 104.0 + 24.0 * i as f32),
+            Anchor::Left,
+            *color,
+        );
+    }
+    let legend_y = 104.0 + 24.0 * lines.len() as f32 + 20.0;
+    canvas.legend(
+        Vec2::new(x0, legend_y),
+        &[
+            (
+                Swatch::Arrow(Pen::solid(palette::GREEN, 3.0)),
+                "N  normal, facing the eye",
+            ),
+            (
+                Swatch::Arrow(Pen::solid(palette::BLACK, 3.0)),
+                "V  to the eye",
+            ),
+            (
+                Swatch::Arrow(Pen::solid(light_color(0), 2.5)),
+                "L  to a light",
+            ),
+            (
+                Swatch::Arrow(Pen::dashed(light_color(0), 2.0)),
+                "R  = 2(N·L)N − L",
+            ),
+            (
+                Swatch::Line(Pen::dashed(palette::GREY, 1.5)),
+                "tangent plane",
+            ),
+        ],
+    );
+    canvas.text_px(
+        "L and R are projected onto the plane",
+        14.0,
+        Vec2::new(x0, 760.0),
+        Anchor::Left,
+        palette::GREY,
+    );
+    canvas.text_px(
+        "of N and V; the angles are true 3-D ones.",
+        14.0,
+        Vec2::new(x0, 780.0),
+        Anchor::Left,
+        palette::GREY,
+    );
+    canvas.into_pixmap()
+}
