@@ -2,8 +2,8 @@
 //!
 //! Each chapter of the workbook (`chapters/chNN_name.rs`, `docs/chNN_name.md`) adds one idea
 //! to this one library. The functions carry the course's names — [`render::compute_image`],
-//! [`intersection::trace_first_hit`] and, in later chapters, `trace`, `direct_illumination`,
-//! `in_shadow`, `reflect`, `refract` — so the course's pseudo-code can be found in them line
+//! [`intersection::trace_first_hit`], [`shading::direct_illumination`],
+//! [`shadows::in_shadow`], [`shading::reflect`] and, in later chapters, `trace` and `refract` — so the course's pseudo-code can be found in them line
 //! for line, with the robustness the course leaves out added and explained.
 //!
 //! ## Conventions (stated once, here)

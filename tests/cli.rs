@@ -8,9 +8,11 @@ use std::path::Path;
 
 use common::{run_chapter, run_into, scratch_dir};
 
-const CHAPTERS: [&str; 2] = [
+const CHAPTERS: [&str; 4] = [
     env!("CARGO_BIN_EXE_ch01_rays"),
     env!("CARGO_BIN_EXE_ch02_intersection"),
+    env!("CARGO_BIN_EXE_ch03_shading"),
+    env!("CARGO_BIN_EXE_ch04_shadows"),
 ];
 
 /// Runs with outputs in `dir` plus `args`; returns (status, stdout, stderr).
@@ -57,6 +59,7 @@ fn bad_arguments_get_one_line_exit_2_and_no_file() {
         &["--max-depth", "3"],
         &["--min-weight", "0.01"],
         &["--json=yes"],
+        &["--offset", "sideways"],
         &["--width"],
         &["--spp", "2", "--spp", "2"],
         &["picture.png"],
@@ -167,8 +170,8 @@ fn json_field<'a>(json: &'a str, key: &str) -> &'a str {
 
 #[test]
 fn json_summary_counts_one_primary_ray_per_sample() {
-    // 64 × 48 pixels × 3 samples = 9216 primary rays, and nothing else in chapters 1–2.
-    for exe in CHAPTERS {
+    // 64 × 48 pixels × 3 samples = 9216 primary rays, and nothing else in chapters 1–3.
+    for exe in &CHAPTERS[..3] {
         let dir = scratch_dir("json_summary");
         let (code, stdout, stderr) = run_in(
             exe,
@@ -211,6 +214,43 @@ fn json_summary_counts_one_primary_ray_per_sample() {
             "exactly the two outputs, no temporary files"
         );
     }
+}
+
+#[test]
+fn json_summary_adds_shadow_rays_from_chapter_4() {
+    // Still 9216 primary rays; shadow rays come on top (at most one per light per sample,
+    // two lights here), and the total is their sum.
+    let dir = scratch_dir("json_summary_shadows");
+    let (code, stdout, stderr) = run_in(
+        CHAPTERS[3],
+        &dir,
+        &[
+            "--width", "64", "--height", "48", "--spp", "3", "--json", "--quiet",
+        ],
+    );
+    assert_eq!(code, Some(0), "{stderr}");
+    let json = stdout.trim();
+    let field = |k: &str| {
+        json_field(json, k)
+            .parse::<u64>()
+            .unwrap_or_else(|_| panic!("{k} in {json}"))
+    };
+    assert_eq!(field("primary"), 9216);
+    let shadow = field("shadow");
+    assert!(
+        shadow > 0 && shadow <= 2 * 9216,
+        "shadow rays {shadow}: between 1 and 2 per primary ray"
+    );
+    assert_eq!(field("total"), 9216 + shadow);
+    assert_eq!(
+        (
+            field("reflection"),
+            field("refraction"),
+            field("acne_pixels"),
+            field("max_depth_reached")
+        ),
+        (0, 0, 0, 0)
+    );
 }
 
 #[test]

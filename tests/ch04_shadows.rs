@@ -1,0 +1,411 @@
+//! Chapter 4: shadows — `in_shadow` with `t_max`, and where spawned rays start.
+//!
+//! Known answers for the shadow test, the light that sits exactly on a surface, the
+//! re-intersection and thin-shell tests of every ray-origin policy across scales (with the
+//! counts as a snapshot), acne in the chapter's image, and the references.
+
+mod common;
+
+use common::{
+    IMAGE_TOLERANCE, Rng, assert_matches_reference, render_chapter, run_into, scratch_dir,
+};
+use glam::DVec3;
+use whitted::Vec3;
+use whitted::camera::CameraSettings;
+use whitted::intersection::{Hit, Plane, Shape, Sphere, SphereFormula, any_hit, closest_hit};
+use whitted::ray::{Ray, TRange};
+use whitted::raylog::TraceContext;
+use whitted::scene::{Material, Scene};
+use whitted::shading::direct_illumination;
+use whitted::shadows::{FIXED_T_MIN, OffsetPolicy, in_shadow, offset_ray_origin};
+
+const EXE: &str = env!("CARGO_BIN_EXE_ch04_shadows");
+const POLICIES: [OffsetPolicy; 3] = [
+    OffsetPolicy::ErrorBound,
+    OffsetPolicy::FixedTMin(FIXED_T_MIN),
+    OffsetPolicy::None,
+];
+
+fn empty_scene() -> Scene {
+    Scene::new(
+        CameraSettings::look_at(Vec3::new(0.0, 1.0, 5.0), Vec3::ZERO, 45.0),
+        Vec3::ZERO,
+    )
+}
+
+/// A floor at y = 0, and optionally a unit sphere centred at `blocker`.
+fn floor_scene(blocker: Option<Vec3>) -> Scene {
+    let mut s = empty_scene().with(
+        "floor",
+        Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+        Material::matte(Vec3::ONE),
+    );
+    if let Some(c) = blocker {
+        s = s.with(
+            "ball",
+            Shape::Sphere(Sphere::new(c, 1.0)),
+            Material::matte(Vec3::ONE),
+        );
+    }
+    s
+}
+
+/// Where a ray skimming in low from the side, from (x + 3, 1, z), meets the floor at
+/// (x, 0, z): it stays below height 1, so it passes under the balls these tests put above.
+fn floor_hit(scene: &Scene, x: f32, z: f32) -> Hit {
+    let ray = Ray::new(Vec3::new(x + 3.0, 1.0, z), Vec3::new(-3.0, -1.0, 0.0));
+    let hit = closest_hit(scene, &ray, TRange::FORWARD).expect("the floor is ahead");
+    assert_eq!(
+        scene.objects[hit.object].name, "floor",
+        "the probe ray should reach the floor"
+    );
+    hit
+}
+
+fn shadowed(scene: &Scene, hit: &Hit, light: Vec3) -> bool {
+    in_shadow(
+        scene,
+        hit,
+        light,
+        OffsetPolicy::ErrorBound,
+        &mut TraceContext::counting(),
+        None,
+        1,
+    )
+}
+
+#[test]
+fn a_shadow_needs_something_between_the_point_and_the_light() {
+    let light = Vec3::new(0.0, 10.0, 0.0);
+    // Nothing in the way: lit.
+    let s = floor_scene(None);
+    assert!(
+        !shadowed(&s, &floor_hit(&s, 0.0, 0.0), light),
+        "nothing between point and light"
+    );
+    // A ball at height 5, on the segment: shadowed.
+    let s = floor_scene(Some(Vec3::new(0.0, 5.0, 0.0)));
+    assert!(
+        shadowed(&s, &floor_hit(&s, 0.0, 0.0), light),
+        "a ball between point and light"
+    );
+    // A ball above the light (centre y = 13, so it spans 12..14 > 10): beyond it, so lit.
+    // This is the t_max test: the ray would hit the ball at t = 12.
+    let s = floor_scene(Some(Vec3::new(0.0, 13.0, 0.0)));
+    assert!(
+        !shadowed(&s, &floor_hit(&s, 0.0, 0.0), light),
+        "a ball beyond the light must not shadow"
+    );
+    // A ball behind the point (below the floor, centre y = −3): the ray never goes there.
+    let s = floor_scene(Some(Vec3::new(0.0, -3.0, 0.0)));
+    assert!(
+        !shadowed(&s, &floor_hit(&s, 0.0, 0.0), light),
+        "a ball behind the point must not shadow"
+    );
+    // Off to the side (x = 3): the segment passes 3 from its centre, radius 1: lit.
+    let s = floor_scene(Some(Vec3::new(3.0, 5.0, 0.0)));
+    assert!(
+        !shadowed(&s, &floor_hit(&s, 0.0, 0.0), light),
+        "a ball beside the segment"
+    );
+}
+
+#[test]
+fn in_shadow_of_every_light_leaves_the_ambient_term_alone() {
+    // Two lights above, both hidden by a ball: the colour is k_a·C·A = 0.1·C exactly, the
+    // same as with no lights at all.
+    let mut s = floor_scene(Some(Vec3::new(0.0, 3.0, 0.0)));
+    s.objects[0].material = Material::plastic(Vec3::new(0.5, 0.7, 0.9));
+    let s = s
+        .with_light(Vec3::new(0.0, 10.0, 0.0), Vec3::ONE)
+        .with_light(Vec3::new(0.2, 8.0, 0.1), Vec3::ONE);
+    let hit = floor_hit(&s, 0.0, 0.0);
+    let mut ctx = TraceContext::counting();
+    let shaded = direct_illumination(
+        &s,
+        &hit,
+        Vec3::Y,
+        Some(OffsetPolicy::ErrorBound),
+        &mut ctx,
+        None,
+        0,
+    );
+    assert_eq!(
+        shaded,
+        0.1 * Vec3::new(0.5, 0.7, 0.9),
+        "in shadow of both lights only ambient remains"
+    );
+    assert_eq!(
+        ctx.counts.shadow, 2,
+        "one shadow ray per light in front of the surface"
+    );
+    // And without shadows both lights would add light.
+    let unshadowed = direct_illumination(
+        &s,
+        &hit,
+        Vec3::Y,
+        None,
+        &mut TraceContext::counting(),
+        None,
+        0,
+    );
+    assert!(unshadowed.min_element() > shaded.max_element());
+}
+
+#[test]
+fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
+    // HARD_CASES: a light lying exactly on a surface. Here it sits on the side of a unit
+    // ball, at L = (1, 1, 0), whose outward normal there is +x. Every floor point with
+    // x > 1.5 is on the outer side of the ball's tangent plane at L, so the segment to L
+    // touches the ball only at L itself: lit. With t_max equal to the full distance the
+    // rounding of L's own hit decides, and a share of these points come out shadowed; with
+    // t_max = (1 − 1e-4)·distance none may.
+    let ball = Vec3::new(0.0, 1.0, 0.0);
+    let light = Vec3::new(1.0, 1.0, 0.0);
+    let s = floor_scene(Some(ball));
+    let mut rng = Rng(21);
+    let (mut false_shadows, mut strict_false_shadows, n) = (0, 0, 2000);
+    for _ in 0..n {
+        let hit = floor_hit(&s, rng.range(1.5, 10.0) as f32, rng.range(-5.0, 5.0) as f32);
+        false_shadows += usize::from(shadowed(&s, &hit, light));
+        // The same shadow ray with t_max = the whole distance.
+        let origin = offset_ray_origin(&hit, light - hit.point);
+        let ray = Ray::new(origin, light - origin);
+        strict_false_shadows +=
+            usize::from(any_hit(&s, &ray, TRange::new(0.0, (light - origin).length())).is_some());
+    }
+    assert_eq!(
+        false_shadows, 0,
+        "{false_shadows} of {n} floor points hidden from a light on the ball's surface"
+    );
+    assert!(
+        strict_false_shadows > 0,
+        "with t_max = distance some should fail (HARD_CASES); none did — is the case still hard?"
+    );
+    insta::assert_snapshot!(
+        "light_on_a_surface",
+        format!(
+            "{n} floor points, light on a ball's surface: t_max = distance hides it from {strict_false_shadows}, t_max = (1 − 1e-4)·distance from {false_shadows}"
+        )
+    );
+
+    // And a light lying on the floor itself, seen from the upper half of the ball: the floor
+    // is where the light is, not in front of it.
+    let light = Vec3::new(5.0, 0.0, 0.0);
+    let mut hidden = 0;
+    for k in 0..500 {
+        let a = (k as f32 / 500.0) * std::f32::consts::PI;
+        let toward = Vec3::new(a.cos(), 0.6, 0.3 * a.sin()).normalize();
+        let ray = Ray::new(ball + 5.0 * toward, -toward);
+        let hit = closest_hit(&s, &ray, TRange::FORWARD).expect("aimed at the ball");
+        if hit.normal.dot(light - hit.point) > 0.0 {
+            hidden += usize::from(shadowed(&s, &hit, light));
+        }
+    }
+    assert_eq!(
+        hidden, 0,
+        "a light lying on the floor was hidden by the floor {hidden} times"
+    );
+}
+
+/// What becomes of rays spawned from hit points, for one policy.
+#[derive(Default)]
+struct Outcome {
+    /// Rays into the outer hemisphere that hit the sphere they left (zero is right).
+    self_hits: usize,
+    /// Rays continuing into a thin shell that skipped its inner wall (zero is right).
+    leaks: usize,
+    /// Rays continuing into a shell that hit the outer wall again at once.
+    re_hits: usize,
+    n: usize,
+    /// False when the shell cannot be made at this scale (its gap would not be below r/2).
+    shell: bool,
+}
+
+/// Origin and range of a ray spawned from `hit` in direction `dir` under `policy`.
+fn spawn(hit: &Hit, dir: Vec3, policy: OffsetPolicy) -> (Ray, TRange) {
+    match policy {
+        OffsetPolicy::None => (
+            Ray {
+                origin: hit.point,
+                dir,
+            },
+            TRange::FORWARD,
+        ),
+        OffsetPolicy::FixedTMin(eps) => (
+            Ray {
+                origin: hit.point,
+                dir,
+            },
+            TRange::new(eps, f32::INFINITY),
+        ),
+        OffsetPolicy::ErrorBound => (
+            Ray {
+                origin: offset_ray_origin(hit, dir),
+                dir,
+            },
+            TRange::FORWARD,
+        ),
+    }
+}
+
+/// From `n` random hit points on a sphere of `radius` centred `distance` from the origin:
+/// rays into the outer hemisphere (they must never hit the sphere again), and rays that go
+/// on through a thin shell, the same sphere with a second, inner wall `gap` inside it (they
+/// must hit the inner wall next).
+fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed: u64) -> Outcome {
+    let mut rng = Rng(seed);
+    let center = (DVec3::new(0.48, 0.6, -0.64) * f64::from(distance)).as_vec3();
+    let outer = Sphere::new(center, radius);
+    // The shell is as thin as the error of the numbers allows: 2e-5 of the scale, where
+    // f32 coordinates are good to 6e-8 of it. A tiny sphere far away (radius 1e-3 at 1e4,
+    // whose own position is only good to 6e-4) cannot have such a shell at all.
+    let gap = 2e-5 * (radius + distance);
+    let shell = gap < 0.5 * radius;
+    let inner = Sphere::new(center, radius - gap);
+    let one = |s: Sphere| Scene {
+        objects: vec![whitted::scene::Object {
+            name: "s".into(),
+            shape: Shape::Sphere(s),
+            material: Material::matte(Vec3::ONE),
+        }],
+        ..empty_scene()
+    };
+    let outer_scene = one(outer);
+    let mut out = Outcome {
+        n,
+        shell,
+        ..Outcome::default()
+    };
+    for _ in 0..n {
+        // A ray from outside towards a random point of the sphere.
+        let toward = rng.unit_vector();
+        let start = center.as_dvec3() + toward * f64::from(radius) * 3.0;
+        let aim = center.as_dvec3() + rng.unit_vector() * f64::from(radius) * 0.7;
+        let ray = Ray::new(start.as_vec3(), (aim - start).as_vec3());
+        let Some(hit) = closest_hit(&outer_scene, &ray, TRange::FORWARD) else {
+            continue;
+        };
+        // Into the outer hemisphere.
+        let mut d = rng.unit_vector().as_vec3();
+        if d.dot(hit.normal) < 0.0 {
+            d = -d;
+        }
+        let (r, range) = spawn(&hit, d, policy);
+        out.self_hits += usize::from(outer.intersect(&r, range, SphereFormula::Stable).is_some());
+        // On into the shell: the inner wall must come before anything else.
+        if !shell {
+            continue;
+        }
+        // Going inwards, the ray must meet the inner wall from outside (its front face);
+        // meeting it from inside means the near wall was skipped and this is the far side.
+        let (r, range) = spawn(&hit, ray.dir, policy);
+        let to_inner = inner
+            .intersect(&r, range, SphereFormula::Stable)
+            .map(|h| (h.t, r.dir.dot(h.normal) < 0.0));
+        let to_outer = outer
+            .intersect(&r, range, SphereFormula::Stable)
+            .map(|h| h.t);
+        match (to_inner, to_outer) {
+            (Some((a, _)), Some(b)) if b < a => out.re_hits += 1,
+            (Some((_, true)), _) => {}
+            _ => out.leaks += 1,
+        }
+    }
+    out
+}
+
+#[test]
+fn spawned_rays_never_hit_their_own_surface_and_never_leak_at_any_scale() {
+    // HARD_CASES: the test that matters most. Radius 1e-3, 1, 1e3, centre at the origin
+    // and 1e4 away. The error-bound policy must give zero of N everywhere; the table shows
+    // what the fixed t_min and no offset do.
+    let mut table =
+        String::from("radius  centre at   policy   self-hits  re-hits  leaks  (of 4000)\n");
+    for &radius in &[1e-3f32, 1.0, 1e3] {
+        for &distance in &[0.0f32, 1e4] {
+            for policy in POLICIES {
+                let o = reintersect(radius, distance, policy, 4000, 5);
+                let (re_hits, leaks) = if o.shell {
+                    (o.re_hits.to_string(), o.leaks.to_string())
+                } else {
+                    ("n/a".into(), "n/a".into())
+                };
+                table.push_str(&format!(
+                    "{radius:>6}  {distance:>9}   {:<6} {:>9} {re_hits:>8} {leaks:>6}\n",
+                    policy.name(),
+                    o.self_hits
+                ));
+                if policy == OffsetPolicy::ErrorBound {
+                    assert!(o.n == 4000, "generator off");
+                    assert_eq!(
+                        (o.self_hits, o.re_hits, o.leaks),
+                        (0, 0, 0),
+                        "error-bound offset, radius {radius}, centre {distance} away: {} self-hits, {} re-hits, {} leaks of {}",
+                        o.self_hits,
+                        o.re_hits,
+                        o.leaks,
+                        o.n
+                    );
+                }
+            }
+        }
+    }
+    insta::assert_snapshot!("offset_policies", table);
+}
+
+#[test]
+fn acne_in_the_chapter_image_for_each_policy() {
+    // Acne pixels (a shadow ray blocked by the surface it left) in the default render: none
+    // with the error bound; the naive origin speckles every lit surface; the fixed t_min
+    // fails only at grazing light (where a ray that starts just inside a sphere leaves it
+    // again at a t larger than 1e-4).
+    let mut table = String::new();
+    for policy in ["bound", "fixed", "none"] {
+        let dir = scratch_dir(&format!("acne_{policy}"));
+        let run = run_into(EXE, &dir, &["--quiet", "--json", "--offset", policy]);
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let json = String::from_utf8_lossy(&run.stdout);
+        let acne: u64 = json
+            .split("\"acne_pixels\":")
+            .nth(1)
+            .and_then(|s| s.trim_end_matches(['}', '\n']).parse().ok())
+            .expect("acne_pixels in the summary");
+        match policy {
+            "bound" => assert_eq!(acne, 0, "the error-bound offset must leave no acne"),
+            "none" => assert!(
+                acne > 10_000,
+                "the naive origin should show acne plainly, got {acne} pixels"
+            ),
+            _ => {}
+        }
+        table.push_str(&format!(
+            "--offset {policy}: {acne} acne pixels of 307200\n"
+        ));
+    }
+    insta::assert_snapshot!("acne_pixels", table);
+}
+
+#[test]
+fn probe_pixel_shadow_rays_are_as_reviewed() {
+    // Reviewed by hand: pixel (250, 320) hits the floor just right of the red sphere's
+    // base. The warm light 0 at (−4, 6, 5) is behind the red sphere (centre (−2, 1, 0)) as
+    // seen from there, so its shadow ray is blocked by the red sphere about 1 unit out; the
+    // cool light 1 at (5, 3.5, 3) is clear. n·l > 0 for both (both lights are above the
+    // floor). The blocked light adds nothing.
+    let (_, _, stdout) = render_chapter(EXE, "ch04_probe", &["--explain", "250,320"]);
+    insta::assert_snapshot!("ch04_probe_rays", stdout);
+}
+
+#[test]
+fn images_and_diagram_match_the_references() {
+    let (out, diagram, _) = render_chapter(EXE, "ch04_images", &[]);
+    assert_matches_reference(&out, "ch04_shadows", IMAGE_TOLERANCE);
+    assert_matches_reference(&diagram, "ch04_shadows-diagram", IMAGE_TOLERANCE);
+    let (naive, _, _) = render_chapter(EXE, "ch04_images_naive", &["--offset", "none"]);
+    assert_matches_reference(&naive, "ch04_shadows-naive", IMAGE_TOLERANCE);
+}
