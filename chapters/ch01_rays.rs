@@ -11,7 +11,7 @@ use std::process::ExitCode;
 use whitted::app::{self, Chapter};
 use whitted::cli::Uses;
 use whitted::scenes;
-use whitted::stage::Stage;
+use whitted::stage::{Stage, TraceSettings};
 
 fn main() -> ExitCode {
     app::main(&Chapter {
@@ -20,9 +20,10 @@ fn main() -> ExitCode {
         // Only primary rays: each pixel's colour is its ray's direction.
         stage: Stage::Rays,
         // The camera of chapter 2's scene: level, 6 units back, 45° vertical field of view.
-        scene: scenes::three_spheres,
+        scenes: &[("three_spheres", scenes::three_spheres)],
         // The diagram shows the pixel column through the centre of the image.
         probe: (0.5, 0.5),
+        settings: TraceSettings::DEFAULT,
         uses: Uses::default(),
     })
 }

@@ -12,7 +12,7 @@ use std::process::ExitCode;
 use whitted::app::{self, Chapter};
 use whitted::cli::Uses;
 use whitted::scenes;
-use whitted::stage::Stage;
+use whitted::stage::{Stage, TraceSettings};
 
 fn main() -> ExitCode {
     app::main(&Chapter {
@@ -21,10 +21,11 @@ fn main() -> ExitCode {
         // The first hit of each primary ray, stable sphere formula.
         stage: Stage::Intersection,
         // Three spheres on a floor, seen by a level camera.
-        scene: scenes::three_spheres,
+        scenes: &[("three_spheres", scenes::three_spheres)],
         // The diagram cuts the scene along the row of the probe pixel: just above the middle,
         // whose rays climb a little, so that those between the spheres miss.
         probe: (0.5, 0.49),
+        settings: TraceSettings::DEFAULT,
         uses: Uses::default(),
     })
 }

@@ -12,7 +12,7 @@ use std::process::ExitCode;
 use whitted::app::{self, Chapter};
 use whitted::cli::Uses;
 use whitted::scenes;
-use whitted::stage::Stage;
+use whitted::stage::{Stage, TraceSettings};
 
 fn main() -> ExitCode {
     app::main(&Chapter {
@@ -21,9 +21,10 @@ fn main() -> ExitCode {
         // The first hit, lit by every light in front of it; nothing casts a shadow yet.
         stage: Stage::Shading,
         // Chapter 2's spheres, plastic, with a warm and a cool light.
-        scene: scenes::lit_spheres,
+        scenes: &[("lit_spheres", scenes::lit_spheres)],
         // Pixel (100, 200) at 640×480: on the red sphere, in the warm light's highlight.
         probe: (0.15625, 0.4167),
+        settings: TraceSettings::DEFAULT,
         uses: Uses::default(),
     })
 }

@@ -12,7 +12,7 @@ use std::process::ExitCode;
 use whitted::app::{self, Chapter};
 use whitted::cli::Uses;
 use whitted::scenes;
-use whitted::stage::Stage;
+use whitted::stage::{Stage, TraceSettings};
 
 fn main() -> ExitCode {
     app::main(&Chapter {
@@ -21,10 +21,11 @@ fn main() -> ExitCode {
         // Chapter 3's lighting, with a shadow ray to each light in front of the surface.
         stage: Stage::Shadows,
         // The same scene as chapter 3, so that the cost of shadows reads off the summaries.
-        scene: scenes::lit_spheres,
+        scenes: &[("lit_spheres", scenes::lit_spheres)],
         // Pixel (250, 320) at 640×480: on the floor, in the red sphere's shadow from the warm
         // light, lit by the cool one.
         probe: (0.3907, 0.6667),
+        settings: TraceSettings::DEFAULT,
         uses: Uses {
             offset: true,
             ..Uses::default()

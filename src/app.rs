@@ -16,6 +16,9 @@ use crate::render::{Render, RenderOptions};
 use crate::scene::Scene;
 use crate::stage::{Stage, TraceSettings};
 
+/// A scene a chapter can render: its name for `--scene`, and the function that builds it.
+pub type NamedScene = (&'static str, fn() -> Scene);
+
 /// A chapter, as its binary declares it.
 #[derive(Clone, Copy, Debug)]
 pub struct Chapter {
@@ -24,7 +27,10 @@ pub struct Chapter {
     /// One line for `--help`.
     pub title: &'static str,
     pub stage: Stage,
-    pub scene: fn() -> Scene,
+    /// The chapter's scenes, by name; the first is the default, `--scene NAME` picks another.
+    pub scenes: &'static [NamedScene],
+    /// The tracer's settings unless the command line changes them.
+    pub settings: TraceSettings,
     /// The pixel the diagram and `--explain` show when none is named, as a fraction of the
     /// image's width and height.
     pub probe: (f32, f32),
@@ -51,10 +57,14 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         eprintln!("{}: {reason} (see --help)", chapter.name);
         ExitCode::from(2)
     };
-    let options = match cli::parse(chapter.name, chapter.uses, args) {
+    let scene_names: Vec<&str> = chapter.scenes.iter().map(|(name, _)| *name).collect();
+    let options = match cli::parse(chapter.name, chapter.uses, &scene_names, args) {
         Ok(Command::Run(o)) => o,
         Ok(Command::Help) => {
-            print!("{}", cli::help(chapter.name, chapter.title, chapter.uses));
+            print!(
+                "{}",
+                cli::help(chapter.name, chapter.title, chapter.uses, &scene_names)
+            );
             return ExitCode::SUCCESS;
         }
         Err(reason) => return bad_arguments(reason),
@@ -68,7 +78,17 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         }
     }
 
-    let scene = (chapter.scene)();
+    let make_scene = options
+        .scene
+        .as_deref()
+        .and_then(|name| chapter.scenes.iter().find(|(n, _)| *n == name))
+        .or(chapter.scenes.first())
+        .map(|(_, make)| *make);
+    let Some(make_scene) = make_scene else {
+        eprintln!("{}: the chapter declares no scene", chapter.name);
+        return ExitCode::FAILURE;
+    };
+    let scene = make_scene();
     let camera = match Camera::new(&scene.camera, options.width, options.height) {
         Ok(c) => c,
         Err(e) => {
@@ -152,7 +172,7 @@ fn render_with_progress(
     let render_options = RenderOptions {
         spp: options.spp,
         threads: options.threads,
-        probes: chapter.stage.probes(camera, probe),
+        probes: chapter.stage.probes(scene, camera, probe),
         progress: Some(&rows_done),
     };
     std::thread::scope(|s| {
@@ -173,9 +193,15 @@ fn render_with_progress(
                 }
             });
         }
-        let mut settings = TraceSettings::default();
+        let mut settings = chapter.settings;
         if let Some(offset) = options.offset {
             settings.offset = offset;
+        }
+        if let Some(depth) = options.max_depth {
+            settings.max_depth = depth;
+        }
+        if let Some(fresnel) = options.fresnel {
+            settings.fresnel = fresnel;
         }
         let render = chapter
             .stage

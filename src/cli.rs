@@ -8,6 +8,7 @@
 use std::ffi::OsString;
 use std::path::PathBuf;
 
+use crate::refraction::Fresnel;
 use crate::shadows::{FIXED_T_MIN, OffsetPolicy};
 
 /// The largest image side accepted: 16384 pixels.
@@ -26,6 +27,8 @@ pub const MAX_DEPTH: u32 = 1000;
 pub struct Uses {
     /// `--offset`, from chapter 4 on.
     pub offset: bool,
+    /// `--fresnel`, from chapter 6 on.
+    pub fresnel: bool,
     /// `--max-depth`, from chapter 5 on.
     pub max_depth: bool,
     /// `--min-weight`, from chapter 7 on.
@@ -48,6 +51,10 @@ pub struct Options {
     pub offset: Option<OffsetPolicy>,
     pub max_depth: Option<u32>,
     pub min_weight: Option<f32>,
+    /// `--fresnel exact|schlick`; `None` when not given.
+    pub fresnel: Option<Fresnel>,
+    /// `--scene NAME`, for a chapter with more than one scene; `None` for its default.
+    pub scene: Option<String>,
     /// 0 = one per core.
     pub threads: usize,
     pub json: bool,
@@ -62,7 +69,7 @@ pub enum Command {
 }
 
 /// The help text of a chapter.
-pub fn help(chapter: &str, title: &str, uses: Uses) -> String {
+pub fn help(chapter: &str, title: &str, uses: Uses, scenes: &[&str]) -> String {
     let mut s = format!(
         "{chapter} — {title}\n\n\
          Usage: cargo run --bin {chapter} -- [OPTIONS]\n\n\
@@ -81,6 +88,16 @@ pub fn help(chapter: &str, title: &str, uses: Uses) -> String {
     }
     if uses.max_depth {
         s.push_str("  --max-depth N      deepest recursion (reflections and refractions)\n");
+    }
+    if uses.fresnel {
+        s.push_str("  --fresnel F        how glass splits reflection and refraction: exact (default), schlick\n");
+    }
+    if scenes.len() > 1 {
+        s.push_str(&format!(
+            "  --scene NAME       {} (default {})\n",
+            scenes.join(", "),
+            scenes[0]
+        ));
     }
     if uses.min_weight {
         s.push_str("  --min-weight W     stop a branch when its weight falls below W\n");
@@ -125,7 +142,7 @@ fn png_path(name: &str, value: &str) -> Result<PathBuf, String> {
 }
 
 /// Parses the arguments after the program name.
-pub fn parse<I>(chapter: &str, uses: Uses, args: I) -> Result<Command, String>
+pub fn parse<I>(chapter: &str, uses: Uses, scenes: &[&str], args: I) -> Result<Command, String>
 where
     I: IntoIterator<Item = OsString>,
 {
@@ -137,6 +154,8 @@ where
     let mut diagram = None;
     let mut explain_text = None;
     let mut offset = None;
+    let mut fresnel = None;
+    let mut scene = None;
     let mut max_depth = None;
     let mut min_weight = None;
     let mut threads = 0;
@@ -164,6 +183,14 @@ where
             "--width" | "--height" | "--spp" | "--out" | "--diagram" | "--explain"
             | "--threads" => true,
             "--offset" if uses.offset => true,
+            "--fresnel" if uses.fresnel => true,
+            "--scene" if scenes.len() > 1 => true,
+            "--fresnel" => {
+                return Err(format!(
+                    "{name} is not used by {chapter}: refraction arrives in ch06_refraction"
+                ));
+            }
+            "--scene" => return Err(format!("{chapter} has one scene only; {name} is not used")),
             "--max-depth" if uses.max_depth => true,
             "--offset" => {
                 return Err(format!(
@@ -214,6 +241,26 @@ where
             "--diagram" => diagram = Some(png_path(&name, &value)?),
             "--explain" => explain_text = Some(value),
             "--threads" => threads = in_range(&name, &value, 0, MAX_THREADS as u64)? as usize,
+            "--fresnel" => {
+                fresnel = Some(match value.as_str() {
+                    "exact" => Fresnel::Exact,
+                    "schlick" => Fresnel::Schlick,
+                    _ => {
+                        return Err(format!(
+                            "--fresnel expects exact or schlick, got \"{value}\""
+                        ));
+                    }
+                })
+            }
+            "--scene" => {
+                if !scenes.contains(&value.as_str()) {
+                    return Err(format!(
+                        "--scene expects one of {}, got \"{value}\"",
+                        scenes.join(", ")
+                    ));
+                }
+                scene = Some(value);
+            }
             "--offset" => {
                 offset = Some(match value.as_str() {
                     "bound" => OffsetPolicy::ErrorBound,
@@ -279,6 +326,8 @@ where
         offset,
         max_depth,
         min_weight,
+        fresnel,
+        scene,
         threads,
         json,
         quiet,
@@ -293,6 +342,7 @@ mod tests {
         parse(
             "ch02_intersection",
             Uses::default(),
+            &["three_spheres"],
             args.iter().map(OsString::from),
         )
     }
@@ -336,6 +386,8 @@ mod tests {
             &["--max-depth", "3"],
             &["--min-weight", "0.1"],
             &["--offset", "none"],
+            &["--fresnel", "exact"],
+            &["--scene", "other"],
             &["--bogus"],
             &["--json=1"],
             &["--out", "x.jpg"],

@@ -3,8 +3,9 @@
 //! Each chapter of the workbook (`chapters/chNN_name.rs`, `docs/chNN_name.md`) adds one idea
 //! to this one library. The functions carry the course's names — [`render::compute_image`],
 //! [`intersection::trace_first_hit`], [`shading::direct_illumination`],
-//! [`shadows::in_shadow`], [`shading::reflect`] and, in later chapters, `trace` and `refract` — so the course's pseudo-code can be found in them line
-//! for line, with the robustness the course leaves out added and explained.
+//! [`shadows::in_shadow`], [`reflection::trace`], [`shading::reflect`],
+//! [`refraction::refract`] — so the course's pseudo-code can be found in them line for line,
+//! with the robustness the course leaves out added and explained.
 //!
 //! ## Conventions (stated once, here)
 //! - **Space**: right-handed, `+y` is up. Units are arbitrary ("scene units").
@@ -30,10 +31,13 @@
 //! | [`intersection`] | ray–sphere and ray–plane, closest hit, front/back face | ch02 |
 //! | [`shading`] | `direct_illumination`: ambient + Phong diffuse and specular per light | ch03 |
 //! | [`shadows`] | `in_shadow`, shadow acne, where spawned rays start | ch04 |
+//! | [`reflection`] | the recursive `trace`: reflected and refracted rays, weights, depth | ch05 |
+//! | [`refraction`] | `refract` (Snell), total internal reflection, Fresnel, the index table | ch06 |
 //! | [`render`] | `compute_image`: one or more rays per pixel, in parallel, counted | all |
 //! | [`raylog`] | the rays the tracer really traced, for `--explain` and the diagrams | all |
 //! | [`diagram`] | ray diagrams drawn with tiny-skia from a [`raylog::RayLog`] | all |
 //! | [`output`] | linear → sRGB, PNG written whole or not at all | all |
+//! | [`metrics`] | RMSE, PSNR and largest error of an image against a reference | all |
 //! | [`cli`], [`app`] | the command line every chapter binary shares | all |
 
 // `!(x > 0.0)` is written on purpose throughout: unlike `x <= 0.0` it is true for NaN, so a
@@ -46,9 +50,12 @@ pub mod camera;
 pub mod cli;
 pub mod diagram;
 pub mod intersection;
+pub mod metrics;
 pub mod output;
 pub mod ray;
 pub mod raylog;
+pub mod reflection;
+pub mod refraction;
 pub mod render;
 pub mod scene;
 pub mod scenes;

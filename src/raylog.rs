@@ -58,6 +58,9 @@ pub struct RayNode {
     pub range: TRange,
     /// What it hit, or `None` for a miss.
     pub hit: Option<Hit>,
+    /// How much this ray can add to the pixel: the product of the reflectances and
+    /// transmissions on its path from the eye (1 for a primary or shadow ray).
+    pub weight: Vec3,
 }
 
 /// What `direct_illumination` found for one light at one hit (chapter 3).
@@ -145,12 +148,20 @@ impl TraceContext {
             ray: *ray,
             range,
             hit: hit.copied(),
+            weight: Vec3::ONE,
         });
         Some(log.nodes.len() - 1)
     }
 }
 
 impl TraceContext {
+    /// Keeps the weight of a logged ray (a no-op when not logging).
+    pub fn note_weight(&mut self, id: Option<usize>, weight: Vec3) {
+        if let (Some(log), Some(id)) = (self.log.as_mut(), id) {
+            log.nodes[id].weight = weight;
+        }
+    }
+
     /// Keeps what a light did at a hit, when logging; `note` is not even built otherwise.
     pub fn note_light(&mut self, note: impl FnOnce() -> LightNote) {
         if let Some(log) = self.log.as_mut() {
@@ -204,9 +215,13 @@ pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
         if node.parent.is_none() {
             let _ = writeln!(out, "{indent}sample {}", node.sample);
         }
+        let weight = match node.kind {
+            RayKind::Reflection | RayKind::Refraction => format!(", weight {}", vec3(node.weight)),
+            RayKind::Primary | RayKind::Shadow => String::new(),
+        };
         let _ = writeln!(
             out,
-            "{indent}#{index} {} ray from {} dir {}, t in ({}, {})",
+            "{indent}#{index} {} ray from {} dir {}, t in ({}, {}){weight}",
             node.kind.name(),
             vec3(node.ray.origin),
             vec3(node.ray.dir),

@@ -4,14 +4,19 @@ use glam::Vec3;
 
 use crate::camera::CameraSettings;
 use crate::intersection::{Shape, SphereFormula};
+use crate::refraction::index;
 
-/// What an object looks like: its colour and the weights of the Phong terms
-/// (chapter 3). Later chapters add the terms their shading needs (mirror, glass), each with
-/// a named constructor.
+/// What an object looks like: its colour, the weights of the Phong terms (chapter 3), how
+/// much it mirrors (chapter 5) and lets through (chapter 6). Every term a material does
+/// not use is zero, and the tracer skips it: a matte surface spawns no reflected ray, an
+/// opaque one no refracted ray.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Material {
     /// Linear RGB, each channel in `[0, 1]`: the colour diffuse and ambient light take on.
     pub color: Vec3,
+    /// A checkerboard instead of a plain colour: `color` and the checker's second colour in
+    /// squares of its size, in x and z (for floors).
+    pub checker: Option<Checker>,
     /// `k_a`, the share of the scene's ambient light the surface returns.
     pub ambient: f32,
     /// `k_d`, the weight of Lambert's diffuse term.
@@ -20,6 +25,27 @@ pub struct Material {
     pub specular: f32,
     /// The Phong exponent: large for a small, sharp highlight.
     pub shininess: f32,
+    /// `k_r`, the colour of the mirror: the weight of the reflected ray (chapter 5). Zero:
+    /// no reflected ray is traced. A transparent material's reflection comes from Fresnel
+    /// instead and adds to this.
+    pub reflectance: Vec3,
+    /// `k_t`, the colour filter of light that passes through (chapter 6). Zero: opaque, no
+    /// refracted ray is traced.
+    pub transmission: Vec3,
+    /// Refractive index inside the surface (on the side the outward normal points away
+    /// from). Used only when `transmission` is not zero.
+    pub ior: f32,
+    /// Refractive index outside: air unless the object sits inside another medium (a
+    /// bubble in glass has `ior` 1.0 and `outside_ior` 1.5). The tracer keeps no stack of
+    /// media: each surface says what is on either side of it.
+    pub outside_ior: f32,
+}
+
+/// The second colour of a checkerboard and the size of its squares.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Checker {
+    pub other: Vec3,
+    pub size: f32,
 }
 
 impl Material {
@@ -27,10 +53,15 @@ impl Material {
     pub const fn matte(color: Vec3) -> Material {
         Material {
             color,
+            checker: None,
             ambient: 0.1,
             diffuse: 0.9,
             specular: 0.0,
             shininess: 1.0,
+            reflectance: Vec3::ZERO,
+            transmission: Vec3::ZERO,
+            ior: 1.0,
+            outside_ior: index::AIR,
         }
     }
 
@@ -38,11 +69,57 @@ impl Material {
     /// shininess 200 (the classic defaults whose known answers chapter 3 tests).
     pub const fn plastic(color: Vec3) -> Material {
         Material {
-            color,
-            ambient: 0.1,
-            diffuse: 0.9,
             specular: 0.9,
             shininess: 200.0,
+            ..Material::matte(color)
+        }
+    }
+
+    /// A mirror that reflects `reflectance` of the light (per channel), over a dark base
+    /// with a small highlight: ambient 0, diffuse `0.1·(1 − reflectance)`, specular 0.5,
+    /// shininess 300.
+    pub fn mirror(reflectance: Vec3) -> Material {
+        Material {
+            color: Vec3::ONE,
+            ambient: 0.0,
+            diffuse: 0.1 * (1.0 - reflectance.max_element()),
+            specular: 0.5,
+            shininess: 300.0,
+            reflectance,
+            ..Material::matte(Vec3::ONE)
+        }
+    }
+
+    /// A clear dielectric (glass, water, diamond) of index `ior` in air: no colour of its
+    /// own, only a highlight (specular 0.5, shininess 300); Fresnel splits the light between
+    /// the reflected and the refracted ray.
+    pub const fn dielectric(ior: f32) -> Material {
+        Material {
+            color: Vec3::ZERO,
+            ambient: 0.0,
+            diffuse: 0.0,
+            specular: 0.5,
+            shininess: 300.0,
+            transmission: Vec3::ONE,
+            ior,
+            ..Material::matte(Vec3::ZERO)
+        }
+    }
+
+    /// This material, checkered with `other` in squares of `size`.
+    pub const fn checkered(mut self, other: Vec3, size: f32) -> Material {
+        self.checker = Some(Checker { other, size });
+        self
+    }
+
+    /// The colour at a point: `color`, or the checkerboard's colour there.
+    pub fn color_at(&self, p: Vec3) -> Vec3 {
+        match self.checker {
+            None => self.color,
+            Some(c) => {
+                let parity = ((p.x / c.size).floor() + (p.z / c.size).floor()).rem_euclid(2.0);
+                if parity < 0.5 { self.color } else { c.other }
+            }
         }
     }
 
@@ -84,6 +161,17 @@ pub struct Scene {
     /// How ray–sphere hits are solved; [`SphereFormula::Stable`] unless a comparison asks
     /// for the textbook form.
     pub sphere_formula: SphereFormula,
+    /// Which pixel line the scene's diagram cuts along: the probe's row (default) or its
+    /// column (for a scene whose story is vertical, like looking up through water).
+    pub diagram_cut: DiagramCut,
+}
+
+/// See [`Scene::diagram_cut`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum DiagramCut {
+    #[default]
+    Row,
+    Column,
 }
 
 impl Scene {
@@ -96,6 +184,7 @@ impl Scene {
             ambient: Vec3::ONE,
             sky,
             sphere_formula: SphereFormula::default(),
+            diagram_cut: DiagramCut::default(),
         }
     }
 

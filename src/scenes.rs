@@ -51,3 +51,120 @@ pub fn lit_spheres() -> Scene {
     }
     scene
 }
+
+/// Chapter 5: two mirrors facing each other across a checkered floor, a chrome sphere and
+/// two coloured ones between them, and a wall at the far end. The camera is level with the spheres' centres, so the
+/// middle pixel row sweeps the plane that holds the spheres' centres and meets the mirrors
+/// square on: reflections in it stay in it, and the diagram shows them exactly.
+pub fn mirrors() -> Scene {
+    let camera = CameraSettings::look_at(Vec3::new(0.0, 1.0, 7.5), Vec3::new(0.0, 1.0, 0.0), 50.0);
+    Scene::new(camera, Vec3::new(0.62, 0.74, 0.92))
+        .with(
+            "floor",
+            Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+            Material::matte(Vec3::splat(0.75)).checkered(Vec3::splat(0.18), 1.0),
+        )
+        // A wall across the far end, so that the corridor between the mirrors ends.
+        .with(
+            "back wall",
+            Shape::Plane(Plane::new(Vec3::new(0.0, 0.0, -12.0), Vec3::Z)),
+            Material::matte(Vec3::new(0.75, 0.72, 0.62)),
+        )
+        .with(
+            "left mirror",
+            Shape::Plane(Plane::new(Vec3::new(-3.5, 0.0, 0.0), Vec3::X)),
+            Material::mirror(Vec3::splat(0.85)),
+        )
+        .with(
+            "right mirror",
+            Shape::Plane(Plane::new(Vec3::new(3.5, 0.0, 0.0), -Vec3::X)),
+            Material::mirror(Vec3::splat(0.85)),
+        )
+        .with(
+            "chrome sphere",
+            Shape::Sphere(Sphere::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+            Material::mirror(Vec3::splat(0.8)),
+        )
+        .with(
+            "red sphere",
+            Shape::Sphere(Sphere::new(Vec3::new(-1.9, 1.0, -1.5), 0.75)),
+            Material::plastic(Vec3::new(0.80, 0.18, 0.12)).with_shininess(60.0),
+        )
+        .with(
+            "blue sphere",
+            Shape::Sphere(Sphere::new(Vec3::new(1.8, 1.0, 1.6), 0.6)),
+            Material::plastic(Vec3::new(0.15, 0.35, 0.85)).with_shininess(60.0),
+        )
+        .with_light(Vec3::new(-1.5, 6.0, 5.0), Vec3::new(0.9, 0.85, 0.75))
+        .with_light(Vec3::new(2.0, 4.0, -3.0), Vec3::new(0.35, 0.4, 0.5))
+}
+
+/// Chapter 6: a glass, a water and a diamond sphere on a checkered floor, which shows how
+/// each bends the light. The camera is level with their centres, so the middle pixel row's
+/// plane holds the centres: rays refracted in it stay in it.
+pub fn glass() -> Scene {
+    use crate::refraction::index;
+    let camera = CameraSettings::look_at(Vec3::new(0.0, 1.0, 7.0), Vec3::new(0.0, 1.0, 0.0), 45.0);
+    Scene::new(camera, Vec3::new(0.62, 0.74, 0.92))
+        .with(
+            "floor",
+            Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+            Material::matte(Vec3::splat(0.8)).checkered(Vec3::new(0.55, 0.12, 0.10), 0.75),
+        )
+        .with(
+            "water sphere",
+            Shape::Sphere(Sphere::new(Vec3::new(-2.4, 1.0, -0.5), 1.0)),
+            Material::dielectric(index::WATER),
+        )
+        .with(
+            "glass sphere",
+            Shape::Sphere(Sphere::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+            Material::dielectric(index::GLASS),
+        )
+        .with(
+            "diamond sphere",
+            Shape::Sphere(Sphere::new(Vec3::new(2.4, 1.0, -0.5), 1.0)),
+            Material::dielectric(index::DIAMOND),
+        )
+        .with(
+            "green sphere",
+            Shape::Sphere(Sphere::new(Vec3::new(0.6, 0.6, -4.0), 0.6)),
+            Material::plastic(Vec3::new(0.15, 0.62, 0.25)).with_shininess(60.0),
+        )
+        .with_light(Vec3::new(-4.0, 7.0, 6.0), Vec3::splat(0.9))
+        .with_light(Vec3::new(5.0, 5.0, 2.0), Vec3::splat(0.35))
+}
+
+/// Chapter 6: total internal reflection plain to see. The camera is under water, looking
+/// up at the level surface: within 48.8° of straight up (the critical angle of water to
+/// air) rays escape and show the sky and a ball above (Snell's window); beyond it the
+/// surface is a perfect mirror of the pool floor. The diagram cuts along a pixel column,
+/// which holds the vertical normal of the surface, so every ray stays in the cut.
+pub fn underwater() -> Scene {
+    use crate::refraction::index;
+    let camera =
+        CameraSettings::look_at(Vec3::new(0.0, -2.0, 3.0), Vec3::new(0.0, 0.0, -1.0), 90.0);
+    let mut scene = Scene::new(camera, Vec3::new(0.55, 0.72, 0.95))
+        .with(
+            "water surface",
+            Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+            Material::dielectric(index::WATER),
+        )
+        .with(
+            "pool floor",
+            Shape::Plane(Plane::new(Vec3::new(0.0, -4.0, 0.0), Vec3::Y)),
+            Material::matte(Vec3::new(0.85, 0.85, 0.75))
+                .checkered(Vec3::new(0.10, 0.35, 0.45), 1.0),
+        )
+        .with(
+            "red ball above",
+            Shape::Sphere(Sphere::new(Vec3::new(0.0, 2.5, -1.5), 0.8)),
+            Material::plastic(Vec3::new(0.80, 0.18, 0.12)).with_shininess(60.0),
+        )
+        // A lamp under water lights the pool; the sun above lights the ball. (Shadow rays
+        // treat the water surface as opaque, so neither light crosses it.)
+        .with_light(Vec3::new(1.0, -1.0, 1.0), Vec3::splat(0.8))
+        .with_light(Vec3::new(-3.0, 8.0, 4.0), Vec3::splat(0.9));
+    scene.diagram_cut = crate::scene::DiagramCut::Column;
+    scene
+}

@@ -15,7 +15,7 @@
 //!
 //! Edge cases: a light behind the surface (`n·l ≤ 0`) adds nothing — not a negative amount;
 //! a highlight is computed only where `r·v > 0` and the material has `k_s > 0`. With
-//! chapter 4's shadows on, a light for which [`in_shadow`](crate::shadows::in_shadow) is true
+//! chapter 4's shadows on, a light for which [`in_shadow`] is true
 //! adds nothing either, so a point in shadow of every light shows the ambient term alone.
 
 use glam::Vec3;
@@ -55,7 +55,8 @@ pub fn direct_illumination(
     let m = &scene.objects[hit.object].material;
     let n = hit.facing_normal();
     // Ambient: light from everywhere, whatever the lights do.
-    let mut color = m.ambient * m.color * scene.ambient;
+    let albedo = m.color_at(hit.point);
+    let mut color = m.ambient * albedo * scene.ambient;
     for (index, light) in scene.lights.iter().enumerate() {
         let to_light = light.position - hit.point;
         let l = to_light.normalize();
@@ -69,7 +70,7 @@ pub fn direct_illumination(
         let (mut diffuse, mut specular, mut r_dot_v) = (Vec3::ZERO, Vec3::ZERO, 0.0);
         if facing && !shadowed {
             // Lambert: k_d·C·I·(n·l).
-            diffuse = m.diffuse * n_dot_l * m.color * light.color;
+            diffuse = m.diffuse * n_dot_l * albedo * light.color;
             // Phong highlight: k_s·I·(r·v)^shininess, r the mirror image of l.
             r_dot_v = reflect(l, n).dot(view);
             if m.specular > 0.0 && r_dot_v > 0.0 {

@@ -31,7 +31,7 @@
 
 use glam::Vec3;
 
-use crate::intersection::{Hit, any_hit};
+use crate::intersection::{Hit, Shape, any_hit};
 use crate::ray::{Ray, RayKind, TRange};
 use crate::raylog::TraceContext;
 use crate::scene::Scene;
@@ -94,6 +94,34 @@ pub fn offset_ray_origin(hit: &Hit, dir: Vec3) -> Vec3 {
 }
 // ANCHOR_END: offset_ray_origin
 
+/// A ray leaving `hit` in the unit direction `dir` (a reflected or refracted ray), with the
+/// range in which its hits count, under `policy`.
+pub fn spawn_ray(hit: &Hit, dir: Vec3, policy: OffsetPolicy) -> (Ray, TRange) {
+    match policy {
+        OffsetPolicy::None => (
+            Ray {
+                origin: hit.point,
+                dir,
+            },
+            TRange::FORWARD,
+        ),
+        OffsetPolicy::FixedTMin(eps) => (
+            Ray {
+                origin: hit.point,
+                dir,
+            },
+            TRange::new(eps, f32::INFINITY),
+        ),
+        OffsetPolicy::ErrorBound => (
+            Ray {
+                origin: offset_ray_origin(hit, dir),
+                dir,
+            },
+            TRange::FORWARD,
+        ),
+    }
+}
+
 /// A ray from `hit` towards `target`, with the range in which a hit is a real blocker
 /// (everything short of `target`), under `policy`.
 pub fn spawn_ray_to(hit: &Hit, target: Vec3, policy: OffsetPolicy) -> (Ray, TRange) {
@@ -119,8 +147,10 @@ pub fn spawn_ray_to(hit: &Hit, target: Vec3, policy: OffsetPolicy) -> (Ray, TRan
 /// below the ray that found `hit`).
 ///
 /// A shadow ray that is blocked by the very object it starts on is counted as *acne*
-/// (`TraceContext::self_occluded`): every shape here is convex or a plane, and a light on the
-/// side the ray leaves cannot really be hidden by the surface itself.
+/// (`TraceContext::self_occluded`) when that cannot really happen: a line meets a plane
+/// only once, and a ray leaving the *outside* of a sphere (a front-face hit) cannot meet the
+/// sphere again. From the inside of a sphere (a back-face hit, inside glass) the far wall
+/// really can be in the way, so that is not counted.
 pub fn in_shadow(
     scene: &Scene,
     hit: &Hit,
@@ -132,7 +162,8 @@ pub fn in_shadow(
 ) -> bool {
     let (ray, range) = spawn_ray_to(hit, light, policy);
     let blocker = any_hit(scene, &ray, range);
-    if blocker.is_some_and(|b| b.object == hit.object) {
+    let impossible = hit.front_face || matches!(scene.objects[hit.object].shape, Shape::Plane(_));
+    if impossible && blocker.is_some_and(|b| b.object == hit.object) {
         ctx.self_occluded += 1;
     }
     ctx.record(

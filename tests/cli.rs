@@ -8,11 +8,13 @@ use std::path::Path;
 
 use common::{run_chapter, run_into, scratch_dir};
 
-const CHAPTERS: [&str; 4] = [
+const CHAPTERS: [&str; 6] = [
     env!("CARGO_BIN_EXE_ch01_rays"),
     env!("CARGO_BIN_EXE_ch02_intersection"),
     env!("CARGO_BIN_EXE_ch03_shading"),
     env!("CARGO_BIN_EXE_ch04_shadows"),
+    env!("CARGO_BIN_EXE_ch05_reflection"),
+    env!("CARGO_BIN_EXE_ch06_refraction"),
 ];
 
 /// Runs with outputs in `dir` plus `args`; returns (status, stdout, stderr).
@@ -56,10 +58,13 @@ fn bad_arguments_get_one_line_exit_2_and_no_file() {
         &["--explain", "-1,5"],
         &["--threads", "-1"],
         &["--frobnicate"],
-        &["--max-depth", "3"],
+        &["--max-depth", "-1"],
+        &["--max-depth", "5000"],
         &["--min-weight", "0.01"],
         &["--json=yes"],
         &["--offset", "sideways"],
+        &["--scene", "nowhere"],
+        &["--fresnel", "guess"],
         &["--width"],
         &["--spp", "2", "--spp", "2"],
         &["picture.png"],
@@ -86,6 +91,62 @@ fn bad_arguments_get_one_line_exit_2_and_no_file() {
                 files_in(&dir)
             );
         }
+    }
+}
+
+#[test]
+fn an_option_a_chapter_does_not_use_is_rejected_not_ignored() {
+    // --offset arrives in chapter 4, --max-depth in 5, --fresnel in 6, --min-weight in 7;
+    // before that each is an error naming where it arrives. --scene only where a chapter
+    // has more than one scene (chapter 6).
+    for (k, exe) in CHAPTERS.iter().enumerate() {
+        let chapter = k + 1;
+        for (args, arrives) in [
+            (&["--offset", "bound"][..], 4),
+            (&["--max-depth", "3"], 5),
+            (&["--fresnel", "exact"], 6),
+            (&["--min-weight", "0.01"], 8),
+        ] {
+            let dir = scratch_dir("unused_option");
+            let (code, _, stderr) = run_in(
+                exe,
+                &dir,
+                &[&["--width", "8", "--height", "6", "--quiet"][..], args].concat(),
+            );
+            if chapter >= arrives {
+                assert_eq!(
+                    code,
+                    Some(0),
+                    "ch0{chapter} should accept {args:?}: {stderr}"
+                );
+            } else {
+                assert_eq!(code, Some(2), "ch0{chapter} should reject {args:?}");
+                assert!(
+                    stderr.contains("is not used by") && stderr.lines().count() == 1,
+                    "{stderr}"
+                );
+                assert!(files_in(&dir).is_empty());
+            }
+        }
+        let dir = scratch_dir("unused_option");
+        let (code, _, _) = run_in(
+            exe,
+            &dir,
+            &[
+                "--width",
+                "8",
+                "--height",
+                "6",
+                "--quiet",
+                "--scene",
+                "underwater",
+            ],
+        );
+        assert_eq!(
+            code,
+            Some(if chapter == 6 { 0 } else { 2 }),
+            "ch0{chapter} --scene underwater"
+        );
     }
 }
 
@@ -149,9 +210,26 @@ fn help_lists_the_options_this_chapter_uses_and_exits_0() {
                 "--help should list {option}:\n{text}"
             );
         }
-        assert!(
-            !text.contains("--max-depth"),
-            "chapters 1–2 do not recurse; --help should not offer --max-depth"
+        let chapter: u32 = exe
+            .rsplit("ch")
+            .next()
+            .and_then(|s| s.get(..2))
+            .and_then(|s| s.parse().ok())
+            .expect("chNN in the name");
+        assert_eq!(
+            text.contains("--offset"),
+            chapter >= 4,
+            "{exe}: --offset belongs to the chapters with shadow rays"
+        );
+        assert_eq!(
+            text.contains("--max-depth"),
+            chapter >= 5,
+            "{exe}: --max-depth belongs to the chapters that recurse"
+        );
+        assert_eq!(
+            text.contains("--fresnel"),
+            chapter >= 6,
+            "{exe}: --fresnel belongs to the chapters with refraction"
         );
     }
 }

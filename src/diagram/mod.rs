@@ -10,7 +10,7 @@
 //! - [`camera_fan`]: chapter 1, eye, image plane, pixel grid, a fan of primary rays, the
 //!   field of view;
 //! - [`section`]: chapter 2, objects cut by the plane of a pixel row, rays with their hit
-//!   points labelled with `t`, and misses;
+//!   points labelled with `t`, and misses; chapters 5 and 6, whole ray trees in that cut;
 //! - [`vectors`]: chapter 3, N, L, V and R at one hit, with the numbers of each term;
 //! - [`shadow_rays`]: chapter 4, the shadow rays of one hit, lit or blocked, with `t_max`.
 
@@ -49,6 +49,7 @@ pub mod palette {
         }
     }
     pub const BLACK: Color = rgb(0, 0, 0);
+    pub const WHITE: Color = rgb(255, 255, 255);
     pub const GREY: Color = rgb(120, 120, 120);
     pub const LIGHT_GREY: Color = rgb(200, 200, 200);
     pub const ORANGE: Color = rgb(230, 159, 0);

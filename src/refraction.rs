@@ -1,0 +1,180 @@
+//! Chapter 6 — refraction: Snell's law in vector form, total internal reflection, Fresnel.
+//!
+//! When a ray meets the boundary between two transparent media it splits: part of the light
+//! is reflected, part is refracted into the other medium, bent towards the normal when it
+//! slows down (η₁ < η₂) and away from it when it speeds up.
+//!
+//! ## Snell's law, the course's vector form
+//!
+//! With unit incoming direction `i`, unit normal `n` on the side `i` comes from (`n·i < 0`),
+//! and `η = η₁/η₂`:
+//!
+//! ```text
+//! c₁ = cos θ₁ = −n·i
+//! c₂ = cos θ₂ = √(1 − η²(1 − c₁²))
+//! t  = η·i + (η·c₁ − c₂)·n
+//! ```
+//!
+//! When the value under the root is negative there is no refracted ray: **total internal
+//! reflection** (TIR), which happens going into a slower-to-faster medium (η > 1) past the
+//! critical angle θc = asin(1/η). [`refract`] returns `None` then, never a NaN vector.
+//!
+//! The value under the root is computed as `(1 − η)(1 + η) + (η·c₁)²`, which equals
+//! `1 − η²(1 − c₁²)` but rounds once less: at η = 1 it is exactly `c₁²`, so a ray that
+//! passes between two media of the same index goes on exactly as it came (the textbook form
+//! moves grazing rays by up to 1.7e-4).
+//!
+//! ## Which side, which index
+//!
+//! [`crate::intersection::Hit::normal`] points outwards. A ray that hits the front face is
+//! entering the object: `η = outside/inside`, normal as is. A ray that hits the back face is
+//! leaving it: the normal is flipped to face the ray and η inverted, `η = inside/outside`.
+//! Forgetting the flip turns the ray back into the medium. The invariant is that the
+//! refracted ray goes on through the surface: `sign(t·n) = sign(i·n)`.
+//!
+//! ## Fresnel
+//!
+//! How much is reflected, `R`, and refracted, `T = 1 − R`, follows from Maxwell's equations
+//! for unpolarised light ([`fresnel_exact`]): the mean of the s- and p-polarised
+//! reflectances. Schlick's approximation ([`schlick`]) is the usual cheap stand-in; its
+//! error is measured in the tests and on the chapter's page.
+
+use glam::Vec3;
+
+// ANCHOR: indices
+/// Refractive indices from the course's table (at visible wavelengths; each varies a little
+/// with the wavelength, which is what makes dispersion).
+pub mod index {
+    /// Air at sea level.
+    pub const AIR: f32 = 1.0003;
+    /// Vacuum, and the "outside" of an object when nothing else is said.
+    pub const VACUUM: f32 = 1.0;
+    /// Water.
+    pub const WATER: f32 = 1.33;
+    /// Glass spans 1.45 (fused silica) to 1.65 (dense flint); 1.5 is common crown glass.
+    pub const GLASS: f32 = 1.5;
+    pub const GLASS_LOW: f32 = 1.45;
+    pub const GLASS_HIGH: f32 = 1.65;
+    /// Rock salt.
+    pub const SALT: f32 = 1.54;
+    /// Diamond.
+    pub const DIAMOND: f32 = 2.42;
+}
+// ANCHOR_END: indices
+
+// ANCHOR: refract
+/// The refracted direction of the unit direction `i` at a surface with unit normal `n`
+/// facing the incoming ray (`n·i ≤ 0`), with `eta = η₁/η₂`; `None` on total internal
+/// reflection.
+pub fn refract(i: Vec3, n: Vec3, eta: f32) -> Option<Vec3> {
+    // c₁ = cos θ₁ = −n·i.
+    let c1 = -n.dot(i);
+    // 1 − η²(1 − c₁²), written to round once less: (1 − η)(1 + η) + (η·c₁)².
+    let k = (1.0 - eta) * (1.0 + eta) + (eta * c1) * (eta * c1);
+    if !(k >= 0.0) {
+        return None; // total internal reflection (or NaN input)
+    }
+    // c₂ = cos θ₂, and t = η·i + (η·c₁ − c₂)·n.
+    let c2 = k.sqrt();
+    Some(eta * i + (eta * c1 - c2) * n)
+}
+// ANCHOR_END: refract
+
+/// The normal to use and `η = η₁/η₂` for a ray crossing a surface with outward normal
+/// `outward`, moving from outside to inside when `front_face`: the normal facing the ray,
+/// and the ratio of the index it leaves to the index it enters.
+pub fn interface(
+    outward: Vec3,
+    front_face: bool,
+    inside_ior: f32,
+    outside_ior: f32,
+) -> (Vec3, f32) {
+    if front_face {
+        (outward, outside_ior / inside_ior)
+    } else {
+        // Leaving the solid: flip the normal, invert η.
+        (-outward, inside_ior / outside_ior)
+    }
+}
+
+// ANCHOR: fresnel
+/// The exact Fresnel reflectance of unpolarised light at a dielectric boundary, for
+/// `cos_i = cos θ₁ ≥ 0` and `eta = η₁/η₂`: `(R_s + R_p) / 2` with
+///
+/// ```text
+/// R_s = ((η₁ cos θ₁ − η₂ cos θ₂) / (η₁ cos θ₁ + η₂ cos θ₂))²
+/// R_p = ((η₁ cos θ₂ − η₂ cos θ₁) / (η₁ cos θ₂ + η₂ cos θ₁))²
+/// ```
+///
+/// (divided through by η₂). 1 on total internal reflection. `T = 1 − R`.
+pub fn fresnel_exact(cos_i: f32, eta: f32) -> f32 {
+    let k = (1.0 - eta) * (1.0 + eta) + (eta * cos_i) * (eta * cos_i);
+    if !(k >= 0.0) {
+        return 1.0;
+    }
+    let cos_t = k.sqrt();
+    let rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+    let rp = (eta * cos_t - cos_i) / (eta * cos_t + cos_i);
+    0.5 * (rs * rs + rp * rp)
+}
+// ANCHOR_END: fresnel
+
+// ANCHOR: schlick
+/// Schlick's approximation of [`fresnel_exact`]: `R₀ + (1 − R₀)(1 − cos θ)⁵` with
+/// `R₀ = ((1 − η)/(1 + η))²`. θ is the angle on the side of the *lower* index (the
+/// refracted angle when leaving a denser medium); 1 on total internal reflection.
+pub fn schlick(cos_i: f32, eta: f32) -> f32 {
+    let r0 = ((1.0 - eta) / (1.0 + eta)).powi(2);
+    let cos = if eta > 1.0 {
+        // Leaving the denser medium: use the angle outside, or TIR.
+        let k = (1.0 - eta) * (1.0 + eta) + (eta * cos_i) * (eta * cos_i);
+        if !(k >= 0.0) {
+            return 1.0;
+        }
+        k.sqrt()
+    } else {
+        cos_i
+    };
+    r0 + (1.0 - r0) * (1.0 - cos).powi(5)
+}
+// ANCHOR_END: schlick
+
+/// Which Fresnel formula the tracer uses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Fresnel {
+    /// [`fresnel_exact`], the default.
+    #[default]
+    Exact,
+    /// [`schlick`], for comparison.
+    Schlick,
+}
+
+impl Fresnel {
+    pub fn reflectance(self, cos_i: f32, eta: f32) -> f32 {
+        match self {
+            Fresnel::Exact => fresnel_exact(cos_i, eta),
+            Fresnel::Schlick => schlick(cos_i, eta),
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Fresnel::Exact => "exact",
+            Fresnel::Schlick => "schlick",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn refract_returns_none_past_the_critical_angle_not_nan() {
+        // Glass to air at 60° (past θc = 41.8°).
+        let a = 60f32.to_radians();
+        let i = Vec3::new(a.sin(), -a.cos(), 0.0);
+        assert_eq!(refract(i, Vec3::Y, 1.5), None);
+        assert_eq!(fresnel_exact(a.cos(), 1.5), 1.0);
+    }
+}

@@ -1,0 +1,438 @@
+//! Chapter 6: refraction — Snell's law in vector form, total internal reflection, Fresnel.
+//!
+//! Property tests against f64 with the tolerances of HARD_CASES.md, the golden values of
+//! Fresnel's equations, a slab's lateral shift, a bubble in glass against an f64 oracle,
+//! total internal reflection in the underwater scene, and the images against the references.
+
+mod common;
+
+use common::{IMAGE_TOLERANCE, Rng, assert_matches_reference, render_chapter};
+use glam::DVec3;
+use whitted::Vec3;
+use whitted::camera::CameraSettings;
+use whitted::intersection::{Shape, Sphere};
+use whitted::ray::{Ray, RayKind};
+use whitted::raylog::TraceContext;
+use whitted::reflection::{TraceSettings, trace_primary};
+use whitted::refraction::{fresnel_exact, index, interface, refract, schlick};
+use whitted::scene::{Material, Scene};
+
+const EXE: &str = env!("CARGO_BIN_EXE_ch06_refraction");
+
+/// A random unit normal and a unit direction arriving at it (n·i < 0).
+fn arriving(rng: &mut Rng) -> (Vec3, Vec3) {
+    let n = rng.unit_vector().as_vec3();
+    let mut i = rng.unit_vector().as_vec3();
+    if i.dot(n) > 0.0 {
+        i = -i;
+    }
+    (i, n)
+}
+
+/// sin of the angle between unit vectors, from |a × b| in f64.
+fn sine(a: Vec3, b: Vec3) -> f64 {
+    a.as_dvec3().cross(b.as_dvec3()).length() / (a.as_dvec3().length() * b.as_dvec3().length())
+}
+
+#[test]
+fn snells_law_holds_and_the_refracted_ray_is_unit_and_goes_through() {
+    // HARD_CASES tolerances, over 200 000 random cases (fixed seed), η from 0.4 to 2.5:
+    // |t| = 1 within 1e-6; η·sin θ₁ = sin θ₂ within 2e-5 relative (sines in f64, sin θ₂ >
+    // 1e-3); t goes on through the surface (t·n < 0, like i); t lies in the plane of i and n.
+    let mut rng = Rng(41);
+    let (mut worst_len, mut worst_snell, mut worst_plane) = (0.0f32, 0.0f64, 0.0f64);
+    let mut refracted = 0;
+    for _ in 0..200_000 {
+        let (i, n) = arriving(&mut rng);
+        let eta = rng.range(0.4, 2.5) as f32;
+        let Some(t) = refract(i, n, eta) else {
+            continue;
+        };
+        refracted += 1;
+        worst_len = worst_len.max((t.length() - 1.0).abs());
+        assert!(
+            t.dot(n) < 0.0 || i.dot(n) == 0.0,
+            "refracted ray turned back: i {i}, n {n}, η {eta}, t {t}"
+        );
+        let (s1, s2) = (sine(i, n), sine(t, n));
+        if s2 > 1e-3 {
+            worst_snell = worst_snell.max((f64::from(eta) * s1 - s2).abs() / s2);
+        }
+        worst_plane = worst_plane.max(i.as_dvec3().cross(n.as_dvec3()).dot(t.as_dvec3()).abs());
+    }
+    // About half the cases have η > 1, and many of those are past the critical angle.
+    assert!(refracted > 80_000, "only {refracted} refracted");
+    assert!(worst_len <= 1e-6, "|t| off by {worst_len:e}");
+    assert!(worst_snell <= 2e-5, "Snell off by {worst_snell:e} relative");
+    assert!(
+        worst_plane <= 1e-6,
+        "t leaves the plane of i and n by {worst_plane:e}"
+    );
+}
+
+#[test]
+fn the_tir_decision_agrees_with_f64() {
+    // Total internal reflection exactly when 1 − η²(1 − c₁²) < 0, decided in f64 on the
+    // same f32 inputs; cases within 4 ulps of the critical angle are left out (there the f32
+    // rounding of c₁ itself decides). Never a NaN.
+    let mut rng = Rng(43);
+    let mut checked = 0;
+    for _ in 0..200_000 {
+        let (i, n) = arriving(&mut rng);
+        let eta = rng.range(1.0, 2.5) as f32;
+        let c1 = -f64::from(n.dot(i));
+        let k = 1.0 - f64::from(eta).powi(2) * (1.0 - c1 * c1);
+        let cos_c = (1.0 - 1.0 / f64::from(eta).powi(2)).sqrt();
+        if (c1 - cos_c).abs() <= 4.0 * f64::from(f32::EPSILON) {
+            continue;
+        }
+        checked += 1;
+        match refract(i, n, eta) {
+            None => assert!(
+                k < 0.0,
+                "TIR reported below the critical angle: c₁ {c1}, η {eta}"
+            ),
+            Some(t) => {
+                assert!(
+                    k >= 0.0,
+                    "refraction reported past the critical angle: c₁ {c1}, η {eta}"
+                );
+                assert!(t.is_finite());
+            }
+        }
+    }
+    assert!(checked > 190_000);
+}
+
+#[test]
+fn the_critical_angle_of_glass_is_41_8103_degrees() {
+    // θc = asin(1/1.5) = 41.8103149°. Sweep ±2000 ulps of cos θ around cos θc: the answer
+    // must flip from refraction to TIR where f64 says it does.
+    let theta_c = (1.0f64 / 1.5).asin().to_degrees();
+    assert!((theta_c - 41.810_314_9).abs() < 1e-7);
+    let cos_c = (theta_c.to_radians().cos()) as f32;
+    let mut c = cos_c;
+    for _ in 0..2000 {
+        c = c.next_down();
+    }
+    for _ in 0..4000 {
+        let s = (1.0 - f64::from(c) * f64::from(c)).sqrt() as f32;
+        let i = Vec3::new(s, -c, 0.0);
+        let k = 1.0 - 1.5f64.powi(2) * (1.0 - f64::from(c).powi(2));
+        let got = refract(i, Vec3::Y, 1.5);
+        if (f64::from(c) - f64::from(cos_c)).abs() > 4.0 * f64::from(f32::EPSILON) {
+            assert_eq!(got.is_none(), k < 0.0, "cos θ = {c}: f64 says k = {k}");
+        }
+        c = c.next_up();
+    }
+}
+
+#[test]
+fn eta_1_is_exactly_the_identity_and_normal_incidence_goes_straight() {
+    // With η = 1: k = 0·2 + c₁² = c₁² exactly, √(c₁²) = c₁ exactly (IEEE), so t = i with no
+    // rounding at all. The textbook 1 − 1·(1 − c₁²) rounds twice and moves grazing rays.
+    let mut rng = Rng(47);
+    let mut textbook_worst = 0.0f32;
+    for _ in 0..100_000 {
+        let (i, n) = arriving(&mut rng);
+        assert_eq!(
+            refract(i, n, 1.0),
+            Some(i),
+            "η = 1 must leave {i} untouched"
+        );
+        let c1 = -n.dot(i);
+        let c2 = (1.0 - (1.0 - c1 * c1)).sqrt();
+        textbook_worst = textbook_worst.max(((c1 - c2) * n).length());
+    }
+    assert!(
+        textbook_worst > 1e-5,
+        "the textbook form should visibly move grazing rays, moved {textbook_worst:e}"
+    );
+    // Normal incidence: straight on, into any medium.
+    for eta in [1.0 / 1.5, 1.5, 1.0 / 2.42] {
+        let t = refract(-Vec3::Y, Vec3::Y, eta).unwrap();
+        assert!((t + Vec3::Y).length() < 1e-7, "η {eta}: {t}");
+    }
+}
+
+#[test]
+fn a_slab_shifts_a_ray_sideways_and_sends_it_on_parallel() {
+    // A glass slab 1 thick (η 1.5 in air): a ray at θ₁ enters, bends to θ₂ = asin(η_air
+    // sin θ₁ / 1.5), crosses, and leaves parallel to itself, shifted sideways by
+    //   d = thickness · sin(θ₁ − θ₂) / cos θ₂.
+    // Both interfaces are worked by `interface` + `refract` as `trace` does. Tolerance 1e-5.
+    let glass = Material::dielectric(index::GLASS);
+    for degrees in [10.0f32, 30.0, 45.0, 60.0, 80.0] {
+        let a = degrees.to_radians();
+        let i = Vec3::new(a.sin(), -a.cos(), 0.0);
+        // Top face y = 0, outward normal +y: the ray hits its front and goes in.
+        let (n, eta) = interface(Vec3::Y, true, glass.ior, glass.outside_ior);
+        let inside = refract(i, n, eta).unwrap().normalize();
+        // Bottom face y = −1, outward normal −y: the ray, going down, hits its back and leaves.
+        let (n, eta) = interface(-Vec3::Y, false, glass.ior, glass.outside_ior);
+        let out = refract(inside, n, eta).unwrap().normalize();
+        assert!(
+            (out - i).abs().max_element() < 1e-6,
+            "{degrees}°: leaves along {out}, came along {i}"
+        );
+        // Lateral shift: where the ray leaves the bottom, against where it would have been.
+        let exit_x = inside.x / -inside.y;
+        let straight_x = i.x / -i.y;
+        let shift = (straight_x - exit_x) * a.cos();
+        let t2 = (f64::from(index::AIR) * f64::from(a).sin() / 1.5).asin();
+        let want = (f64::from(a) - t2).sin() / t2.cos();
+        assert!(
+            (f64::from(shift) - want).abs() < 1e-5,
+            "{degrees}°: shift {shift}, formula {want}"
+        );
+    }
+}
+
+#[test]
+fn fresnel_golden_values() {
+    // R = ((1 − 1.5)/(1 + 1.5))² = 0.04 at normal incidence into glass.
+    assert!((fresnel_exact(1.0, 1.0 / 1.5) - 0.04).abs() < 1e-7);
+    // At 80° incidence into 1.5: R = 0.387704, refracted angle 41.036411° (HARD_CASES).
+    let c = 80f32.to_radians().cos();
+    assert!(
+        (fresnel_exact(c, 1.0 / 1.5) - 0.387_704).abs() < 1e-5,
+        "R(80°) = {}",
+        fresnel_exact(c, 1.0 / 1.5)
+    );
+    let s = 80f32.to_radians().sin();
+    let t = refract(Vec3::new(s, -c, 0.0), Vec3::Y, 1.0 / 1.5).unwrap();
+    let angle = f64::from(t.x).atan2(-f64::from(t.y)).to_degrees();
+    assert!(
+        (angle - 41.036_411).abs() < 1e-4,
+        "refracted angle {angle}°"
+    );
+    // At Brewster's angle atan(1.5) = 56.3099°, p-polarised light is not reflected at all:
+    // R = R_s / 2, with R_s from its own formula.
+    let b = 1.5f64.atan();
+    assert!((b.to_degrees() - 56.309_932).abs() < 1e-5);
+    let (ci, ct) = (b.cos(), (1.0 - (b.sin() / 1.5).powi(2)).sqrt());
+    let rs = ((ci - 1.5 * ct) / (ci + 1.5 * ct)).powi(2);
+    assert!((f64::from(fresnel_exact(b.cos() as f32, 1.0 / 1.5)) - rs / 2.0).abs() < 1e-6);
+}
+
+#[test]
+fn fresnel_reflected_and_transmitted_energy_add_to_one() {
+    // T computed on its own, from the amplitude transmission coefficients (f64):
+    //   t_s = 2η₁c₁/(η₁c₁ + η₂c₂), t_p = 2η₁c₁/(η₂c₁ + η₁c₂), T = (η₂c₂)/(η₁c₁)·(t_s² + t_p²)/2,
+    // and R from the tracer: R + T = 1 within 1e-6, for both directions across glass. T is
+    // worked from the same f32 cosine the tracer gets (near the critical angle R changes so
+    // fast that rounding the input alone moves it by 4e-6).
+    for eta in [1.0 / 1.5, 1.5, 1.0 / 2.42] {
+        for k in 0..=1000 {
+            let c1 = f64::from((f64::from(k) / 1000.0) as f32);
+            let (e1, e2) = (f64::from(eta), 1.0);
+            let s2 = e1 * e1 * (1.0 - c1 * c1);
+            if s2 >= 1.0 || c1 == 0.0 {
+                continue;
+            }
+            let c2 = (1.0 - s2).sqrt();
+            let ts = 2.0 * e1 * c1 / (e1 * c1 + e2 * c2);
+            let tp = 2.0 * e1 * c1 / (e2 * c1 + e1 * c2);
+            let t = (e2 * c2) / (e1 * c1) * (ts * ts + tp * tp) / 2.0;
+            let r = f64::from(fresnel_exact(c1 as f32, eta));
+            // Within 0.01 of the critical angle's cosine the f32 value under the root,
+            // (1 − η)(1 + η) + (η·c₁)², is a difference of numbers near η² that leaves
+            // ~1e-3: its square root keeps only ~4 digits and R is good to ~3e-6 there.
+            let near_critical = eta > 1.0 && (c1 - (1.0 - 1.0 / e1.powi(2)).sqrt()).abs() < 0.01;
+            let tolerance = if near_critical { 1e-5 } else { 1e-6 };
+            assert!(
+                (r + t - 1.0).abs() < tolerance,
+                "η {eta}, cos θ {c1}: R {r} + T {t} = {}",
+                r + t
+            );
+        }
+    }
+}
+
+#[test]
+fn schlicks_largest_error_is_as_measured() {
+    // HARD_CASES: Schlick's largest error against the exact formula is 0.036 for 1 → 1.5 and
+    // 0.074 for 1 → 2.42. Swept over 10 001 angles; the figures are quoted to ±0.002.
+    let mut text = String::new();
+    for (eta_out, want) in [(1.5f32, 0.036), (2.42, 0.074)] {
+        let worst = (0..=10_000)
+            .map(|k| {
+                let c = k as f32 / 10_000.0;
+                (schlick(c, 1.0 / eta_out) - fresnel_exact(c, 1.0 / eta_out)).abs()
+            })
+            .fold(0.0f32, f32::max);
+        assert!(
+            (worst - want).abs() < 0.002,
+            "1 → {eta_out}: largest Schlick error {worst}, expected {want}"
+        );
+        text.push_str(&format!(
+            "1 → {eta_out}: largest |Schlick − exact| = {worst:.4}\n"
+        ));
+    }
+    insta::assert_snapshot!("schlick_error", text);
+}
+
+#[test]
+fn a_bubble_in_glass_bends_light_as_its_four_interfaces_say() {
+    // What the tracer supports for nested media: each surface names the index on either
+    // side (`ior` inside, `outside_ior` outside). A glass ball of radius 2 holding a bubble
+    // of air of radius 1 at its centre: the bubble's sphere has ior 1.0 inside and 1.5
+    // outside. A ray 0.5 off the axis crosses air→glass, glass→air, air→glass, glass→air.
+    // The oracle follows the same path in f64 with Snell's law; the tracer's last refracted
+    // ray must point the same way within 1e-4 (four f32 refractions and intersections).
+    let glass = Material::dielectric(index::GLASS);
+    let bubble = Material {
+        ior: 1.0,
+        outside_ior: index::GLASS,
+        ..Material::dielectric(1.0)
+    };
+    let scene = Scene::new(
+        CameraSettings::look_at(Vec3::new(0.0, 0.5, 10.0), Vec3::ZERO, 45.0),
+        Vec3::ZERO,
+    )
+    .with(
+        "glass ball",
+        Shape::Sphere(Sphere::new(Vec3::ZERO, 2.0)),
+        glass,
+    )
+    .with(
+        "bubble",
+        Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0)),
+        bubble,
+    );
+    let ray = Ray::new(Vec3::new(0.0, 0.5, 10.0), -Vec3::Z);
+    let mut ctx = TraceContext::logging();
+    trace_primary(
+        &scene,
+        &ray,
+        &TraceSettings {
+            max_depth: 4,
+            ..TraceSettings::DEFAULT
+        },
+        &mut ctx,
+    );
+    let log = ctx.log.unwrap();
+    // Follow the refracted child at each step.
+    let mut node = 0;
+    for _ in 0..4 {
+        node = log
+            .nodes
+            .iter()
+            .position(|n| n.parent == Some(node) && n.kind == RayKind::Refraction)
+            .expect("a refracted ray at every interface");
+    }
+    let got = log.nodes[node].ray.dir.as_dvec3();
+
+    // The oracle: the same four crossings in f64.
+    let sphere_hit = |o: DVec3, d: DVec3, r: f64, inside: bool| {
+        let b = o.dot(d);
+        let c = o.length_squared() - r * r;
+        let root = (b * b - c).sqrt();
+        let t = if inside { -b + root } else { -b - root };
+        o + t * d
+    };
+    let snell = |d: DVec3, outward: DVec3, n1: f64, n2: f64| {
+        let n = if d.dot(outward) < 0.0 {
+            outward
+        } else {
+            -outward
+        };
+        let eta = n1 / n2;
+        let c1 = -n.dot(d);
+        let c2 = (1.0 - eta * eta * (1.0 - c1 * c1)).sqrt();
+        (eta * d + (eta * c1 - c2) * n).normalize()
+    };
+    let (air, g) = (f64::from(index::AIR), f64::from(index::GLASS));
+    let mut o = DVec3::new(0.0, 0.5, 10.0);
+    let mut d = DVec3::new(0.0, 0.0, -1.0);
+    for (radius, inside, n1, n2) in [
+        (2.0, false, air, g),
+        (1.0, false, g, 1.0),
+        (1.0, true, 1.0, g),
+        (2.0, true, g, air),
+    ] {
+        o = sphere_hit(o, d, radius, inside);
+        d = snell(d, o.normalize(), n1, n2);
+    }
+    assert!(
+        (got - d).length() < 1e-4,
+        "after the bubble the ray goes {got}, the oracle says {d}"
+    );
+    // The bubble spreads the beam: the ray leaves bent away from the axis, not towards it.
+    assert!(d.y > 0.0, "a bubble is a diverging lens");
+}
+
+#[test]
+fn under_water_rays_past_the_critical_angle_reflect_totally() {
+    // The underwater scene: centre column, from the top row (steep, inside Snell's window)
+    // to the middle row (shallow). asin(1.0003/1.33) = 48.8°: a ray steeper than that from
+    // the vertical escapes (a refracted child), a shallower one reflects with weight 1 (a
+    // reflected child only). Both kinds must occur in the column.
+    let (_, _, steep) = render_chapter(
+        EXE,
+        "ch06_underwater_steep",
+        &[
+            "--scene",
+            "underwater",
+            "--explain",
+            "320,20",
+            "--max-depth",
+            "1",
+        ],
+    );
+    let (_, _, shallow) = render_chapter(
+        EXE,
+        "ch06_underwater_shallow",
+        &[
+            "--scene",
+            "underwater",
+            "--explain",
+            "320,240",
+            "--max-depth",
+            "1",
+        ],
+    );
+    assert!(
+        steep.contains("refraction ray"),
+        "a steep ray should leave the water:\n{steep}"
+    );
+    assert!(
+        !shallow.contains("refraction ray")
+            && shallow.contains("reflection ray")
+            && shallow.contains("weight (1.0000, 1.0000, 1.0000)"),
+        "a shallow ray should be totally reflected:\n{shallow}"
+    );
+    insta::assert_snapshot!(
+        "underwater_probe_trees",
+        format!("$ --explain 320,20\n{steep}\n$ --explain 320,240\n{shallow}")
+    );
+}
+
+#[test]
+fn probe_pixel_ray_tree_is_as_reviewed() {
+    // Reviewed by hand at depth 2: the centre pixel hits the glass sphere (centre (0,1,0),
+    // r 1) almost head on, t ≈ 6: Fresnel R ≈ 0.04 at normal incidence (the reflected child
+    // carries 0.04, the refracted 0.96), the refracted ray crosses the diameter (≈ 2) and
+    // leaves through the back.
+    let (_, _, stdout) = render_chapter(
+        EXE,
+        "ch06_probe",
+        &["--explain", "320,240", "--max-depth", "2"],
+    );
+    insta::assert_snapshot!("ch06_probe_tree", stdout);
+}
+
+#[test]
+fn images_and_diagrams_match_the_references() {
+    let (out, diagram, _) = render_chapter(EXE, "ch06_images", &[]);
+    assert_matches_reference(&out, "ch06_refraction", IMAGE_TOLERANCE);
+    assert_matches_reference(&diagram, "ch06_refraction-diagram", IMAGE_TOLERANCE);
+    let (out, diagram, _) =
+        render_chapter(EXE, "ch06_images_underwater", &["--scene", "underwater"]);
+    assert_matches_reference(&out, "ch06_refraction-underwater", IMAGE_TOLERANCE);
+    assert_matches_reference(
+        &diagram,
+        "ch06_refraction-underwater-diagram",
+        IMAGE_TOLERANCE,
+    );
+}
