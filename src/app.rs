@@ -126,6 +126,32 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         );
         return ExitCode::FAILURE;
     }
+    // Chapter 7: heat maps of the depth reached and the rays traced, beside the image.
+    let mut heat_maps = Vec::new();
+    if chapter.stage.heat_maps() {
+        for (suffix, values, title, unit) in [
+            (
+                "depth",
+                &render.pixel_depth,
+                "depth reached per pixel",
+                "bounces",
+            ),
+            (
+                "rays",
+                &render.pixel_rays,
+                "rays traced per pixel (all kinds)",
+                "rays",
+            ),
+        ] {
+            let path = beside(&options.out, suffix);
+            let map = diagram::heatmap::draw(values, render.width, render.height, title, unit);
+            if let Err(e) = diagram::write(&map, &path) {
+                eprintln!("{}: could not write {}: {e}", chapter.name, path.display());
+                return ExitCode::FAILURE;
+            }
+            heat_maps.push(path);
+        }
+    }
 
     if options.explain.is_some() {
         if let Some(p) = render.probes.first() {
@@ -148,6 +174,9 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         eprintln!("{}", summary_line(chapter, &render, image.nonfinite_pixels));
         eprintln!("  image:   {}", options.out.display());
         eprintln!("  diagram: {}", options.diagram.display());
+        for path in &heat_maps {
+            eprintln!("  heat map: {}", path.display());
+        }
         if image.nonfinite_pixels > 0 {
             eprintln!(
                 "  warning: {} pixels were NaN or infinite (painted magenta)",
@@ -156,6 +185,14 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         }
     }
     ExitCode::SUCCESS
+}
+
+/// `dir/name-SUFFIX.png` for `dir/name.png`: where a chapter's extra images go.
+pub fn beside(image: &Path, suffix: &str) -> std::path::PathBuf {
+    let stem = image
+        .file_stem()
+        .map_or("image".into(), |s| s.to_string_lossy());
+    image.with_file_name(format!("{stem}-{suffix}.png"))
 }
 
 /// Renders, showing a progress line on a terminal when the render takes over a second.
@@ -174,6 +211,7 @@ fn render_with_progress(
         threads: options.threads,
         probes: chapter.stage.probes(scene, camera, probe),
         progress: Some(&rows_done),
+        pixel_stats: chapter.stage.heat_maps(),
     };
     std::thread::scope(|s| {
         if show {
@@ -202,6 +240,12 @@ fn render_with_progress(
         }
         if let Some(fresnel) = options.fresnel {
             settings.fresnel = fresnel;
+        }
+        if let Some(w) = options.min_weight {
+            settings.min_weight = w;
+        }
+        if let Some(on) = options.material_stop {
+            settings.material_stop = on;
         }
         let render = chapter
             .stage

@@ -31,7 +31,7 @@ pub struct Uses {
     pub fresnel: bool,
     /// `--max-depth`, from chapter 5 on.
     pub max_depth: bool,
-    /// `--min-weight`, from chapter 7 on.
+    /// `--min-weight` and `--material-stop`, from chapter 7 on.
     pub min_weight: bool,
 }
 
@@ -53,6 +53,8 @@ pub struct Options {
     pub min_weight: Option<f32>,
     /// `--fresnel exact|schlick`; `None` when not given.
     pub fresnel: Option<Fresnel>,
+    /// `--material-stop on|off`; `None` when not given.
+    pub material_stop: Option<bool>,
     /// `--scene NAME`, for a chapter with more than one scene; `None` for its default.
     pub scene: Option<String>,
     /// 0 = one per core.
@@ -100,7 +102,10 @@ pub fn help(chapter: &str, title: &str, uses: Uses, scenes: &[&str]) -> String {
         ));
     }
     if uses.min_weight {
-        s.push_str("  --min-weight W     stop a branch when its weight falls below W\n");
+        s.push_str(
+            "  --min-weight W     stop a branch when its weight falls below W (0 = never)\n",
+        );
+        s.push_str("  --material-stop S  on (default): no ray a material gives no weight; off, to compare\n");
     }
     s.push_str(
         "  --threads N        worker threads, 0 = one per core (default 0)\n  \
@@ -155,6 +160,7 @@ where
     let mut explain_text = None;
     let mut offset = None;
     let mut fresnel = None;
+    let mut material_stop = None;
     let mut scene = None;
     let mut max_depth = None;
     let mut min_weight = None;
@@ -197,15 +203,15 @@ where
                     "{name} is not used by {chapter}: spawned rays arrive in ch04_shadows"
                 ));
             }
-            "--min-weight" if uses.min_weight => true,
+            "--min-weight" | "--material-stop" if uses.min_weight => true,
             "--max-depth" => {
                 return Err(format!(
                     "{name} is not used by {chapter}: recursion arrives in ch05_reflection"
                 ));
             }
-            "--min-weight" => {
+            "--min-weight" | "--material-stop" => {
                 return Err(format!(
-                    "{name} is not used by {chapter}: weight termination arrives in ch07_termination"
+                    "{name} is not used by {chapter}: the stopping rules arrive in ch07_termination"
                 ));
             }
             "--json" | "--quiet" => false,
@@ -241,6 +247,17 @@ where
             "--diagram" => diagram = Some(png_path(&name, &value)?),
             "--explain" => explain_text = Some(value),
             "--threads" => threads = in_range(&name, &value, 0, MAX_THREADS as u64)? as usize,
+            "--material-stop" => {
+                material_stop = Some(match value.as_str() {
+                    "on" => true,
+                    "off" => false,
+                    _ => {
+                        return Err(format!(
+                            "--material-stop expects on or off, got \"{value}\""
+                        ));
+                    }
+                })
+            }
             "--fresnel" => {
                 fresnel = Some(match value.as_str() {
                     "exact" => Fresnel::Exact,
@@ -327,6 +344,7 @@ where
         max_depth,
         min_weight,
         fresnel,
+        material_stop,
         scene,
         threads,
         json,

@@ -85,12 +85,33 @@ pub struct LightNote {
     pub shadowed: bool,
 }
 
-/// The rays of one pixel, in the order they were traced, and what the lights did at their
-/// hits.
+/// Why a ray that could have been spawned was not (chapter 7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pruned {
+    /// It would have been deeper than `max_depth`.
+    Depth,
+    /// Its weight was below `min_weight`.
+    Weight,
+}
+
+/// A ray `trace` did not spawn, and why.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PrunedNote {
+    /// Log index of the ray whose hit would have spawned it.
+    pub parent: Option<usize>,
+    pub kind: RayKind,
+    /// The weight it would have had.
+    pub weight: Vec3,
+    pub reason: Pruned,
+}
+
+/// The rays of one pixel, in the order they were traced, what the lights did at their hits,
+/// and the rays the stopping rules cut off.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct RayLog {
     pub nodes: Vec<RayNode>,
     pub lights: Vec<LightNote>,
+    pub pruned: Vec<PrunedNote>,
 }
 
 /// What every `trace()` carries: the ray counts, the deepest recursion so far, and — for a
@@ -159,6 +180,24 @@ impl TraceContext {
     pub fn note_weight(&mut self, id: Option<usize>, weight: Vec3) {
         if let (Some(log), Some(id)) = (self.log.as_mut(), id) {
             log.nodes[id].weight = weight;
+        }
+    }
+
+    /// Notes a ray the stopping rules cut off (when logging).
+    pub fn note_pruned(
+        &mut self,
+        parent: Option<usize>,
+        kind: RayKind,
+        weight: Vec3,
+        reason: Pruned,
+    ) {
+        if let Some(log) = self.log.as_mut() {
+            log.pruned.push(PrunedNote {
+                parent,
+                kind,
+                weight,
+                reason,
+            });
         }
     }
 
@@ -243,6 +282,18 @@ pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
             None => {
                 let _ = writeln!(out, "{indent}   miss");
             }
+        }
+        for note in pixel.log.pruned.iter().filter(|n| n.parent == Some(index)) {
+            let _ = writeln!(
+                out,
+                "{indent}   {} ray not traced: {} (weight {})",
+                note.kind.name(),
+                match note.reason {
+                    Pruned::Depth => "max depth reached",
+                    Pruned::Weight => "weight below min weight",
+                },
+                vec3(note.weight)
+            );
         }
         for note in pixel.log.lights.iter().filter(|n| n.ray == Some(index)) {
             let light = scene.lights.get(note.light);

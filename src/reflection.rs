@@ -21,17 +21,26 @@
 //! reads `r = d − 2(d·n)n`. One function, [`reflect`], serves both: the highlight of
 //! chapter 3 (with `l` towards the light) and the mirror ray here (with `l = −d`).
 //!
-//! ## Stopping
+//! ## Stopping (chapter 7)
 //!
-//! Recursion stops at a fixed depth `max_depth` (the primary ray is depth 0; the course says
-//! 3 is often enough, sometimes 10), and for a material that would spawn nothing: no
-//! reflected ray when `k_r = 0`, no refracted ray when `k_t = 0`.
+//! The course gives three rules, and `trace` applies all three to every ray it could spawn:
+//!
+//! - **depth**: no ray deeper than `max_depth` (the primary ray is depth 0; the course says
+//!   3 is often enough, sometimes 10);
+//! - **material**: no reflected ray when `k_r = 0`, no refracted ray when `k_t = 0`
+//!   (`material_stop`, always on except to measure what it saves);
+//! - **weight**: no ray whose weight — the product of the `k`s from the eye, taking the
+//!   *largest* of its three channels — is below `min_weight` (0 turns the rule off). A ray
+//!   that can change no channel of the pixel by more than `min_weight` is not worth tracing.
+//!
+//! A ray that one of these rules stops is noted in the ray log with the rule, so that the
+//! diagrams can show where the tree was pruned and why.
 
 use glam::Vec3;
 
 use crate::intersection::closest_hit;
 use crate::ray::{Ray, RayKind, TRange};
-use crate::raylog::TraceContext;
+use crate::raylog::{Pruned, TraceContext};
 use crate::refraction::{Fresnel, interface, refract};
 use crate::scene::Scene;
 use crate::shading::direct_illumination;
@@ -49,6 +58,11 @@ pub struct TraceSettings {
     pub max_depth: u32,
     /// How reflected and refracted light are split at glass (chapter 6).
     pub fresnel: Fresnel,
+    /// Stop a branch when its weight (largest channel) falls below this; 0 = never
+    /// (chapter 7).
+    pub min_weight: f32,
+    /// Spawn no ray a material gives no weight to (chapter 7 turns it off to compare).
+    pub material_stop: bool,
 }
 
 impl TraceSettings {
@@ -58,6 +72,8 @@ impl TraceSettings {
         shadows: true,
         max_depth: 3,
         fresnel: Fresnel::Exact,
+        min_weight: 0.0,
+        material_stop: true,
     };
 }
 
@@ -115,50 +131,56 @@ pub fn trace(
     let shadows = settings.shadows.then_some(settings.offset);
     let mut color = direct_illumination(scene, &hit, -ray.dir, shadows, ctx, id, branch.depth);
 
-    // Stop at the fixed depth.
-    if branch.depth >= settings.max_depth {
-        return color;
-    }
-
     // How much is reflected (k_r) and refracted (k_t), and where the refracted ray goes.
     let mut k_r = m.reflectance;
-    let mut refracted = None;
-    if m.transmission != Vec3::ZERO {
+    let (mut k_t, mut refracted) = (Vec3::ZERO, None);
+    if m.transmission != Vec3::ZERO || !settings.material_stop {
         // Chapter 6: which way the ray crosses, Snell, and Fresnel's split.
         let (n, eta) = interface(hit.normal, hit.front_face, m.ior, m.outside_ior);
         match refract(ray.dir, n, eta) {
             Some(t) => {
                 let r = settings.fresnel.reflectance(-n.dot(ray.dir), eta);
-                k_r += Vec3::splat(r);
-                refracted = Some((t.normalize(), (1.0 - r) * m.transmission));
+                k_r += Vec3::splat(r) * m.transmission;
+                k_t = (1.0 - r) * m.transmission;
+                refracted = Some(t.normalize());
             }
             // Total internal reflection: all of it is reflected.
-            None => k_r += Vec3::ONE,
+            None => k_r += m.transmission,
         }
     }
 
-    // The reflected ray, r = 2(n·l)n − l with l = −d, weighted by k_r.
-    if k_r != Vec3::ZERO {
-        let dir = reflect(-ray.dir, hit.facing_normal());
+    // The reflected ray, r = 2(n·l)n − l with l = −d, weighted by k_r; then the refracted
+    // ray, weighted by k_t = (1 − R)·transmission.
+    let reflected = Some(reflect(-ray.dir, hit.facing_normal()));
+    for (kind, k, dir) in [
+        (RayKind::Reflection, k_r, reflected),
+        (RayKind::Refraction, k_t, refracted),
+    ] {
+        let Some(dir) = dir else { continue };
+        let weight = branch.weight * k;
+        // The three ways to stop: the material gives this ray nothing, it would be too
+        // deep, or it could change the pixel too little.
+        let stop = if settings.material_stop && k == Vec3::ZERO {
+            continue;
+        } else if branch.depth >= settings.max_depth {
+            Some(Pruned::Depth)
+        } else if weight.max_element() < settings.min_weight {
+            Some(Pruned::Weight)
+        } else {
+            None
+        };
+        if let Some(reason) = stop {
+            ctx.note_pruned(id, kind, weight, reason);
+            continue;
+        }
         let (r, r_range) = spawn_ray(&hit, dir, settings.offset);
         let child = Branch {
-            kind: RayKind::Reflection,
+            kind,
             depth: branch.depth + 1,
             parent: id,
-            weight: branch.weight * k_r,
+            weight,
         };
-        color += k_r * trace(scene, &r, r_range, child, settings, ctx);
-    }
-    // The refracted ray, weighted by k_t = (1 − R)·transmission.
-    if let Some((dir, k_t)) = refracted {
-        let (r, r_range) = spawn_ray(&hit, dir, settings.offset);
-        let child = Branch {
-            kind: RayKind::Refraction,
-            depth: branch.depth + 1,
-            parent: id,
-            weight: branch.weight * k_t,
-        };
-        color += k_t * trace(scene, &r, r_range, child, settings, ctx);
+        color += k * trace(scene, &r, r_range, child, settings, ctx);
     }
     color
 }

@@ -26,6 +26,8 @@ pub struct RenderOptions<'a> {
     pub probes: Vec<(u32, u32)>,
     /// Counts finished rows, for a progress indicator; `None` for no progress.
     pub progress: Option<&'a AtomicUsize>,
+    /// Keep each pixel's ray count and deepest ray (for chapter 7's heat maps).
+    pub pixel_stats: bool,
 }
 
 impl Default for RenderOptions<'_> {
@@ -35,6 +37,7 @@ impl Default for RenderOptions<'_> {
             threads: 0,
             probes: Vec::new(),
             progress: None,
+            pixel_stats: false,
         }
     }
 }
@@ -55,6 +58,10 @@ pub struct Render {
     pub acne_pixels: u64,
     /// One per probe pixel, in the order asked.
     pub probes: Vec<PixelLog>,
+    /// Per pixel, row-major: rays traced (all kinds) and the deepest ray; empty unless
+    /// `RenderOptions::pixel_stats`.
+    pub pixel_rays: Vec<u32>,
+    pub pixel_depth: Vec<u32>,
     /// Wall-clock time of the render alone.
     pub seconds: f64,
     /// Worker threads actually used.
@@ -69,6 +76,8 @@ impl Render {
 
 struct Row {
     pixels: Vec<Vec3>,
+    pixel_rays: Vec<u32>,
+    pixel_depth: Vec<u32>,
     counts: RayCounts,
     max_depth_reached: u32,
     self_occluded_rays: u64,
@@ -90,6 +99,8 @@ where
     let render_row = |y: u32| -> Row {
         let mut row = Row {
             pixels: Vec::with_capacity(width as usize),
+            pixel_rays: Vec::new(),
+            pixel_depth: Vec::new(),
             counts: RayCounts::default(),
             max_depth_reached: 0,
             self_occluded_rays: 0,
@@ -111,34 +122,35 @@ where
             .collect();
         for x in 0..width {
             let probe = probes_in_row.iter().find(|&&i| options.probes[i].0 == x);
-            let color = match probe {
-                None => {
-                    let before = ctx.self_occluded;
-                    let color = shade_pixel(x, &mut ctx);
-                    row.acne_pixels += u64::from(ctx.self_occluded > before);
-                    color
-                }
-                Some(&index) => {
-                    let mut logging = TraceContext::logging();
-                    let color = shade_pixel(x, &mut logging);
-                    row.acne_pixels += u64::from(logging.self_occluded > 0);
-                    row.self_occluded_rays += logging.self_occluded;
-                    row.counts.add(&logging.counts);
-                    row.max_depth_reached = row.max_depth_reached.max(logging.max_depth_reached);
-                    let log = logging.log.unwrap_or_default();
-                    row.probes.push((
-                        index,
-                        PixelLog {
-                            x,
-                            y,
-                            samples: spp,
-                            color,
-                            log,
-                        },
-                    ));
-                    color
-                }
-            };
+            // A probe pixel gets a context of its own that logs every ray.
+            let mut logging = probe.map(|_| TraceContext::logging());
+            let c = logging.as_mut().unwrap_or(&mut ctx);
+            let (rays_before, occluded_before, depth_before) =
+                (c.counts.total(), c.self_occluded, c.max_depth_reached);
+            c.max_depth_reached = 0;
+            let color = shade_pixel(x, c);
+            row.acne_pixels += u64::from(c.self_occluded > occluded_before);
+            if options.pixel_stats {
+                row.pixel_rays.push((c.counts.total() - rays_before) as u32);
+                row.pixel_depth.push(c.max_depth_reached);
+            }
+            c.max_depth_reached = c.max_depth_reached.max(depth_before);
+            if let (Some(&index), Some(logging)) = (probe, logging) {
+                row.counts.add(&logging.counts);
+                row.self_occluded_rays += logging.self_occluded;
+                row.max_depth_reached = row.max_depth_reached.max(logging.max_depth_reached);
+                let log = logging.log.unwrap_or_default();
+                row.probes.push((
+                    index,
+                    PixelLog {
+                        x,
+                        y,
+                        samples: spp,
+                        color,
+                        log,
+                    },
+                ));
+            }
             row.pixels.push(color);
         }
         row.counts.add(&ctx.counts);
@@ -175,12 +187,16 @@ where
         self_occluded_rays: 0,
         acne_pixels: 0,
         probes: Vec::new(),
+        pixel_rays: Vec::new(),
+        pixel_depth: Vec::new(),
         seconds,
         threads,
     };
     let mut probes = Vec::new();
     for row in rows {
         render.pixels.extend(row.pixels);
+        render.pixel_rays.extend(row.pixel_rays);
+        render.pixel_depth.extend(row.pixel_depth);
         render.counts.add(&row.counts);
         render.self_occluded_rays += row.self_occluded_rays;
         render.acne_pixels += row.acne_pixels;

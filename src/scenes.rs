@@ -168,3 +168,65 @@ pub fn underwater() -> Scene {
     scene.diagram_cut = crate::scene::DiagramCut::Column;
     scene
 }
+
+/// Chapter 7: two facing mirrors of reflectance 0.9 with nothing at either end: a corridor of
+/// reflections that never ends, where only a stopping rule ends a ray.
+pub fn facing_mirrors() -> Scene {
+    let mut scene = mirrors();
+    scene.objects.retain(|o| o.name != "back wall");
+    for o in &mut scene.objects {
+        if o.name.ends_with("mirror") {
+            o.material = Material::mirror(Vec3::splat(0.9));
+        }
+    }
+    scene
+}
+
+/// Chapter 7: a closed model. The camera is inside a mirrored sphere (reflectance 0.9, radius
+/// 6) with a lamp and two coloured balls: no ray ever escapes, so every ray not stopped by a
+/// ball is stopped by a rule.
+pub fn mirrored_sphere() -> Scene {
+    let camera = CameraSettings::look_at(Vec3::new(0.0, 0.0, 4.0), Vec3::ZERO, 60.0);
+    Scene::new(camera, Vec3::ZERO)
+        .with(
+            "mirrored sphere",
+            Shape::Sphere(Sphere::new(Vec3::ZERO, 6.0)),
+            Material::mirror(Vec3::splat(0.9)),
+        )
+        .with(
+            "red ball",
+            Shape::Sphere(Sphere::new(Vec3::new(-1.5, -0.5, 0.0), 1.0)),
+            Material::plastic(Vec3::new(0.8, 0.18, 0.12)).with_shininess(60.0),
+        )
+        .with(
+            "blue ball",
+            Shape::Sphere(Sphere::new(Vec3::new(1.6, 0.4, -1.0), 0.8)),
+            Material::plastic(Vec3::new(0.15, 0.35, 0.85)).with_shininess(60.0),
+        )
+        .with_light(Vec3::new(0.0, 3.0, 2.0), Vec3::splat(0.9))
+}
+
+/// Chapter 7: nested glass. Three concentric glass shells (radius 1.6, 1.1, 0.6) on a checkered
+/// floor: every surface a ray meets spawns two rays, so a depth-only limit lets the tree grow
+/// as 2^depth.
+pub fn nested_glass() -> Scene {
+    use crate::refraction::index;
+    let camera = CameraSettings::look_at(Vec3::new(0.0, 1.6, 6.0), Vec3::new(0.0, 1.6, 0.0), 40.0);
+    let mut scene = Scene::new(camera, Vec3::new(0.62, 0.74, 0.92)).with(
+        "floor",
+        Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+        Material::matte(Vec3::splat(0.8)).checkered(Vec3::new(0.55, 0.12, 0.10), 0.5),
+    );
+    for (name, r) in [
+        ("outer glass", 1.6),
+        ("middle glass", 1.1),
+        ("inner glass", 0.6),
+    ] {
+        scene = scene.with(
+            name,
+            Shape::Sphere(Sphere::new(Vec3::new(0.0, 1.6, 0.0), r)),
+            Material::dielectric(index::GLASS),
+        );
+    }
+    scene.with_light(Vec3::new(-4.0, 7.0, 6.0), Vec3::splat(0.9))
+}

@@ -29,6 +29,8 @@ pub enum Stage {
     Reflection,
     /// Chapter 6: `trace` with refraction, total internal reflection and Fresnel.
     Refraction,
+    /// Chapter 7: `trace` stopped by depth, material and weight, with heat maps.
+    Termination,
 }
 
 pub use crate::reflection::TraceSettings;
@@ -53,9 +55,11 @@ impl Stage {
             Stage::Shadows => compute_image(camera, options, |ray, ctx| {
                 shading::trace_local(scene, ray, Some(settings.offset), ctx)
             }),
-            Stage::Reflection | Stage::Refraction => compute_image(camera, options, |ray, ctx| {
-                reflection::trace_primary(scene, ray, settings, ctx)
-            }),
+            Stage::Reflection | Stage::Refraction | Stage::Termination => {
+                compute_image(camera, options, |ray, ctx| {
+                    reflection::trace_primary(scene, ray, settings, ctx)
+                })
+            }
         }
     }
 
@@ -63,7 +67,20 @@ impl Stage {
     pub fn has_shadows(self) -> bool {
         match self {
             Stage::Rays | Stage::Intersection | Stage::Shading => false,
-            Stage::Shadows | Stage::Reflection | Stage::Refraction => true,
+            Stage::Shadows | Stage::Reflection | Stage::Refraction | Stage::Termination => true,
+        }
+    }
+
+    /// Does this stage write heat maps of depth and rays per pixel beside the image?
+    pub fn heat_maps(self) -> bool {
+        match self {
+            Stage::Termination => true,
+            Stage::Rays
+            | Stage::Intersection
+            | Stage::Shading
+            | Stage::Shadows
+            | Stage::Reflection
+            | Stage::Refraction => false,
         }
     }
 
@@ -79,7 +96,7 @@ impl Stage {
                 .map(|x| (x, probe.1))
                 .collect(),
             // One hit is the whole story: its vectors, its shadow rays, its ray tree.
-            Stage::Shading | Stage::Shadows | Stage::Reflection => Vec::new(),
+            Stage::Shading | Stage::Shadows | Stage::Reflection | Stage::Termination => Vec::new(),
             // A bundle: across the object the probe looks at, or down the probe's column.
             Stage::Refraction => bundle(scene, camera, probe),
         };
@@ -110,6 +127,15 @@ impl Stage {
                 let title =
                     format!("ch05 reflection — the ray tree of pixel ({x}, {y}), bounce by bounce");
                 diagram::section::draw(scene, camera, &render.probes, Labels::Weights, &title)
+            }
+            Stage::Termination => {
+                let (x, y) = render.probes.first().map_or((0, 0), |p| (p.x, p.y));
+                diagram::tree::draw(
+                    &render.probes,
+                    &format!(
+                        "ch07 termination — the ray tree of pixel ({x}, {y}), and where it was cut"
+                    ),
+                )
             }
             Stage::Refraction => {
                 let (x, y) = render.probes.first().map_or((0, 0), |p| (p.x, p.y));

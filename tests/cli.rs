@@ -8,13 +8,14 @@ use std::path::Path;
 
 use common::{run_chapter, run_into, scratch_dir};
 
-const CHAPTERS: [&str; 6] = [
+const CHAPTERS: [&str; 7] = [
     env!("CARGO_BIN_EXE_ch01_rays"),
     env!("CARGO_BIN_EXE_ch02_intersection"),
     env!("CARGO_BIN_EXE_ch03_shading"),
     env!("CARGO_BIN_EXE_ch04_shadows"),
     env!("CARGO_BIN_EXE_ch05_reflection"),
     env!("CARGO_BIN_EXE_ch06_refraction"),
+    env!("CARGO_BIN_EXE_ch07_termination"),
 ];
 
 /// Runs with outputs in `dir` plus `args`; returns (status, stdout, stderr).
@@ -60,7 +61,7 @@ fn bad_arguments_get_one_line_exit_2_and_no_file() {
         &["--frobnicate"],
         &["--max-depth", "-1"],
         &["--max-depth", "5000"],
-        &["--min-weight", "0.01"],
+        &["--min-weight", "2"],
         &["--json=yes"],
         &["--offset", "sideways"],
         &["--scene", "nowhere"],
@@ -105,7 +106,8 @@ fn an_option_a_chapter_does_not_use_is_rejected_not_ignored() {
             (&["--offset", "bound"][..], 4),
             (&["--max-depth", "3"], 5),
             (&["--fresnel", "exact"], 6),
-            (&["--min-weight", "0.01"], 8),
+            (&["--min-weight", "0.01"], 7),
+            (&["--material-stop", "off"], 7),
         ] {
             let dir = scratch_dir("unused_option");
             let (code, _, stderr) = run_in(
@@ -230,6 +232,11 @@ fn help_lists_the_options_this_chapter_uses_and_exits_0() {
             text.contains("--fresnel"),
             chapter >= 6,
             "{exe}: --fresnel belongs to the chapters with refraction"
+        );
+        assert_eq!(
+            text.contains("--min-weight"),
+            chapter >= 7,
+            "{exe}: --min-weight belongs to chapter 7"
         );
     }
 }

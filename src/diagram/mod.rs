@@ -12,12 +12,16 @@
 //! - [`section`]: chapter 2, objects cut by the plane of a pixel row, rays with their hit
 //!   points labelled with `t`, and misses; chapters 5 and 6, whole ray trees in that cut;
 //! - [`vectors`]: chapter 3, N, L, V and R at one hit, with the numbers of each term;
-//! - [`shadow_rays`]: chapter 4, the shadow rays of one hit, lit or blocked, with `t_max`.
+//! - [`shadow_rays`]: chapter 4, the shadow rays of one hit, lit or blocked, with `t_max`;
+//! - [`tree`]: chapter 7, one pixel's ray tree, with weights and the branches each rule cut;
+//! - [`heatmap`]: chapter 7, a per-pixel count (depth reached, rays traced) as a heat map.
 
 pub mod camera_fan;
+pub mod heatmap;
 pub mod section;
 pub mod shadow_rays;
 pub mod text;
+pub mod tree;
 pub mod vectors;
 
 use glam::{Vec2, Vec3};
@@ -159,6 +163,7 @@ pub type Area = (f32, f32, f32, f32);
 /// pixels, and the boxes of the labels placed so far (so new labels avoid them).
 pub struct Canvas {
     pixmap: Pixmap,
+    size: (u32, u32),
     area: Area,
     scale: f32,
     center_world: Vec2,
@@ -200,11 +205,18 @@ fn overlaps(a: &Area, b: &Area) -> bool {
 impl Canvas {
     /// A white canvas of [`SIZE`].
     pub fn new() -> Canvas {
-        let mut pixmap = Pixmap::new(SIZE.0, SIZE.1).expect("diagram size is non-zero");
+        Canvas::with_size(SIZE.0, SIZE.1)
+    }
+
+    /// A white canvas of `width × height` pixels (at least 1×1).
+    pub fn with_size(width: u32, height: u32) -> Canvas {
+        let (width, height) = (width.max(1), height.max(1));
+        let mut pixmap = Pixmap::new(width, height).expect("canvas size is at least 1×1");
         pixmap.fill(Color::WHITE);
         Canvas {
             pixmap,
-            area: (0.0, 0.0, SIZE.0 as f32, SIZE.1 as f32),
+            size: (width, height),
+            area: (0.0, 0.0, width as f32, height as f32),
             scale: 1.0,
             center_world: Vec2::ZERO,
             clip: None,
@@ -221,7 +233,7 @@ impl Canvas {
         self.scale = ((area.2 - area.0) / size.x).min((area.3 - area.1) / size.y);
         self.center_world = (min + max) * 0.5;
         self.area = area;
-        self.clip = Mask::new(SIZE.0, SIZE.1).map(|mut m| {
+        self.clip = Mask::new(self.size.0, self.size.1).map(|mut m| {
             if let Some(r) = Rect::from_ltrb(area.0, area.1, area.2, area.3) {
                 m.fill_path(
                     &PathBuilder::from_rect(r),
@@ -551,6 +563,21 @@ impl Canvas {
         self.reserve(Canvas::text_box(&label, LABEL_SIZE, at, Anchor::Center));
         self.reserve((x0, y - 8.0, x1, y + 2.0));
         self.text_px(&label, LABEL_SIZE, at, Anchor::Center, palette::BLACK);
+    }
+
+    /// Writes 8-bit RGB pixels straight into the canvas with their top-left corner at
+    /// `(x0, y0)` (for heat maps).
+    pub fn blit_rgb(&mut self, x0: u32, y0: u32, width: u32, height: u32, rgb: &[u8]) {
+        let stride = self.size.0;
+        let pixels = self.pixmap.pixels_mut();
+        for y in 0..height.min(self.size.1.saturating_sub(y0)) {
+            for x in 0..width.min(stride.saturating_sub(x0)) {
+                let i = ((y * width + x) * 3) as usize;
+                let (r, g, b) = (rgb[i], rgb[i + 1], rgb[i + 2]);
+                pixels[((y0 + y) * stride + x0 + x) as usize] =
+                    tiny_skia::ColorU8::from_rgba(r, g, b, 255).premultiply();
+            }
+        }
     }
 
     /// The finished diagram, with the placed labels drawn on top.

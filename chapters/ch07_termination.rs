@@ -1,0 +1,44 @@
+//! Chapter 7 — termination: fixed depth, material, and weight below a threshold.
+//!
+//! Read `docs/ch07_termination.md` and `src/reflection.rs`. The image is a corridor of facing
+//! mirrors (or, with `--scene`, the inside of a mirrored sphere, or nested glass); heat maps
+//! of the depth reached and the rays traced per pixel are written beside it; the diagram is
+//! one pixel's ray tree with the branches each rule cut.
+//!
+//!     cargo run --bin ch07_termination
+//!     cargo run --bin ch07_termination -- --scene nested_glass --min-weight 0 --max-depth 8
+
+use std::process::ExitCode;
+
+use whitted::app::{self, Chapter};
+use whitted::cli::Uses;
+use whitted::scenes;
+use whitted::stage::{Stage, TraceSettings};
+
+fn main() -> ExitCode {
+    app::main(&Chapter {
+        name: "ch07_termination",
+        title: "termination: fixed depth, material stopping, and the weight rule",
+        stage: Stage::Termination,
+        scenes: &[
+            ("facing_mirrors", scenes::facing_mirrors),
+            ("closed", scenes::mirrored_sphere),
+            ("nested_glass", scenes::nested_glass),
+        ],
+        // All three rules: weight below 0.01 (the course's threshold), the material, and a
+        // depth of 64 as a backstop only.
+        settings: TraceSettings {
+            max_depth: 64,
+            min_weight: 0.01,
+            ..TraceSettings::DEFAULT
+        },
+        // Pixel (400, 96) at 640×480: up the corridor between the mirrors, 43 bounces.
+        probe: (0.625, 0.2),
+        uses: Uses {
+            offset: true,
+            max_depth: true,
+            min_weight: true,
+            fresnel: true,
+        },
+    })
+}
