@@ -38,6 +38,7 @@
 //! | [`diagram`] | ray diagrams drawn with tiny-skia from a [`raylog::RayLog`] | all |
 //! | [`output`] | linear → sRGB, PNG written whole or not at all | all |
 //! | [`metrics`] | RMSE, PSNR and largest error of an image against a reference | all |
+//! | [`plot`], [`report`] | the speed-against-error report and its plots | all |
 //! | [`cli`], [`app`] | the command line every chapter binary shares | all |
 
 // `!(x > 0.0)` is written on purpose throughout: unlike `x <= 0.0` it is true for NaN, so a
@@ -52,11 +53,13 @@ pub mod diagram;
 pub mod intersection;
 pub mod metrics;
 pub mod output;
+pub mod plot;
 pub mod ray;
 pub mod raylog;
 pub mod reflection;
 pub mod refraction;
 pub mod render;
+pub mod report;
 pub mod scene;
 pub mod scenes;
 pub mod shading;

@@ -198,6 +198,30 @@ impl Scene {
         self
     }
 
+    /// The same scene `scale` times larger and moved by `offset`: every shape, light and the
+    /// camera. Lights do not fall off with distance, so the picture stays the same; only the
+    /// numbers grow (for testing the ray offsets at other scales).
+    pub fn scaled_and_moved(mut self, scale: f32, offset: Vec3) -> Scene {
+        let map = |p: Vec3| p * scale + offset;
+        for object in &mut self.objects {
+            match &mut object.shape {
+                Shape::Sphere(s) => {
+                    s.center = map(s.center);
+                    s.radius *= scale;
+                }
+                Shape::Plane(p) => p.point = map(p.point),
+            }
+            if let Some(c) = &mut object.material.checker {
+                c.size *= scale;
+            }
+        }
+        for light in &mut self.lights {
+            light.position = map(light.position);
+        }
+        self.camera.position = map(self.camera.position);
+        self
+    }
+
     /// Adds a point light.
     pub fn with_light(mut self, position: Vec3, color: Vec3) -> Scene {
         self.lights.push(PointLight { position, color });

@@ -1,0 +1,73 @@
+//! The speed-against-error report: its quick mode runs, covers every knob, draws its plots,
+//! and the binary writes whole files and refuses bad arguments.
+
+mod common;
+
+use common::scratch_dir;
+use whitted::report::{Size, run};
+
+#[test]
+fn the_quick_report_covers_every_knob() {
+    let report = run(Size::QUICK);
+    for section in [
+        "## Termination: depth against weight",
+        "### facing mirrors",
+        "### inside a mirrored sphere (closed)",
+        "### nested glass",
+        "## Rays per pixel",
+        "## Ray–sphere: stable against textbook",
+        "## Where spawned rays start",
+        "## Fresnel: exact against Schlick",
+        "## f32 against f64",
+        "## What each chapter uses, and why",
+    ] {
+        assert!(
+            report.markdown.contains(section),
+            "the report lacks {section:?}"
+        );
+    }
+    // One plot per termination scene and one for rays per pixel, each a real picture.
+    assert_eq!(report.figures.len(), 4);
+    for (name, pixmap) in &report.figures {
+        assert!(
+            report.markdown.contains(&format!("images/{name}")),
+            "{name} is not shown in the report"
+        );
+        let ink = pixmap.pixels().iter().filter(|p| p.red() < 128).count();
+        assert!(ink > 1000, "{name} is nearly blank");
+    }
+    // Every table has its Pareto front marked, and no error is NaN.
+    assert!(report.markdown.contains('★'));
+    assert!(!report.markdown.contains("NaN"));
+}
+
+#[test]
+fn the_report_binary_writes_its_files_and_refuses_bad_arguments() {
+    let exe = env!("CARGO_BIN_EXE_report");
+    let dir = scratch_dir("report_binary");
+    let out = dir.join("speed.md");
+    let run = std::process::Command::new(exe)
+        .args(["--quick", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert!(
+        std::fs::read_to_string(&out)
+            .unwrap()
+            .starts_with("# Speed against error")
+    );
+    assert!(dir.join("images/report-spp.png").is_file());
+    for bad in [&["--frobnicate"][..], &["--out", "x.txt"], &["--out"]] {
+        let run = std::process::Command::new(exe).args(bad).output().unwrap();
+        assert_eq!(run.status.code(), Some(2), "{bad:?}");
+        assert_eq!(
+            String::from_utf8_lossy(&run.stderr).lines().count(),
+            1,
+            "{bad:?}: one line"
+        );
+    }
+}
