@@ -31,7 +31,7 @@
 
 use glam::Vec3;
 
-use crate::intersection::{Hit, Shape, any_hit};
+use crate::intersection::{Hit, Shape, any_hit, hit_on};
 use crate::ray::{Ray, RayKind, TRange};
 use crate::raylog::TraceContext;
 use crate::scene::Scene;
@@ -163,16 +163,22 @@ pub fn in_shadow(
     let (ray, range) = spawn_ray_to(hit, light, policy);
     let blocker = any_hit(scene, &ray, range);
     let impossible = hit.front_face || matches!(scene.objects[hit.object].shape, Shape::Plane(_));
-    if impossible && blocker.is_some_and(|b| b.object == hit.object) {
+    if impossible && blocker.is_some_and(|(object, _)| object == hit.object) {
         ctx.self_occluded += 1;
     }
+    // The blocker's full hit, for the log only.
+    let blocker_hit = if ctx.log.is_some() {
+        blocker.map(|(object, t)| hit_on(scene, &ray, object, t))
+    } else {
+        None
+    };
     ctx.record(
         RayKind::Shadow,
         depth,
         parent,
         &ray,
         range,
-        blocker.as_ref(),
+        blocker_hit.as_ref(),
     );
     blocker.is_some()
 }

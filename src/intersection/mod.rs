@@ -70,6 +70,14 @@ impl Shape {
         }
     }
 
+    /// Only the `t` of the nearest hit in `range` (no normal): the searches' inner loop.
+    pub fn hit_t(&self, ray: &Ray, range: TRange, formula: SphereFormula) -> Option<f32> {
+        match self {
+            Shape::Sphere(s) => s.hit_t(ray, range, formula),
+            Shape::Plane(p) => p.hit_t(ray, range),
+        }
+    }
+
     /// The surface point where `ray` meets the shape at `t`, moved onto the surface and with
     /// its error bound (see [`Sphere::surface_at`], [`Plane::surface_at`]).
     pub fn surface_at(&self, ray: &Ray, t: f32) -> SurfacePoint {
@@ -113,20 +121,20 @@ impl Hit {
 // ANCHOR: closest_hit
 /// The closest hit of `ray` among all objects of `scene`, with `t` in `range`.
 pub fn closest_hit(scene: &Scene, ray: &Ray, range: TRange) -> Option<Hit> {
-    let mut best: Option<(usize, ShapeHit)> = None;
+    let mut best: Option<(usize, f32)> = None;
     let mut range = range;
     for (index, object) in scene.objects.iter().enumerate() {
-        if let Some(h) = object.shape.intersect(ray, range, scene.sphere_formula) {
+        if let Some(t) = object.shape.hit_t(ray, range, scene.sphere_formula) {
             // A closer hit: only hits nearer than this one can beat it now.
-            range.max = h.t;
-            best = Some((index, h));
+            range.max = t;
+            best = Some((index, t));
         }
     }
-    let (object, h) = best?;
-    // Only the winner pays for an accurate hit point.
-    let surface = scene.objects[object].shape.surface_at(ray, h.t);
+    let (object, t) = best?;
+    // Only the winner pays for its normal and an accurate hit point.
+    let surface = scene.objects[object].shape.surface_at(ray, t);
     Some(Hit {
-        t: h.t,
+        t,
         point: surface.point,
         normal: surface.normal,
         error: surface.error,
@@ -138,23 +146,29 @@ pub fn closest_hit(scene: &Scene, ray: &Ray, range: TRange) -> Option<Hit> {
 
 // ANCHOR: any_hit
 /// *Some* hit of `ray` with `t` in `range`, not necessarily the closest: enough to know that
-/// something is in the way (shadow rays). It stops at the first object that reports a hit.
-/// The returned hit's point is plain `o + t·d`, with no error bound: it is for logs and
-/// diagrams, not for spawning rays.
-pub fn any_hit(scene: &Scene, ray: &Ray, range: TRange) -> Option<Hit> {
+/// something is in the way (shadow rays). It stops at the first object that reports a hit,
+/// and returns that object's index and the hit's `t`.
+pub fn any_hit(scene: &Scene, ray: &Ray, range: TRange) -> Option<(usize, f32)> {
     scene.objects.iter().enumerate().find_map(|(object, o)| {
-        let h = o.shape.intersect(ray, range, scene.sphere_formula)?;
-        Some(Hit {
-            t: h.t,
-            point: ray.at(h.t),
-            normal: h.normal,
-            error: Vec3::ZERO,
-            front_face: ray.dir.dot(h.normal) < 0.0,
-            object,
-        })
+        o.shape
+            .hit_t(ray, range, scene.sphere_formula)
+            .map(|t| (object, t))
     })
 }
 // ANCHOR_END: any_hit
+
+/// The full [`Hit`] of `ray` on object `object` at `t` (for logs and diagrams).
+pub fn hit_on(scene: &Scene, ray: &Ray, object: usize, t: f32) -> Hit {
+    let surface = scene.objects[object].shape.surface_at(ray, t);
+    Hit {
+        t,
+        point: surface.point,
+        normal: surface.normal,
+        error: surface.error,
+        front_face: ray.dir.dot(surface.normal) < 0.0,
+        object,
+    }
+}
 
 // ANCHOR: trace_first_hit
 /// Chapter 2's `trace()`: follow a primary ray to its first hit and show *which object* it

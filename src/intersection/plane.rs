@@ -48,8 +48,8 @@ impl Plane {
     }
 
     // ANCHOR: plane_intersect
-    /// The hit with `t` strictly inside `range`, or `None` (parallel rays never hit).
-    pub fn intersect(&self, ray: &Ray, range: TRange) -> Option<ShapeHit> {
+    /// The `t` of the hit strictly inside `range`, or `None` (parallel rays never hit).
+    pub fn hit_t(&self, ray: &Ray, range: TRange) -> Option<f32> {
         // How fast the ray approaches the plane; zero when it runs parallel.
         let denom = self.normal.dot(ray.dir);
         if denom == 0.0 {
@@ -57,10 +57,16 @@ impl Plane {
         }
         // t = n·(p₀ − o) / (n·d).
         let t = self.normal.dot(self.point - ray.origin) / denom;
-        range.surrounds(t).then_some(ShapeHit {
+        range.surrounds(t).then_some(t)
+    }
+    // ANCHOR_END: plane_intersect
+
+    /// The hit with `t` strictly inside `range`, with the plane's normal.
+    pub fn intersect(&self, ray: &Ray, range: TRange) -> Option<ShapeHit> {
+        let t = self.hit_t(ray, range)?;
+        Some(ShapeHit {
             t,
             normal: self.normal,
         })
     }
-    // ANCHOR_END: plane_intersect
 }

@@ -56,21 +56,27 @@ impl Sphere {
 
     /// The nearest hit with `t` strictly inside `range`, and the outward normal there.
     pub fn intersect(&self, ray: &Ray, range: TRange, formula: SphereFormula) -> Option<ShapeHit> {
+        let t = self.hit_t(ray, range, formula)?;
+        let normal = (ray.at(t) - self.center) / self.radius;
+        Some(ShapeHit { t, normal })
+    }
+
+    /// Only the `t` of the nearest hit in `range`: what the closest-hit and any-hit searches
+    /// need of every candidate (the winner's normal is worked out once, afterwards).
+    pub fn hit_t(&self, ray: &Ray, range: TRange, formula: SphereFormula) -> Option<f32> {
         let roots = match formula {
             SphereFormula::Stable => self.roots_stable(ray),
             SphereFormula::Textbook => self.roots_textbook(ray),
         };
         let (t0, t1) = roots?;
         // The first root inside the range: t0 when in front, t1 when the origin is inside.
-        let t = if range.surrounds(t0) {
-            t0
+        if range.surrounds(t0) {
+            Some(t0)
         } else if range.surrounds(t1) {
-            t1
+            Some(t1)
         } else {
-            return None;
-        };
-        let normal = (ray.at(t) - self.center) / self.radius;
-        Some(ShapeHit { t, normal })
+            None
+        }
     }
 
     // ANCHOR: surface_at_sphere
