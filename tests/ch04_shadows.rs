@@ -17,7 +17,7 @@ use whitted::ray::{Ray, TRange};
 use whitted::raylog::TraceContext;
 use whitted::scene::{Material, Scene};
 use whitted::shading::direct_illumination;
-use whitted::shadows::{FIXED_T_MIN, OffsetPolicy, in_shadow, offset_ray_origin};
+use whitted::shadows::{FIXED_T_MIN, OffsetPolicy, in_shadow, offset_ray_origin, spawn_ray};
 
 const EXE: &str = env!("CARGO_BIN_EXE_ch04_shadows");
 const POLICIES: [OffsetPolicy; 3] = [
@@ -222,33 +222,6 @@ struct Outcome {
     shell: bool,
 }
 
-/// Origin and range of a ray spawned from `hit` in direction `dir` under `policy`.
-fn spawn(hit: &Hit, dir: Vec3, policy: OffsetPolicy) -> (Ray, TRange) {
-    match policy {
-        OffsetPolicy::None => (
-            Ray {
-                origin: hit.point,
-                dir,
-            },
-            TRange::FORWARD,
-        ),
-        OffsetPolicy::FixedTMin(eps) => (
-            Ray {
-                origin: hit.point,
-                dir,
-            },
-            TRange::new(eps, f32::INFINITY),
-        ),
-        OffsetPolicy::ErrorBound => (
-            Ray {
-                origin: offset_ray_origin(hit, dir),
-                dir,
-            },
-            TRange::FORWARD,
-        ),
-    }
-}
-
 /// From `n` random hit points on a sphere of `radius` centred `distance` from the origin:
 /// rays into the outer hemisphere (they must never hit the sphere again), and rays that go
 /// on through a thin shell, the same sphere with a second, inner wall `gap` inside it (they
@@ -291,7 +264,7 @@ fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed:
         if d.dot(hit.normal) < 0.0 {
             d = -d;
         }
-        let (r, range) = spawn(&hit, d, policy);
+        let (r, range) = spawn_ray(&hit, d, policy);
         out.self_hits += usize::from(outer.intersect(&r, range, SphereFormula::Stable).is_some());
         // On into the shell: the inner wall must come before anything else.
         if !shell {
@@ -299,7 +272,7 @@ fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed:
         }
         // Going inwards, the ray must meet the inner wall from outside (its front face);
         // meeting it from inside means the near wall was skipped and this is the far side.
-        let (r, range) = spawn(&hit, ray.dir, policy);
+        let (r, range) = spawn_ray(&hit, ray.dir, policy);
         let to_inner = inner
             .intersect(&r, range, SphereFormula::Stable)
             .map(|h| (h.t, r.dir.dot(h.normal) < 0.0));

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, Rng, assert_matches_reference, render_chapter};
+use common::{IMAGE_TOLERANCE, Rng, assert_matches_reference, facing_mirrors, render_chapter};
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
 use whitted::intersection::{Plane, Shape, Sphere};
@@ -43,28 +43,6 @@ fn reflect_keeps_length_and_angle_and_undoes_itself() {
         worst_twice <= 2e-6,
         "reflect(reflect(l)) ≠ l by {worst_twice:e}"
     );
-}
-
-/// Two mirrors facing each other, at z = 0 and z = 10, seen along −z from between them.
-/// Each returns the constant `a` (its ambient term; no lights, no diffuse) and reflects `ρ`.
-fn facing_mirrors(a: f32, rho: f32) -> Scene {
-    let m = Material {
-        ambient: a,
-        diffuse: 0.0,
-        specular: 0.0,
-        reflectance: Vec3::splat(rho),
-        ..Material::matte(Vec3::ONE)
-    };
-    Scene::new(
-        CameraSettings::look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 45.0),
-        Vec3::ZERO,
-    )
-    .with("near", Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Z)), m)
-    .with(
-        "far",
-        Shape::Plane(Plane::new(Vec3::new(0.0, 0.0, 10.0), -Vec3::Z)),
-        m,
-    )
 }
 
 #[test]

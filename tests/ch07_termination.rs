@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, assert_matches_reference, render_chapter};
+use common::{IMAGE_TOLERANCE, assert_matches_reference, facing_mirrors, render_chapter};
 use whitted::Vec3;
 use whitted::app::beside;
 use whitted::camera::CameraSettings;
@@ -19,27 +19,6 @@ use whitted::scene::{Material, Scene};
 use whitted::scenes;
 
 const EXE: &str = env!("CARGO_BIN_EXE_ch07_termination");
-
-/// Two facing mirrors of reflectance ρ whose only light is a constant `a` per bounce.
-fn facing_mirrors(a: f32, rho: f32) -> Scene {
-    let m = Material {
-        ambient: a,
-        diffuse: 0.0,
-        specular: 0.0,
-        reflectance: Vec3::splat(rho),
-        ..Material::matte(Vec3::ONE)
-    };
-    Scene::new(
-        CameraSettings::look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 45.0),
-        Vec3::ZERO,
-    )
-    .with("near", Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Z)), m)
-    .with(
-        "far",
-        Shape::Plane(Plane::new(Vec3::new(0.0, 0.0, 10.0), -Vec3::Z)),
-        m,
-    )
-}
 
 fn between_the_mirrors(scene: &Scene, settings: TraceSettings) -> (Vec3, TraceContext) {
     let mut ctx = TraceContext::counting();

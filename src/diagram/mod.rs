@@ -609,6 +609,34 @@ pub fn probe_and_ray(probes: &[PixelLog]) -> Option<(&PixelLog, Ray)> {
     Some((probe, probe.log.nodes.first()?.ray))
 }
 
+/// For the diagrams about one hit: titles the canvas and returns the probe pixel, its
+/// primary ray and that ray's hit. `None` when there is nothing to draw; when the ray hit
+/// nothing, the canvas says so and how to pick another pixel.
+pub fn probe_hit<'a>(
+    canvas: &mut Canvas,
+    probes: &'a [PixelLog],
+    title: impl Fn(&PixelLog) -> String,
+) -> Option<(
+    &'a PixelLog,
+    &'a crate::raylog::RayNode,
+    crate::intersection::Hit,
+)> {
+    let probe = probes.first()?;
+    let primary = probe.log.nodes.first()?;
+    canvas.title(&title(probe));
+    let Some(hit) = primary.hit else {
+        canvas.text_px(
+            "This pixel's ray hits nothing; choose another with --explain X,Y.",
+            LABEL_SIZE,
+            Vec2::new(40.0, 120.0),
+            Anchor::Left,
+            palette::BLACK,
+        );
+        return None;
+    };
+    Some((probe, primary, hit))
+}
+
 /// A colour for an object in a diagram: its material colour, lightened, as tiny-skia wants it.
 pub fn tint(linear: Vec3, lighten: f32) -> Color {
     let c = linear.clamp(Vec3::ZERO, Vec3::ONE);

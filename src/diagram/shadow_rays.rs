@@ -19,24 +19,13 @@ const PLOT: Area = (24.0, 56.0, 800.0, 780.0);
 
 pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
     let mut canvas = Canvas::new();
-    let Some(probe) = probes.first() else {
-        return canvas.into_pixmap();
+    let title = |p: &PixelLog| {
+        format!(
+            "ch04 shadows — the shadow rays where pixel ({}, {}) hits",
+            p.x, p.y
+        )
     };
-    let Some(primary) = probe.log.nodes.first() else {
-        return canvas.into_pixmap();
-    };
-    canvas.title(&format!(
-        "ch04 shadows — the shadow rays where pixel ({}, {}) hits",
-        probe.x, probe.y
-    ));
-    let Some(hit) = primary.hit else {
-        canvas.text_px(
-            "This pixel's ray hits nothing; choose another with --explain X,Y.",
-            LABEL_SIZE,
-            Vec2::new(40.0, 120.0),
-            Anchor::Left,
-            palette::BLACK,
-        );
+    let Some((probe, _, hit)) = super::probe_hit(&mut canvas, probes, title) else {
         return canvas.into_pixmap();
     };
     let shadow: Vec<_> = probe

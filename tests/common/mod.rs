@@ -190,3 +190,29 @@ impl Rng {
         glam::DVec3::new(s * phi.cos(), s * phi.sin(), z)
     }
 }
+
+/// Two mirrors facing each other, at z = 0 and z = 10, seen along −z from between them.
+/// Each returns the constant `a` (its ambient term; no lights, no diffuse) and reflects `ρ`:
+/// the closed-form scene of chapters 5 and 7.
+pub fn facing_mirrors(a: f32, rho: f32) -> whitted::scene::Scene {
+    use whitted::Vec3;
+    use whitted::intersection::{Plane, Shape};
+    use whitted::scene::{Material, Scene};
+    let m = Material {
+        ambient: a,
+        diffuse: 0.0,
+        specular: 0.0,
+        reflectance: Vec3::splat(rho),
+        ..Material::matte(Vec3::ONE)
+    };
+    Scene::new(
+        whitted::camera::CameraSettings::look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 45.0),
+        Vec3::ZERO,
+    )
+    .with("near", Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Z)), m)
+    .with(
+        "far",
+        Shape::Plane(Plane::new(Vec3::new(0.0, 0.0, 10.0), -Vec3::Z)),
+        m,
+    )
+}
