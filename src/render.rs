@@ -74,8 +74,8 @@ impl Render {
     }
 }
 
+/// What one row reports besides its pixels (which it writes in place).
 struct Row {
-    pixels: Vec<Vec3>,
     pixel_rays: Vec<u32>,
     pixel_depth: Vec<u32>,
     counts: RayCounts,
@@ -96,9 +96,8 @@ where
     F: Fn(&Ray, &mut TraceContext) -> Vec3 + Sync,
 {
     let (width, height, spp) = (camera.width, camera.height, options.spp.max(1));
-    let render_row = |y: u32| -> Row {
+    let render_row = |y: u32, pixels: &mut [Vec3]| -> Row {
         let mut row = Row {
-            pixels: Vec::with_capacity(width as usize),
             pixel_rays: Vec::new(),
             pixel_depth: Vec::new(),
             counts: RayCounts::default(),
@@ -151,7 +150,7 @@ where
                     },
                 ));
             }
-            row.pixels.push(color);
+            pixels[x as usize] = color;
         }
         row.counts.add(&ctx.counts);
         row.self_occluded_rays += ctx.self_occluded;
@@ -163,16 +162,31 @@ where
     };
 
     let start = Instant::now();
-    // Parallel over rows; `collect` keeps them in order. Without a pool, serially.
+    // Parallel over rows, each written in place into the one image buffer; `collect` keeps
+    // the rows' reports in order. Without a pool, serially.
+    let mut pixels = vec![Vec3::ZERO; width as usize * height as usize];
+    let rows_of = |pixels: &mut [Vec3]| {
+        pixels
+            .chunks_mut(width as usize)
+            .enumerate()
+            .map(|(y, p)| render_row(y as u32, p))
+            .collect::<Vec<Row>>()
+    };
     let (rows, threads): (Vec<Row>, usize) = match rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads)
         .build()
     {
         Ok(pool) => (
-            pool.install(|| (0..height).into_par_iter().map(render_row).collect()),
+            pool.install(|| {
+                pixels
+                    .par_chunks_mut(width as usize)
+                    .enumerate()
+                    .map(|(y, p)| render_row(y as u32, p))
+                    .collect()
+            }),
             pool.current_num_threads(),
         ),
-        Err(_) => ((0..height).map(render_row).collect(), 1),
+        Err(_) => (rows_of(&mut pixels), 1),
     };
     let seconds = start.elapsed().as_secs_f64();
     // ANCHOR_END: compute_image
@@ -181,7 +195,7 @@ where
         width,
         height,
         spp,
-        pixels: Vec::with_capacity(width as usize * height as usize),
+        pixels,
         counts: RayCounts::default(),
         max_depth_reached: 0,
         self_occluded_rays: 0,
@@ -194,7 +208,6 @@ where
     };
     let mut probes = Vec::new();
     for row in rows {
-        render.pixels.extend(row.pixels);
         render.pixel_rays.extend(row.pixel_rays);
         render.pixel_depth.extend(row.pixel_depth);
         render.counts.add(&row.counts);
