@@ -382,3 +382,50 @@ fn images_and_diagram_match_the_references() {
     let (naive, _, _) = render_chapter(EXE, "ch04_images_naive", &["--offset", "none"]);
     assert_matches_reference(&naive, "ch04_shadows-naive", IMAGE_TOLERANCE);
 }
+
+#[test]
+fn the_error_bound_picture_does_not_depend_on_the_scenes_scale() {
+    // Lights do not fall off with distance, so chapter 4's scene made 1000× larger and moved
+    // 1e4 away is the same picture with larger numbers. With the error-bound offset it must
+    // stay the same: no acne, and within half a level RMSE. Measured here: identical (RMSE 0);
+    // the bound leaves room for a few silhouette pixels that another platform's rounding
+    // could flip. With the fixed t_min it must not stay the same: acne appears.
+    use whitted::camera::Camera;
+    use whitted::metrics::image_error;
+    use whitted::output::to_srgb8;
+    use whitted::reflection::TraceSettings;
+    use whitted::render::RenderOptions;
+    use whitted::stage::Stage;
+    let render = |scene: &Scene, offset| {
+        let camera = Camera::new(&scene.camera, 160, 120).unwrap();
+        let r = Stage::Shadows.render(
+            scene,
+            &camera,
+            &RenderOptions::default(),
+            &TraceSettings {
+                offset,
+                ..TraceSettings::DEFAULT
+            },
+        );
+        (to_srgb8(r.width, r.height, &r.pixels), r.acne_pixels)
+    };
+    let near = whitted::scenes::lit_spheres();
+    let far = near
+        .clone()
+        .scaled_and_moved(1000.0, Vec3::new(1e4, 0.0, -1e4));
+    let (a, acne_near) = render(&near, OffsetPolicy::ErrorBound);
+    let (b, acne_far) = render(&far, OffsetPolicy::ErrorBound);
+    let e = image_error(&a, &b).unwrap();
+    assert_eq!((acne_near, acne_far), (0, 0));
+    assert!(
+        e.rmse < 0.5,
+        "the scaled scene differs by {} levels RMSE (max {})",
+        e.rmse,
+        e.max
+    );
+    let (_, fixed_far) = render(&far, OffsetPolicy::FixedTMin(FIXED_T_MIN));
+    assert!(
+        fixed_far > 100,
+        "the fixed t_min should show acne at this scale, showed {fixed_far} pixels"
+    );
+}

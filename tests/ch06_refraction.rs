@@ -393,7 +393,7 @@ fn under_water_rays_past_the_critical_angle_reflect_totally() {
         ],
     );
     assert!(
-        steep.contains("refraction ray"),
+        steep.contains("refraction ray from"),
         "a steep ray should leave the water:\n{steep}"
     );
     assert!(

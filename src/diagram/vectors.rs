@@ -30,6 +30,29 @@ fn any_perpendicular(n: Vec3) -> Vec3 {
     n.any_orthonormal_vector()
 }
 
+/// An arc of `radius` pixels around the hit point between the directions `a` and `b`, with
+/// `text` placed outside its middle (`offsets` gets the side the middle faces).
+fn angle_mark(
+    canvas: &mut Canvas,
+    (a, b): (Vec2, Vec2),
+    radius: f32,
+    pen: Pen,
+    text: &str,
+    offsets: impl Fn(Anchor) -> Vec<(Vec2, Anchor)>,
+) {
+    let angle = |w: Vec2| w.y.atan2(w.x);
+    let (a, b) = (angle(a), angle(b));
+    canvas.arc(Vec2::ZERO, radius, a.min(b), a.max(b), pen);
+    let mid = 0.5 * (a + b);
+    let at = Vec2::new(mid.cos(), mid.sin()) * (radius + 12.0) / canvas.scale();
+    let side = if mid.cos() >= 0.0 {
+        Anchor::Left
+    } else {
+        Anchor::Right
+    };
+    canvas.label(text, at, &offsets(side), pen.color);
+}
+
 pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
     let mut canvas = Canvas::new();
     let title = |p: &PixelLog| {
@@ -164,60 +187,28 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
         // θ between N and L; α between R and V (true 3-D angles).
         let theta = note.n_dot_l.clamp(-1.0, 1.0).acos().to_degrees();
         let alpha = note.r_dot_v.clamp(-1.0, 1.0).acos().to_degrees();
-        let radius = 70.0 + 34.0 * k as f32;
-        let angle = |w: Vec2| w.y.atan2(w.x);
-        let (a_n, a_l) = (angle(p(n)), angle(l));
-        canvas.arc(
-            Vec2::ZERO,
-            radius,
-            a_n.min(a_l),
-            a_n.max(a_l),
+        angle_mark(
+            &mut canvas,
+            (p(n), l),
+            70.0 + 34.0 * k as f32,
             Pen::solid(color, 1.5),
-        );
-        let mid = 0.5 * (a_n + a_l);
-        let at = Vec2::new(mid.cos(), mid.sin()) * (radius + 12.0) / canvas.scale();
-        canvas.label(
             &format!("θ{} {theta:.1}°", note.light),
-            at,
-            &[
-                (
-                    Vec2::ZERO,
-                    if mid.cos() >= 0.0 {
-                        Anchor::Left
-                    } else {
-                        Anchor::Right
-                    },
-                ),
-                (Vec2::new(0.0, -18.0), Anchor::Center),
-            ],
-            color,
+            |side| vec![(Vec2::ZERO, side), (Vec2::new(0.0, -18.0), Anchor::Center)],
         );
-        let (a_r, a_v) = (angle(r), angle(p(v)));
-        let radius = 150.0 + 34.0 * k as f32;
-        canvas.arc(
-            Vec2::ZERO,
-            radius,
-            a_r.min(a_v),
-            a_r.max(a_v),
+        angle_mark(
+            &mut canvas,
+            (r, p(v)),
+            150.0 + 34.0 * k as f32,
             Pen::dashed(color, 1.5),
-        );
-        let mid = 0.5 * (a_r + a_v);
-        let at = Vec2::new(mid.cos(), mid.sin()) * (radius + 12.0) / canvas.scale();
-        let side = if mid.cos() >= 0.0 {
-            Anchor::Left
-        } else {
-            Anchor::Right
-        };
-        canvas.label(
             &format!("α{} {alpha:.1}°", note.light),
-            at,
-            &[
-                (Vec2::ZERO, side),
-                (Vec2::new(0.0, 18.0), side),
-                (Vec2::new(0.0, -18.0), side),
-                (Vec2::new(0.0, 36.0), side),
-            ],
-            color,
+            |side| {
+                vec![
+                    (Vec2::ZERO, side),
+                    (Vec2::new(0.0, 18.0), side),
+                    (Vec2::new(0.0, -18.0), side),
+                    (Vec2::new(0.0, 36.0), side),
+                ]
+            },
         );
     }
     canvas.dot(Vec2::ZERO, 6.0, palette::BLACK);
