@@ -12,7 +12,7 @@ use crate::cli::{self, Command, Options, Uses};
 use crate::diagram;
 use crate::output::{self, PngColor};
 use crate::raylog;
-use crate::render::{Render, RenderOptions};
+use crate::render::{PixelStats, Render, RenderOptions};
 use crate::scene::Scene;
 use crate::stage::{Stage, TraceSettings};
 
@@ -100,9 +100,15 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         .explain
         .unwrap_or_else(|| chapter.default_probe(options.width, options.height));
 
-    let render = render_with_progress(chapter, &scene, &camera, &options, probe);
+    let mut render = render_with_progress(chapter, &scene, &camera, &options, probe);
 
-    let image = output::to_srgb8(render.width, render.height, &render.pixels);
+    // Each large buffer is dropped as soon as it is written, so that no two are held at
+    // once (peak memory at 1920×1080: docs/performance.md).
+    let image = output::to_srgb8(
+        render.width,
+        render.height,
+        &std::mem::take(&mut render.pixels),
+    );
     if let Err(e) = output::write_png_atomic(
         &options.out,
         image.width,
@@ -117,6 +123,8 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         );
         return ExitCode::FAILURE;
     }
+    let nonfinite_pixels = image.nonfinite_pixels;
+    drop(image);
     let pixmap = chapter.stage.diagram(&scene, &camera, &render);
     if let Err(e) = diagram::write(&pixmap, &options.diagram) {
         eprintln!(
@@ -126,25 +134,20 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         );
         return ExitCode::FAILURE;
     }
+    drop(pixmap);
     // Chapter 7: heat maps of the depth reached and the rays traced, beside the image.
     let mut heat_maps = Vec::new();
     if chapter.stage.heat_maps() {
-        for (suffix, values, title, unit) in [
-            (
-                "depth",
-                &render.pixel_depth,
-                "depth reached per pixel",
-                "bounces",
-            ),
-            (
-                "rays",
-                &render.pixel_rays,
-                "rays traced per pixel (all kinds)",
-                "rays",
-            ),
+        type Field = fn(&PixelStats) -> u32;
+        let depth: Field = |s| s.depth;
+        let rays: Field = |s| s.rays;
+        for (suffix, field, title, unit) in [
+            ("depth", depth, "depth reached per pixel", "bounces"),
+            ("rays", rays, "rays traced per pixel (all kinds)", "rays"),
         ] {
+            let values: Vec<u32> = render.pixel_stats.iter().map(field).collect();
             let path = beside(&options.out, suffix);
-            let map = diagram::heatmap::draw(values, render.width, render.height, title, unit);
+            let map = diagram::heatmap::draw(&values, render.width, render.height, title, unit);
             if let Err(e) = diagram::write(&map, &path) {
                 eprintln!("{}: could not write {}: {e}", chapter.name, path.display());
                 return ExitCode::FAILURE;
@@ -167,20 +170,20 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
     if options.json {
         println!(
             "{}",
-            summary_json(chapter.name, &render, &options, image.nonfinite_pixels)
+            summary_json(chapter.name, &render, &options, nonfinite_pixels)
         );
     }
     if !options.quiet {
-        eprintln!("{}", summary_line(chapter, &render, image.nonfinite_pixels));
+        eprintln!("{}", summary_line(chapter, &render, nonfinite_pixels));
         eprintln!("  image:   {}", options.out.display());
         eprintln!("  diagram: {}", options.diagram.display());
         for path in &heat_maps {
             eprintln!("  heat map: {}", path.display());
         }
-        if image.nonfinite_pixels > 0 {
+        if nonfinite_pixels > 0 {
             eprintln!(
                 "  warning: {} pixels were NaN or infinite (painted magenta)",
-                image.nonfinite_pixels
+                nonfinite_pixels
             );
         }
     }

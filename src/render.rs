@@ -58,10 +58,9 @@ pub struct Render {
     pub acne_pixels: u64,
     /// One per probe pixel, in the order asked.
     pub probes: Vec<PixelLog>,
-    /// Per pixel, row-major: rays traced (all kinds) and the deepest ray; empty unless
+    /// Per pixel, row-major: rays traced and the deepest ray; empty unless
     /// `RenderOptions::pixel_stats`.
-    pub pixel_rays: Vec<u32>,
-    pub pixel_depth: Vec<u32>,
+    pub pixel_stats: Vec<PixelStats>,
     /// Wall-clock time of the render alone.
     pub seconds: f64,
     /// Worker threads actually used.
@@ -74,10 +73,17 @@ impl Render {
     }
 }
 
-/// What one row reports besides its pixels (which it writes in place).
+/// What one pixel cost (chapter 7's heat maps).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PixelStats {
+    /// Rays traced for the pixel, all kinds, all samples.
+    pub rays: u32,
+    /// The deepest reflection or refraction level its rays reached.
+    pub depth: u32,
+}
+
+/// What one row reports besides its pixels and their statistics (which it writes in place).
 struct Row {
-    pixel_rays: Vec<u32>,
-    pixel_depth: Vec<u32>,
     counts: RayCounts,
     max_depth_reached: u32,
     self_occluded_rays: u64,
@@ -96,10 +102,8 @@ where
     F: Fn(&Ray, &mut TraceContext) -> Vec3 + Sync,
 {
     let (width, height, spp) = (camera.width, camera.height, options.spp.max(1));
-    let render_row = |y: u32, pixels: &mut [Vec3]| -> Row {
+    let render_row = |y: u32, pixels: &mut [Vec3], stats: &mut [PixelStats]| -> Row {
         let mut row = Row {
-            pixel_rays: Vec::new(),
-            pixel_depth: Vec::new(),
             counts: RayCounts::default(),
             max_depth_reached: 0,
             self_occluded_rays: 0,
@@ -129,9 +133,9 @@ where
             c.max_depth_reached = 0;
             let color = shade_pixel(x, c);
             row.acne_pixels += u64::from(c.self_occluded > occluded_before);
-            if options.pixel_stats {
-                row.pixel_rays.push((c.counts.total() - rays_before) as u32);
-                row.pixel_depth.push(c.max_depth_reached);
+            if let Some(stats) = stats.get_mut(x as usize) {
+                stats.rays = (c.counts.total() - rays_before) as u32;
+                stats.depth = c.max_depth_reached;
             }
             c.max_depth_reached = c.max_depth_reached.max(depth_before);
             if let (Some(&index), Some(logging)) = (probe, logging) {
@@ -162,31 +166,41 @@ where
     };
 
     let start = Instant::now();
-    // Parallel over rows, each written in place into the one image buffer; `collect` keeps
-    // the rows' reports in order. Without a pool, serially.
-    let mut pixels = vec![Vec3::ZERO; width as usize * height as usize];
-    let rows_of = |pixels: &mut [Vec3]| {
-        pixels
-            .chunks_mut(width as usize)
-            .enumerate()
-            .map(|(y, p)| render_row(y as u32, p))
-            .collect::<Vec<Row>>()
+    // Parallel over rows, each written in place into the one image buffer (and the one
+    // statistics buffer, when asked for); `collect` keeps the rows' reports in order.
+    // Without a pool, serially.
+    let (w, n) = (width as usize, width as usize * height as usize);
+    let mut pixels = vec![Vec3::ZERO; n];
+    let mut pixel_stats = vec![PixelStats::default(); if options.pixel_stats { n } else { 0 }];
+    let stat_rows: Vec<&mut [PixelStats]> = if options.pixel_stats {
+        pixel_stats.chunks_mut(w).collect()
+    } else {
+        (0..height).map(|_| Default::default()).collect()
     };
+    let render =
+        |(y, (p, s)): (usize, (&mut [Vec3], &mut [PixelStats]))| render_row(y as u32, p, s);
     let (rows, threads): (Vec<Row>, usize) = match rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads)
         .build()
     {
         Ok(pool) => (
             pool.install(|| {
-                pixels
-                    .par_chunks_mut(width as usize)
+                (pixels.par_chunks_mut(w).zip(stat_rows))
                     .enumerate()
-                    .map(|(y, p)| render_row(y as u32, p))
+                    .map(render)
                     .collect()
             }),
             pool.current_num_threads(),
         ),
-        Err(_) => (rows_of(&mut pixels), 1),
+        Err(_) => (
+            pixels
+                .chunks_mut(w)
+                .zip(stat_rows)
+                .enumerate()
+                .map(render)
+                .collect(),
+            1,
+        ),
     };
     let seconds = start.elapsed().as_secs_f64();
     // ANCHOR_END: compute_image
@@ -201,15 +215,12 @@ where
         self_occluded_rays: 0,
         acne_pixels: 0,
         probes: Vec::new(),
-        pixel_rays: Vec::new(),
-        pixel_depth: Vec::new(),
+        pixel_stats,
         seconds,
         threads,
     };
     let mut probes = Vec::new();
     for row in rows {
-        render.pixel_rays.extend(row.pixel_rays);
-        render.pixel_depth.extend(row.pixel_depth);
         render.counts.add(&row.counts);
         render.self_occluded_rays += row.self_occluded_rays;
         render.acne_pixels += row.acne_pixels;
