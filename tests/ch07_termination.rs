@@ -339,3 +339,52 @@ fn images_diagrams_and_heat_maps_match_the_references() {
         }
     }
 }
+
+/// The per-pixel statistics behind the heat maps are written in place, row by row, from
+/// worker threads. Oracle: each pixel traced again on its own, in a fresh context, gives the
+/// rays and the depth the heat maps hold for it; and the buffer is the same for 1 and 2
+/// threads.
+#[test]
+fn heat_map_statistics_belong_to_their_pixels() {
+    use whitted::camera::Camera;
+    use whitted::render::{RenderOptions, compute_image};
+    let scene = scenes::facing_mirrors();
+    let settings = TraceSettings {
+        max_depth: 12,
+        ..TraceSettings::DEFAULT
+    };
+    let camera = Camera::new(&scene.camera, 48, 36).unwrap();
+    let render = |threads| {
+        let options = RenderOptions {
+            threads,
+            pixel_stats: true,
+            ..RenderOptions::default()
+        };
+        compute_image(&camera, &options, |ray, ctx| {
+            trace_primary(&scene, ray, &settings, ctx)
+        })
+    };
+    let (one, two) = (render(1), render(2));
+    assert_eq!(one.pixel_stats, two.pixel_stats);
+    assert_eq!(one.pixel_stats.len(), 48 * 36);
+    let total: u64 = one.pixel_stats.iter().map(|s| u64::from(s.rays)).sum();
+    assert_eq!(total, one.counts.total());
+    let mut depths = std::collections::BTreeSet::new();
+    for (i, stats) in one.pixel_stats.iter().enumerate() {
+        let (x, y) = ((i % 48) as u32, (i / 48) as u32);
+        let mut ctx = TraceContext::counting();
+        trace_primary(&scene, &camera.primary_ray(x, y, 0), &settings, &mut ctx);
+        assert_eq!(
+            stats.rays as u64,
+            ctx.counts.total(),
+            "rays of pixel ({x}, {y})"
+        );
+        assert_eq!(
+            stats.depth, ctx.max_depth_reached,
+            "depth of pixel ({x}, {y})"
+        );
+        depths.insert(stats.depth);
+    }
+    // Not a uniform buffer: the corridor's pixels reach different depths.
+    assert!(depths.len() > 2, "depths seen: {depths:?}");
+}
