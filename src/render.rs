@@ -187,9 +187,9 @@ where
             pool.install(|| {
                 (pixels.par_chunks_mut(w).zip(stat_rows))
                     .enumerate()
-                    // One row per task, so an idle thread can always take one: left to
-                    // itself rayon cut the image into a few long runs of rows, and on chapter
-                    // 5's uneven rows one thread sat idle for a quarter of the render.
+                    // One row per task, so an idle thread can always take one. Without
+                    // this, on chapter 5's uneven rows one of two threads sat idle for about
+                    // a quarter of the render (docs/performance.md).
                     .with_max_len(1)
                     .map(render)
                     .collect()
