@@ -188,8 +188,8 @@ where
                 (pixels.par_chunks_mut(w).zip(stat_rows))
                     .enumerate()
                     // One row per task, so an idle thread can always take one. Without
-                    // this, on chapter 5's uneven rows one of two threads sat idle for about
-                    // a quarter of the render (docs/performance.md).
+                    // it, on chapter 5's uneven rows two threads rendered only 1.6× as fast
+                    // as one (docs/performance.md).
                     .with_max_len(1)
                     .map(render)
                     .collect()
