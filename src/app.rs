@@ -116,23 +116,13 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         PngColor::Rgb8,
         &image.bytes,
     ) {
-        eprintln!(
-            "{}: could not write {}: {e}",
-            chapter.name,
-            options.out.display()
-        );
-        return ExitCode::FAILURE;
+        return write_failed(chapter, &options.out, e);
     }
     let nonfinite_pixels = image.nonfinite_pixels;
     drop(image);
     let pixmap = chapter.stage.diagram(&scene, &camera, &render);
     if let Err(e) = diagram::write(&pixmap, &options.diagram) {
-        eprintln!(
-            "{}: could not write {}: {e}",
-            chapter.name,
-            options.diagram.display()
-        );
-        return ExitCode::FAILURE;
+        return write_failed(chapter, &options.diagram, e);
     }
     drop(pixmap);
     // Chapter 7: heat maps of the depth reached and the rays traced, beside the image.
@@ -149,8 +139,7 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
             let path = beside(&options.out, suffix);
             let map = diagram::heatmap::draw(&values, render.width, render.height, title, unit);
             if let Err(e) = diagram::write(&map, &path) {
-                eprintln!("{}: could not write {}: {e}", chapter.name, path.display());
-                return ExitCode::FAILURE;
+                return write_failed(chapter, &path, e);
             }
             heat_maps.push(path);
         }
@@ -188,6 +177,12 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
         }
     }
     ExitCode::SUCCESS
+}
+
+/// The one line and the exit status for an output that could not be written.
+fn write_failed(chapter: &Chapter, path: &Path, e: std::io::Error) -> ExitCode {
+    eprintln!("{}: could not write {}: {e}", chapter.name, path.display());
+    ExitCode::FAILURE
 }
 
 /// `dir/name-SUFFIX.png` for `dir/name.png`: where a chapter's extra images go.

@@ -114,6 +114,13 @@ pub struct RayLog {
     pub pruned: Vec<PrunedNote>,
 }
 
+impl RayLog {
+    /// What `direct_illumination` noted, light by light, at the hit of logged ray `ray`.
+    pub fn lights_at(&self, ray: usize) -> impl Iterator<Item = &LightNote> {
+        self.lights.iter().filter(move |n| n.ray == Some(ray))
+    }
+}
+
 /// What every `trace()` carries: the ray counts, the deepest recursion so far, and — for a
 /// probe pixel only — the log.
 #[derive(Debug, Default)]
@@ -295,7 +302,7 @@ pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
                 vec3(note.weight)
             );
         }
-        for note in pixel.log.lights.iter().filter(|n| n.ray == Some(index)) {
+        for note in pixel.log.lights_at(index) {
             let light = scene.lights.get(note.light);
             let _ = writeln!(
                 out,

@@ -1,9 +1,10 @@
 //! `compute_image`: spawn one or more primary rays per pixel from the camera, trace each,
 //! and average — in parallel, with the same bytes for any number of threads.
 //!
-//! Rows are independent: each is rendered by one thread into its own buffer with its own
-//! ray counts, and the rows are put together in order. Nothing depends on which thread ran
-//! which row, so `--threads 1` and `--threads 8` give identical images and counts.
+//! Rows are independent: each is rendered by one thread into its own slice of the one image
+//! buffer, with its own ray counts, and the counts are summed in row order. Nothing depends
+//! on which thread ran which row, so `--threads 1` and `--threads 8` give identical images
+//! and counts.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
@@ -172,6 +173,7 @@ where
     let (w, n) = (width as usize, width as usize * height as usize);
     let mut pixels = vec![Vec3::ZERO; n];
     let mut pixel_stats = vec![PixelStats::default(); if options.pixel_stats { n } else { 0 }];
+    // Each row's slice of the statistics; an empty slice per row when none are kept.
     let stat_rows: Vec<&mut [PixelStats]> = if options.pixel_stats {
         pixel_stats.chunks_mut(w).collect()
     } else {

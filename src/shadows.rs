@@ -162,8 +162,12 @@ pub fn in_shadow(
 ) -> bool {
     let (ray, range) = spawn_ray_to(hit, light, policy);
     let blocker = any_hit(scene, &ray, range);
-    let impossible = hit.front_face || matches!(scene.objects[hit.object].shape, Shape::Plane(_));
-    if impossible && blocker.is_some_and(|(object, _)| object == hit.object) {
+    // Blocked by the surface it left, where that is impossible (its front face, or any
+    // plane): shadow acne.
+    let self_blocked = blocker.is_some_and(|(object, _)| object == hit.object);
+    if self_blocked
+        && (hit.front_face || matches!(scene.objects[hit.object].shape, Shape::Plane(_)))
+    {
         ctx.self_occluded += 1;
     }
     // The blocker's full hit, for the log only.

@@ -6,7 +6,9 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, Rng, assert_matches_reference, facing_mirrors, render_chapter};
+use common::{
+    IMAGE_TOLERANCE, Rng, assert_matches_reference, facing_mirrors, matte_ball, render_chapter,
+};
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
 use whitted::intersection::{Plane, Shape, Sphere};
@@ -92,15 +94,7 @@ fn depth_0_traces_no_reflected_ray_and_matte_surfaces_spawn_none() {
     );
     assert_eq!((ctx.counts.primary, ctx.counts.reflection), (1, 0));
     // A matte ball (k_r = 0) spawns no reflected ray, whatever the depth allows.
-    let matte = Scene::new(
-        CameraSettings::look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 45.0),
-        Vec3::ZERO,
-    )
-    .with(
-        "ball",
-        Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0)),
-        Material::matte(Vec3::ONE),
-    );
+    let matte = matte_ball();
     let mut ctx = TraceContext::counting();
     trace_primary(
         &matte,

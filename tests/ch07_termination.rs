@@ -7,7 +7,9 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, assert_matches_reference, facing_mirrors, render_chapter};
+use common::{
+    IMAGE_TOLERANCE, assert_matches_reference, facing_mirrors, matte_ball, render_chapter,
+};
 use whitted::Vec3;
 use whitted::app::beside;
 use whitted::camera::CameraSettings;
@@ -206,16 +208,7 @@ fn material_stopping_spawns_nothing_from_a_matte_surface() {
     // A matte ball: k_r = 0 and k_t = 0, so with material stopping on no ray follows the
     // primary, at any depth. Off, the tracer spawns rays of weight 0 — which then do nothing
     // but cost (with no weight rule to cut them).
-    let scene = Scene::new(
-        CameraSettings::look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 45.0),
-        Vec3::ZERO,
-    )
-    .with(
-        "ball",
-        Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0)),
-        Material::matte(Vec3::ONE),
-    )
-    .with(
+    let scene = matte_ball().with(
         "floor",
         Shape::Plane(Plane::new(Vec3::new(0.0, -1.0, 0.0), Vec3::Y)),
         Material::matte(Vec3::ONE),

@@ -34,12 +34,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
         .iter()
         .filter(|n| n.kind == RayKind::Shadow && n.parent == Some(0))
         .collect();
-    let notes: Vec<_> = probe
-        .log
-        .lights
-        .iter()
-        .filter(|n| n.ray == Some(0))
-        .collect();
+    let notes: Vec<_> = probe.log.lights_at(0).collect();
 
     // The plane: through the hit and the first two shadow rays (or the normal).
     let n = hit.facing_normal();

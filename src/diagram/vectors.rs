@@ -25,11 +25,6 @@ pub fn light_color(index: usize) -> Color {
     ][index % 4]
 }
 
-/// A unit vector perpendicular to `n`, for when V gives no direction within the plane.
-fn any_perpendicular(n: Vec3) -> Vec3 {
-    n.any_orthonormal_vector()
-}
-
 /// An arc of `radius` pixels around the hit point between the directions `a` and `b`, with
 /// `text` placed outside its middle (`offsets` gets the side the middle faces).
 fn angle_mark(
@@ -64,19 +59,14 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
     let Some((probe, primary, hit)) = super::probe_hit(&mut canvas, probes, title) else {
         return canvas.into_pixmap();
     };
-    let notes: Vec<_> = probe
-        .log
-        .lights
-        .iter()
-        .filter(|n| n.ray == Some(0))
-        .collect();
+    let notes: Vec<_> = probe.log.lights_at(0).collect();
     let n = hit.facing_normal();
     let v = -primary.ray.dir;
     let along = v - v.dot(n) * n;
     let x = if along.length() > 1e-4 {
         along.normalize()
     } else {
-        any_perpendicular(n)
+        n.any_orthonormal_vector()
     };
     let section = Section {
         origin: hit.point,

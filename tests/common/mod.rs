@@ -216,3 +216,20 @@ pub fn facing_mirrors(a: f32, rho: f32) -> whitted::scene::Scene {
         m,
     )
 }
+
+/// A matte unit ball at the origin (k_r = k_t = 0), seen from z = 5: the surface that gives
+/// a reflected or refracted ray nothing (chapters 5 and 7).
+pub fn matte_ball() -> whitted::scene::Scene {
+    use whitted::Vec3;
+    use whitted::intersection::{Shape, Sphere};
+    use whitted::scene::{Material, Scene};
+    Scene::new(
+        whitted::camera::CameraSettings::look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 45.0),
+        Vec3::ZERO,
+    )
+    .with(
+        "ball",
+        Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0)),
+        Material::matte(Vec3::ONE),
+    )
+}
