@@ -295,8 +295,9 @@ fn lit(m: &Material, albedo: Vec3, n: Vec3, l: Vec3, view: Vec3, light: &PointLi
     color
 }
 
-/// The weights and directions of the reflected and the refracted ray (the crate's `trace`:
-/// Snell, total internal reflection, Fresnel).
+/// The weights and directions of the reflected and the refracted ray: a copy of the split in
+/// the crate's `trace` (Snell, total internal reflection, Fresnel), which keeps it inline for
+/// the course to read. Step 3's image matching step 4's byte for byte shows the two agree.
 fn children(
     m: &Material,
     ray: &Ray,
@@ -329,11 +330,12 @@ fn children(
 // reflected rays and their refracted rays. Tests run on all four lanes at once; shading,
 // hit records and new rays are worked out lane by lane, with the scalar code above.
 
-/// Four rays and the ranges their hits count in. A lane with nothing to trace gets an empty
-/// range (`t_max = −∞`), so that no test can count a hit in it.
+/// Four rays and the ranges their hits count in. A lane with nothing to trace is not
+/// `active`, and gets an empty range (`t_max = −∞`), so that no test can count a hit in it.
 #[derive(Clone, Copy)]
 struct Rays4 {
     rays: [Ray; 4],
+    active: [bool; 4],
     ox: Vec4,
     oy: Vec4,
     oz: Vec4,
@@ -360,11 +362,12 @@ impl Rays4 {
             dz: Vec4::ZERO,
             t_min: Vec4::ZERO,
             t_max: Vec4::NEG_INFINITY,
+            active: [false; 4],
         }
     }
 
     fn set(&mut self, i: usize, (ray, range): (Ray, TRange)) {
-        self.rays[i] = ray;
+        (self.rays[i], self.active[i]) = (ray, true);
         let lanes = [
             (&mut self.ox, ray.origin.x),
             (&mut self.oy, ray.origin.y),
@@ -378,11 +381,6 @@ impl Rays4 {
         for (v, x) in lanes {
             v.as_mut()[i] = x;
         }
-    }
-
-    /// Whether lane `i` has a ray in it.
-    fn active(&self, i: usize) -> bool {
-        self.t_max[i] >= self.t_min[i]
     }
 
     /// Lanes whose hit at `t` counts: inside `(t_min, t_max)`.
@@ -436,7 +434,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
 
     /// Which lanes' shadow rays something blocks.
     fn blocked4(&self, r: &Rays4) -> BVec4A {
-        let mut done = r.t_max.cmplt(r.t_min); // the empty lanes
+        let mut done = !BVec4A::from_array(r.active);
         for p in &self.planes {
             done |= plane4(p, r, r.t_max).0;
             if done.all() {
@@ -455,7 +453,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
     /// `trace` for four rays at once: the same rays, the same shading.
     fn trace4(&self, r: &Rays4, depth: u32, rays: &mut u64) -> [Vec3; 4] {
         let scene = self.scene;
-        *rays += (0..4).filter(|&i| r.active(i)).count() as u64;
+        *rays += r.active.iter().filter(|&&a| a).count() as u64;
         let closest = self.closest4(r);
         let mut hits = [None; 4];
         let (mut color, mut albedo) = ([scene.sky; 4], [Vec3::ZERO; 4]);
@@ -481,7 +479,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
             }
             let blocked = self.blocked4(&shadow);
             for i in 0..4 {
-                if let (Some(hit), true, false) = (&hits[i], shadow.active(i), blocked.test(i)) {
+                if let (Some(hit), true, false) = (&hits[i], shadow.active[i], blocked.test(i)) {
                     let m = &scene.objects[hit.object].material;
                     let (n, view) = (hit.facing_normal(), -r.rays[i].dir);
                     color[i] += lit(m, albedo[i], n, to_light[i], view, light);
@@ -507,12 +505,12 @@ impl<const STEP: u8> Lean<'_, STEP> {
                     }
                 }
             }
-            if !(0..4).any(|i| spawned.active(i)) {
+            if !spawned.active.contains(&true) {
                 continue;
             }
             let seen = self.trace4(&spawned, depth + 1, rays);
             for i in 0..4 {
-                if spawned.active(i) {
+                if spawned.active[i] {
                     color[i] += split[i][child].0 * seen[i];
                 }
             }
