@@ -20,7 +20,7 @@
 //!    bound on its error);
 //! 3. the crate's ray origins (`OffsetPolicy::ErrorBound`: pushed off by that bound, then
 //!    one ulp; `spawn_ray_to`, `spawn_ray`);
-//! 4. the crate itself: `reflection::trace`, as `cargo run --bin ch05_reflection` runs it
+//! 4. the crate itself: `Tracer::trace`, as `cargo run --bin ch05_reflection` runs it
 //!    (the scene's one list of shapes, the ray log's hooks).
 //!
 //! Steps 5 and 6 trace *packets*: the primary rays of 2×2 pixels together, one per SIMD lane
@@ -50,17 +50,16 @@ use std::time::Instant;
 use glam::{BVec4A, Vec3, Vec4};
 
 use whitted::camera::Camera;
-use whitted::intersection::{Hit, Plane, Shape, Sphere, SphereFormula, hit_on};
+use whitted::intersection::{Hit, Plane, Shape, Sphere, SphereFormula};
+use whitted::measure::median;
 use whitted::metrics::image_error;
+use whitted::offset::{FIXED_T_MIN, OffsetPolicy, SHADOW_T_MAX_FRACTION, spawn_ray, spawn_ray_to};
 use whitted::output::{PngColor, Rgb8, to_srgb8, write_png_atomic};
 use whitted::ray::{Ray, TRange};
-use whitted::raylog::TraceContext;
-use whitted::reflection::{TraceSettings, trace_primary};
-use whitted::refraction::{interface, refract};
-use whitted::scene::{Material, PointLight, Scene};
+use whitted::scene::{Material, Scene};
 use whitted::scenes;
-use whitted::shading::reflect;
-use whitted::shadows::{FIXED_T_MIN, OffsetPolicy, SHADOW_T_MAX_FRACTION, spawn_ray, spawn_ray_to};
+use whitted::shading::{phong, reflect};
+use whitted::tracer::{TraceSettings, Tracer};
 
 /// What each step swaps in (see the module docs): step 0 is all lean, step 4 the crate, and
 /// steps 5 and 6 trace in packets.
@@ -69,13 +68,15 @@ const STEPS: [&str; 7] = [
     "+ the crate's shape tests (stable sphere, `f64` `c`)",
     "+ the crate's hit record (point on the surface, error bound)",
     "+ the crate's ray origins (error-bound offset)",
-    "the crate: `reflection::trace`",
+    "the crate: `Tracer::trace`",
     "packets of 2×2 rays (SIMD), lean as step 0",
     "packets, with steps 2 and 3 (hit record, ray origins)",
 ];
 
 /// The step that is the crate itself, which the others are compared with.
 const CRATE: usize = 4;
+/// The step that uses all of the crate's pieces, and so must give the crate's image.
+const MATCHES_CRATE: usize = 3;
 
 struct LeanSphere {
     shape: Sphere,
@@ -233,7 +234,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
     /// The hit record of step `STEP`: `o + t·d` and no error bound, or the crate's.
     fn hit_record(&self, ray: &Ray, object: usize, t: f32) -> Hit {
         if STEP >= 2 {
-            return hit_on(self.scene, ray, object, t);
+            return self.scene.hit_on(ray, object, t);
         }
         let point = ray.at(t);
         let normal = match self.scene.objects[object].shape {
@@ -256,20 +257,20 @@ impl<const STEP: u8> Lean<'_, STEP> {
         *rays += 1;
         let scene = self.scene;
         let Some(hit) = self.closest(ray, range) else {
-            return scene.sky;
+            return scene.sky.color(ray.dir);
         };
         let m = &scene.objects[hit.object].material;
         let n = hit.facing_normal();
         let albedo = m.color_at(hit.point);
         let mut color = m.ambient * albedo * scene.ambient;
         for light in &scene.lights {
-            let (l, (shadow, shadow_range)) = self.towards(&hit, light.position);
+            let (l, (shadow, shadow_range)) = self.towards(&hit, light.position());
             if !(n.dot(l) > 0.0) {
                 continue;
             }
             *rays += 1;
             if !self.blocked(&shadow, shadow_range) {
-                color += lit(m, albedo, n, l, -ray.dir, light);
+                color += lit(m, albedo, (n, l, -ray.dir), light.color());
             }
         }
         for (k, dir) in children(m, ray, &hit, &self.settings) {
@@ -284,43 +285,25 @@ impl<const STEP: u8> Lean<'_, STEP> {
     }
 }
 
-/// What an unblocked light adds at a hit (the crate's `direct_illumination`): diffuse and
-/// Phong specular, for the unit vectors `n` (facing the viewer), `l` (to the light), `view`.
-fn lit(m: &Material, albedo: Vec3, n: Vec3, l: Vec3, view: Vec3, light: &PointLight) -> Vec3 {
-    let mut color = m.diffuse * n.dot(l) * albedo * light.color;
-    let r_dot_v = reflect(l, n).dot(view);
-    if m.specular > 0.0 && r_dot_v > 0.0 {
-        color += m.specular * r_dot_v.powf(m.shininess) * light.color;
-    }
-    color
+/// What an unblocked light adds at a hit: the crate's Phong terms, for the unit vectors
+/// `n` (facing the viewer), `l` (to the light) and `view`.
+fn lit(m: &Material, albedo: Vec3, (n, l, view): (Vec3, Vec3, Vec3), light: Vec3) -> Vec3 {
+    let (diffuse, specular, _) = phong(m, albedo, (n, l, view), n.dot(l), light);
+    diffuse + specular
 }
 
-/// The weights and directions of the reflected and the refracted ray: a copy of the split in
-/// the crate's `trace` (Snell, total internal reflection, Fresnel), which keeps it inline for
-/// the course to read. Step 3's image matching step 4's byte for byte shows the two agree.
+/// The weights and directions of the reflected and the refracted ray: the crate's split
+/// (Snell, total internal reflection, Fresnel) and mirror direction, as `trace` uses them.
 fn children(
     m: &Material,
     ray: &Ray,
     hit: &Hit,
     settings: &TraceSettings,
 ) -> [(Vec3, Option<Vec3>); 2] {
-    let mut k_r = m.reflectance;
-    let (mut k_t, mut refracted) = (Vec3::ZERO, None);
-    if m.transmission != Vec3::ZERO {
-        let (n, eta) = interface(hit.normal, hit.front_face, m.ior, m.outside_ior);
-        match refract(ray.dir, n, eta) {
-            Some(t) => {
-                let r = settings.fresnel.reflectance(-n.dot(ray.dir), eta);
-                k_r += Vec3::splat(r) * m.transmission;
-                k_t = (1.0 - r) * m.transmission;
-                refracted = Some(t.normalize());
-            }
-            None => k_r += m.transmission,
-        }
-    }
+    let split = m.split(hit, ray.dir, settings.fresnel);
     [
-        (k_r, Some(reflect(-ray.dir, hit.facing_normal()))),
-        (k_t, refracted),
+        (split.k_r, Some(reflect(-ray.dir, hit.facing_normal()))),
+        (split.k_t, split.refracted),
     ]
 }
 
@@ -456,7 +439,8 @@ impl<const STEP: u8> Lean<'_, STEP> {
         *rays += r.active.iter().filter(|&&a| a).count() as u64;
         let closest = self.closest4(r);
         let mut hits = [None; 4];
-        let (mut color, mut albedo) = ([scene.sky; 4], [Vec3::ZERO; 4]);
+        let sky = |i: usize| scene.sky.color(r.rays[i].dir);
+        let (mut color, mut albedo) = ([sky(0), sky(1), sky(2), sky(3)], [Vec3::ZERO; 4]);
         for i in 0..4 {
             let Some((object, t)) = closest[i] else {
                 continue;
@@ -471,7 +455,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
             let (mut shadow, mut to_light) = (Rays4::empty(), [Vec3::ZERO; 4]);
             for i in 0..4 {
                 let Some(hit) = &hits[i] else { continue };
-                let (l, ray) = self.towards(hit, light.position);
+                let (l, ray) = self.towards(hit, light.position());
                 if hit.facing_normal().dot(l) > 0.0 {
                     (to_light[i], *rays) = (l, *rays + 1);
                     shadow.set(i, ray);
@@ -482,7 +466,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
                 if let (Some(hit), true, false) = (&hits[i], shadow.active[i], blocked.test(i)) {
                     let m = &scene.objects[hit.object].material;
                     let (n, view) = (hit.facing_normal(), -r.rays[i].dir);
-                    color[i] += lit(m, albedo[i], n, to_light[i], view, light);
+                    color[i] += lit(m, albedo[i], (n, to_light[i], view), light.color());
                 }
             }
         }
@@ -562,14 +546,14 @@ fn render_step<const STEP: u8>(
     let camera = Camera::new(&scene.camera, size.0, size.1).expect("a valid camera");
     let lean = Lean::<STEP>::new(scene, settings);
     let mut pixels = Vec::with_capacity((size.0 * size.1) as usize);
-    let mut ctx = TraceContext::counting();
+    let mut tracer = Tracer::new(scene, settings);
     let mut rays = 0;
     let start = Instant::now();
     for y in 0..size.1 {
         for x in 0..size.0 {
             let ray = camera.primary_ray(x, y, 0);
             pixels.push(if STEP == 4 {
-                trace_primary(scene, &ray, &settings, &mut ctx)
+                tracer.trace_primary(&ray)
             } else {
                 lean.trace(&ray, TRange::FORWARD, 0, &mut rays)
             });
@@ -577,7 +561,7 @@ fn render_step<const STEP: u8>(
     }
     let seconds = start.elapsed().as_secs_f64();
     if STEP == 4 {
-        rays = ctx.counts.total();
+        rays = tracer.log.counts.total();
     }
     (to_srgb8(size.0, size.1, &pixels), rays, seconds)
 }
@@ -597,11 +581,6 @@ fn render(
         5 => render_packets::<0>(scene, settings, size),
         _ => render_packets::<3>(scene, settings, size),
     }
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 /// RMSE, largest difference, and how many pixels differ at all (8-bit sRGB).
@@ -654,6 +633,7 @@ fn main() {
         "| scene | step | ms (median / min) | M rays/s (min) | rays | RMSE vs step 4 | max | pixels differing |"
     );
     println!("|---|---|---:|---:|---:|---:|---:|---:|");
+    let mut mismatches = Vec::new();
     for (name, scene, settings) in &chapters {
         let mut seconds = vec![Vec::new(); STEPS.len()];
         let mut last = Vec::new();
@@ -666,6 +646,7 @@ fn main() {
             }
         }
         let crate_image = &last[CRATE].0;
+        must_match(&mut mismatches, name, &last[MATCHES_CRATE].0, crate_image);
         for (i, what) in STEPS.iter().enumerate() {
             let min = seconds[i].iter().copied().fold(f64::INFINITY, f64::min);
             let (image, rays) = &last[i];
@@ -675,7 +656,7 @@ fn main() {
             }
             println!(
                 "| {name} | {i}. {what} | {:.1} / {:.1} | {:.2} | {rays} | {} |",
-                median(seconds[i].clone()) * 1e3,
+                median(&mut seconds[i].clone()) * 1e3,
                 min * 1e3,
                 *rays as f64 / min / 1e6,
                 error(image, crate_image),
@@ -696,6 +677,14 @@ fn main() {
         let (crate_image, _, _) = render(&far, *settings, CRATE, size);
         for (i, what) in STEPS.iter().enumerate().filter(|&(i, _)| i != CRATE) {
             let (image, _, _) = render(&far, *settings, i, size);
+            if i == MATCHES_CRATE {
+                must_match(
+                    &mut mismatches,
+                    &format!("{name} ×1000"),
+                    &image,
+                    &crate_image,
+                );
+            }
             if let Some(dir) = &images {
                 let file = format!("{}_x1000_step{i}.png", name.replace(' ', "_"));
                 save(&dir.join(file), &image);
@@ -705,5 +694,20 @@ fn main() {
                 error(&image, &crate_image)
             );
         }
+    }
+    if !mismatches.is_empty() {
+        eprintln!(
+            "ceiling: step {MATCHES_CRATE} must give the crate's image byte for byte, and does not on: {}. \
+             The bench's pieces have drifted from the crate's `trace` (see `children` and `lit`).",
+            mismatches.join(", ")
+        );
+        std::process::exit(1);
+    }
+}
+
+/// Notes `scene` in `mismatches` when `image` is not `crate_image` byte for byte.
+fn must_match(mismatches: &mut Vec<String>, scene: &str, image: &Rgb8, crate_image: &Rgb8) {
+    if image.bytes != crate_image.bytes {
+        mismatches.push(scene.to_string());
     }
 }

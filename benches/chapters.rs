@@ -24,6 +24,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use whitted::measure::median;
 use whitted::metrics::image_error;
 use whitted::output::Rgb8;
 
@@ -78,11 +79,6 @@ fn run(exe: &Path, args: &[String], out: &Path, diagram: &Path) -> String {
         String::from_utf8_lossy(&run.stderr)
     );
     String::from_utf8_lossy(&run.stdout).into_owned()
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 fn main() {
@@ -176,7 +172,7 @@ fn compare(old_dir: &Path, new_dir: Option<&Path>, size: &[String], runs: usize,
             old_s.iter().copied().fold(f64::INFINITY, f64::min),
             new_s.iter().copied().fold(f64::INFINITY, f64::min),
         );
-        let (old_med, new_med) = (median(old_s), median(new_s));
+        let (old_med, new_med) = (median(&mut old_s), median(&mut new_s));
         let image = match (load(&old_out), load(&new_out)) {
             (Some(a), Some(b)) if a.bytes == b.bytes => "identical".to_string(),
             (Some(a), Some(b)) => image_error(&b, &a).map_or("another size".into(), |e| {

@@ -8,7 +8,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use whitted::Vec3;
-use whitted::intersection::{Plane, Sphere, SphereFormula, any_hit};
+use whitted::intersection::{Plane, Sphere, SphereFormula};
 use whitted::ray::{Ray, TRange};
 use whitted::refraction::{fresnel_exact, refract, schlick};
 use whitted::scenes;
@@ -89,7 +89,7 @@ fn main() {
         (
             "any hit, chapter 4's scene (4 objects)",
             time(N, |i| {
-                black_box(any_hit(&scene, black_box(&rays[i]), range));
+                black_box(scene.any_hit(black_box(&rays[i]), range));
             }),
         ),
         (

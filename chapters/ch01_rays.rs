@@ -8,22 +8,27 @@
 
 use std::process::ExitCode;
 
-use whitted::app::{self, Chapter};
-use whitted::cli::Uses;
+use whitted::app::Chapter;
+use whitted::diagram;
 use whitted::scenes;
-use whitted::stage::{Stage, TraceSettings};
+use whitted::tracer::TraceSettings;
 
 fn main() -> ExitCode {
-    app::main(&Chapter {
+    let chapter = Chapter {
         name: "ch01_rays",
         title: "the camera and its primary rays",
-        // Only primary rays: each pixel's colour is its ray's direction.
-        stage: Stage::Rays,
         // The camera of chapter 2's scene: level, 6 units back, 45° vertical field of view.
         scenes: &[("three_spheres", scenes::three_spheres)],
+        settings: TraceSettings::DEFAULT,
+        options: &[],
         // The diagram shows the pixel column through the centre of the image.
         probe: (0.5, 0.5),
-        settings: TraceSettings::DEFAULT,
-        uses: Uses::default(),
-    })
+        heat_maps: false,
+    };
+    chapter.run(
+        // trace(): there is nothing to hit yet; a pixel's colour is its ray's direction.
+        |tracer, ray| tracer.trace_direction(ray),
+        // The diagram: eye, image plane, pixel grid, and a fan of rays down one column.
+        diagram::CAMERA_FAN,
+    )
 }

@@ -9,23 +9,28 @@
 
 use std::process::ExitCode;
 
-use whitted::app::{self, Chapter};
-use whitted::cli::Uses;
+use whitted::app::Chapter;
+use whitted::diagram;
 use whitted::scenes;
-use whitted::stage::{Stage, TraceSettings};
+use whitted::tracer::TraceSettings;
 
 fn main() -> ExitCode {
-    app::main(&Chapter {
+    let chapter = Chapter {
         name: "ch02_intersection",
         title: "ray–sphere and ray–plane intersection, the closest hit",
-        // The first hit of each primary ray, stable sphere formula.
-        stage: Stage::Intersection,
-        // Three spheres on a floor, seen by a level camera.
+        // Three spheres on a floor, seen by a level camera; the stable sphere formula.
         scenes: &[("three_spheres", scenes::three_spheres)],
+        settings: TraceSettings::DEFAULT,
+        options: &[],
         // The diagram cuts the scene along the row of the probe pixel: just above the middle,
         // whose rays climb a little, so that those between the spheres miss.
         probe: (0.5, 0.49),
-        settings: TraceSettings::DEFAULT,
-        uses: Uses::default(),
-    })
+        heat_maps: false,
+    };
+    chapter.run(
+        // trace(): the first hit of each primary ray: which object, and how it faces the eye.
+        |tracer, ray| tracer.trace_first_hit(ray),
+        // The diagram: the rays of the probe's row, every hit labelled with its t.
+        diagram::ROW_HITS,
+    )
 }

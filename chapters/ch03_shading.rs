@@ -9,22 +9,31 @@
 
 use std::process::ExitCode;
 
-use whitted::app::{self, Chapter};
-use whitted::cli::Uses;
+use whitted::app::Chapter;
+use whitted::diagram;
 use whitted::scenes;
-use whitted::stage::{Stage, TraceSettings};
+use whitted::tracer::TraceSettings;
 
 fn main() -> ExitCode {
-    app::main(&Chapter {
+    let chapter = Chapter {
         name: "ch03_shading",
         title: "direct illumination: ambient + Phong diffuse and specular, two lights",
-        // The first hit, lit by every light in front of it; nothing casts a shadow yet.
-        stage: Stage::Shading,
         // Chapter 2's spheres, plastic, with a warm and a cool light.
         scenes: &[("lit_spheres", scenes::lit_spheres)],
+        // Nothing casts a shadow yet: shadows arrive in chapter 4.
+        settings: TraceSettings {
+            shadows: false,
+            ..TraceSettings::DEFAULT
+        },
+        options: &[],
         // Pixel (100, 200) at 640×480: on the red sphere, in the warm light's highlight.
         probe: (0.15625, 0.4167),
-        settings: TraceSettings::DEFAULT,
-        uses: Uses::default(),
-    })
+        heat_maps: false,
+    };
+    chapter.run(
+        // trace(): the first hit, lit by every light in front of it.
+        |tracer, ray| tracer.trace_local(ray),
+        // The diagram: N, L, V and R at the probe's hit, with the numbers of each term.
+        diagram::VECTORS,
+    )
 }

@@ -9,26 +9,30 @@
 
 use std::process::ExitCode;
 
-use whitted::app::{self, Chapter};
-use whitted::cli::Uses;
+use whitted::app::Chapter;
+use whitted::cli::Opt;
+use whitted::diagram;
 use whitted::scenes;
-use whitted::stage::{Stage, TraceSettings};
+use whitted::tracer::TraceSettings;
 
 fn main() -> ExitCode {
-    app::main(&Chapter {
+    let chapter = Chapter {
         name: "ch04_shadows",
         title: "shadows: in_shadow with t_max, and where shadow rays start",
-        // Chapter 3's lighting, with a shadow ray to each light in front of the surface.
-        stage: Stage::Shadows,
         // The same scene as chapter 3, so that the cost of shadows reads off the summaries.
         scenes: &[("lit_spheres", scenes::lit_spheres)],
+        // Shadows on, from error-bound ray origins (`--offset` picks another policy).
+        settings: TraceSettings::DEFAULT,
+        options: &[Opt::Offset],
         // Pixel (250, 320) at 640×480: on the floor, in the red sphere's shadow from the warm
         // light, lit by the cool one.
         probe: (0.3907, 0.6667),
-        settings: TraceSettings::DEFAULT,
-        uses: Uses {
-            offset: true,
-            ..Uses::default()
-        },
-    })
+        heat_maps: false,
+    };
+    chapter.run(
+        // trace(): chapter 3's, with a shadow ray to each light in front of the surface.
+        |tracer, ray| tracer.trace_local(ray),
+        // The diagram: the shadow rays of the probe's hit, clear or blocked, with t_max.
+        diagram::SHADOW_RAYS,
+    )
 }

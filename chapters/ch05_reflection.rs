@@ -9,29 +9,32 @@
 
 use std::process::ExitCode;
 
-use whitted::app::{self, Chapter};
-use whitted::cli::Uses;
+use whitted::app::Chapter;
+use whitted::cli::Opt;
+use whitted::diagram;
 use whitted::scenes;
-use whitted::stage::{Stage, TraceSettings};
+use whitted::tracer::TraceSettings;
 
 fn main() -> ExitCode {
-    app::main(&Chapter {
+    let chapter = Chapter {
         name: "ch05_reflection",
         title: "recursive trace with reflected rays, to a fixed depth",
-        // trace() recursing on the reflected ray.
-        stage: Stage::Reflection,
+        // A chrome sphere between two facing mirrors.
         scenes: &[("mirrors", scenes::mirrors)],
         // Depth 3, as the course suggests ("3 is often enough").
         settings: TraceSettings {
             max_depth: 3,
             ..TraceSettings::DEFAULT
         },
+        options: &[Opt::Offset, Opt::MaxDepth],
         // Pixel (340, 240) at 640×480: the chrome sphere, then right, left and right mirror.
         probe: (0.53125, 0.5),
-        uses: Uses {
-            offset: true,
-            max_depth: true,
-            ..Uses::default()
-        },
-    })
+        heat_maps: false,
+    };
+    chapter.run(
+        // trace(): the recursive trace, following the reflected ray from every hit.
+        |tracer, ray| tracer.trace_primary(ray),
+        // The diagram: the probe's reflection path, bounce by bounce, with each weight.
+        diagram::REFLECTION_PATH,
+    )
 }

@@ -9,17 +9,17 @@
 
 use std::process::ExitCode;
 
-use whitted::app::{self, Chapter};
-use whitted::cli::Uses;
+use whitted::app::Chapter;
+use whitted::cli::Opt;
+use whitted::diagram;
 use whitted::scenes;
-use whitted::stage::{Stage, TraceSettings};
+use whitted::tracer::TraceSettings;
 
 fn main() -> ExitCode {
-    app::main(&Chapter {
+    let chapter = Chapter {
         name: "ch06_refraction",
         title: "refraction: Snell's law, total internal reflection, Fresnel",
-        // trace() with the refracted ray as well as the reflected one.
-        stage: Stage::Refraction,
+        // Glass, water and diamond spheres; under water, looking up through the surface.
         scenes: &[("glass", scenes::glass), ("underwater", scenes::underwater)],
         // A ray through a sphere needs two refractions to come out, and then meets the floor:
         // depth 6 leaves room for that and a reflection or two (see the depth table).
@@ -27,13 +27,15 @@ fn main() -> ExitCode {
             max_depth: 6,
             ..TraceSettings::DEFAULT
         },
+        options: &[Opt::Offset, Opt::MaxDepth, Opt::Fresnel],
         // The centre pixel: the glass sphere (or, under water, straight up the middle).
         probe: (0.5, 0.5),
-        uses: Uses {
-            offset: true,
-            max_depth: true,
-            fresnel: true,
-            ..Uses::default()
-        },
-    })
+        heat_maps: false,
+    };
+    chapter.run(
+        // trace(): the same recursive trace; at glass it adds the refracted ray.
+        |tracer, ray| tracer.trace_primary(ray),
+        // The diagram: a bundle of rays through what the probe sees.
+        diagram::REFRACTION_BUNDLE,
+    )
 }

@@ -10,16 +10,16 @@
 
 use std::process::ExitCode;
 
-use whitted::app::{self, Chapter};
-use whitted::cli::Uses;
+use whitted::app::Chapter;
+use whitted::cli::Opt;
+use whitted::diagram;
 use whitted::scenes;
-use whitted::stage::{Stage, TraceSettings};
+use whitted::tracer::TraceSettings;
 
 fn main() -> ExitCode {
-    app::main(&Chapter {
+    let chapter = Chapter {
         name: "ch07_termination",
         title: "termination: fixed depth, material stopping, and the weight rule",
-        stage: Stage::Termination,
         scenes: &[
             ("facing_mirrors", scenes::facing_mirrors),
             ("closed", scenes::mirrored_sphere),
@@ -32,13 +32,22 @@ fn main() -> ExitCode {
             min_weight: 0.01,
             ..TraceSettings::DEFAULT
         },
+        options: &[
+            Opt::Offset,
+            Opt::MaxDepth,
+            Opt::Fresnel,
+            Opt::MinWeight,
+            Opt::MaterialStop,
+        ],
         // Pixel (400, 96) at 640×480: up the corridor between the mirrors, 43 bounces.
         probe: (0.625, 0.2),
-        uses: Uses {
-            offset: true,
-            max_depth: true,
-            min_weight: true,
-            fresnel: true,
-        },
-    })
+        // Beside the image: heat maps of the depth reached and the rays traced per pixel.
+        heat_maps: true,
+    };
+    chapter.run(
+        // trace(): the recursive trace, stopped by depth, material and weight.
+        |tracer, ray| tracer.trace_primary(ray),
+        // The diagram: the probe's whole ray tree, each node's weight, the branches cut.
+        diagram::RAY_TREE,
+    )
 }

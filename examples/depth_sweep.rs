@@ -7,64 +7,30 @@
 //! Times are medians of 3 renders on one thread, at 640×480; errors are on 8-bit sRGB (see
 //! `whitted::metrics`).
 
-use std::time::Instant;
-
-use whitted::camera::Camera;
+use whitted::measure::{Sample, measure};
 use whitted::metrics::image_error;
-use whitted::output::{Rgb8, to_srgb8};
-use whitted::reflection::TraceSettings;
 use whitted::refraction::Fresnel;
-use whitted::render::RenderOptions;
 use whitted::scene::Scene;
 use whitted::scenes;
-use whitted::stage::Stage;
+use whitted::tracer::{TraceFn, TraceSettings};
 
 const WIDTH: u32 = 640;
 const HEIGHT: u32 = 480;
 const REFERENCE_DEPTH: u32 = 20;
+/// Chapters 5 and 6's `trace()`.
+const TRACE: TraceFn = |t, ray| t.trace_primary(ray);
 
-/// Renders and returns (image, median seconds of `runs`, rays per pixel).
-fn render(stage: Stage, scene: &Scene, settings: &TraceSettings, runs: usize) -> (Rgb8, f64, f64) {
-    let camera = Camera::new(&scene.camera, WIDTH, HEIGHT).expect("the scene's camera is valid");
-    let options = RenderOptions {
-        threads: 1,
-        ..RenderOptions::default()
-    };
-    let mut times = Vec::new();
-    let mut last = None;
-    for _ in 0..runs {
-        let start = Instant::now();
-        let r = stage.render(scene, &camera, &options, settings);
-        times.push(start.elapsed().as_secs_f64());
-        last = Some(r);
-    }
-    times.sort_by(f64::total_cmp);
-    let r = last.expect("at least one run");
-    let rays_per_pixel = r.counts.total() as f64 / f64::from(WIDTH * HEIGHT);
-    (
-        to_srgb8(r.width, r.height, &r.pixels),
-        times[times.len() / 2],
-        rays_per_pixel,
-    )
+/// The median of `runs` renders at 640×480, one ray per pixel, on one thread.
+fn render(scene: &Scene, settings: &TraceSettings, runs: usize) -> Sample {
+    measure(TRACE, scene, settings, (WIDTH, HEIGHT, 1), runs)
 }
 
 fn main() {
-    for (title, stage, scene, base) in [
-        (
-            "ch05 mirrors",
-            Stage::Reflection,
-            scenes::mirrors(),
-            TraceSettings::DEFAULT,
-        ),
-        (
-            "ch06 glass",
-            Stage::Refraction,
-            scenes::glass(),
-            TraceSettings::DEFAULT,
-        ),
+    for (title, scene, base) in [
+        ("ch05 mirrors", scenes::mirrors(), TraceSettings::DEFAULT),
+        ("ch06 glass", scenes::glass(), TraceSettings::DEFAULT),
     ] {
-        let (reference, _, ref_rays) = render(
-            stage,
+        let reference = render(
             &scene,
             &TraceSettings {
                 max_depth: REFERENCE_DEPTH,
@@ -73,13 +39,13 @@ fn main() {
             1,
         );
         println!(
-            "\n### {title}: max depth against a depth-{REFERENCE_DEPTH} reference ({ref_rays:.2} rays/pixel)\n"
+            "\n### {title}: max depth against a depth-{REFERENCE_DEPTH} reference ({:.2} rays/pixel)\n",
+            reference.rays_per_pixel
         );
         println!("| max depth | rays/pixel | seconds | RMSE | PSNR (dB) | max error |");
         println!("|---:|---:|---:|---:|---:|---:|");
         for depth in 1..=10 {
-            let (image, seconds, rays) = render(
-                stage,
+            let sample = render(
                 &scene,
                 &TraceSettings {
                     max_depth: depth,
@@ -87,10 +53,10 @@ fn main() {
                 },
                 3,
             );
-            let e = image_error(&image, &reference).expect("same size");
+            let e = image_error(&sample.image, &reference.image).expect("same size");
             println!(
-                "| {depth} | {rays:.2} | {seconds:.3} | {:.2} | {:.1} | {} |",
-                e.rmse, e.psnr, e.max
+                "| {depth} | {:.2} | {:.3} | {:.2} | {:.1} | {} |",
+                sample.rays_per_pixel, sample.seconds, e.rmse, e.psnr, e.max
             );
         }
     }
@@ -105,8 +71,7 @@ fn main() {
         fresnel: Fresnel::Schlick,
         ..exact
     };
-    let (reference, _, _) = render(
-        Stage::Refraction,
+    let reference = render(
         &scene,
         &TraceSettings {
             max_depth: REFERENCE_DEPTH,
@@ -119,17 +84,14 @@ fn main() {
         "| Fresnel | seconds | RMSE vs exact | max vs exact | RMSE vs depth-{REFERENCE_DEPTH} exact |"
     );
     println!("|---|---:|---:|---:|---:|");
-    let (exact_image, exact_seconds, _) = render(Stage::Refraction, &scene, &exact, 5);
-    let (schlick_image, schlick_seconds, _) = render(Stage::Refraction, &scene, &schlick, 5);
-    for (name, image, seconds) in [
-        ("exact", &exact_image, exact_seconds),
-        ("Schlick", &schlick_image, schlick_seconds),
-    ] {
-        let vs_exact = image_error(image, &exact_image).expect("same size");
-        let vs_ref = image_error(image, &reference).expect("same size");
+    let exact_run = render(&scene, &exact, 5);
+    let schlick_run = render(&scene, &schlick, 5);
+    for (name, run) in [("exact", &exact_run), ("Schlick", &schlick_run)] {
+        let vs_exact = image_error(&run.image, &exact_run.image).expect("same size");
+        let vs_ref = image_error(&run.image, &reference.image).expect("same size");
         println!(
-            "| {name} | {seconds:.3} | {:.2} | {} | {:.2} |",
-            vs_exact.rmse, vs_exact.max, vs_ref.rmse
+            "| {name} | {:.3} | {:.2} | {} | {:.2} |",
+            run.seconds, vs_exact.rmse, vs_exact.max, vs_ref.rmse
         );
     }
 }

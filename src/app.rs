@@ -1,40 +1,43 @@
-//! What every chapter binary does: read the shared command line, render the chapter's
-//! scene with the chapter's stage, write the image and the diagram, and report.
+//! The shared runner: what every chapter binary does once it has named its scenes, its
+//! `trace()` and its diagram — read the shared command line, render, write the image and
+//! the diagram, and report.
 
 use std::io::IsTerminal;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use crate::camera::Camera;
-use crate::cli::{self, Command, Options, Uses};
-use crate::diagram;
+use crate::cli::{self, ChapterCli, Command, Opt, Options};
+use crate::diagram::{self, Diagram, Drawing};
 use crate::output::{self, PngColor};
 use crate::raylog;
-use crate::render::{PixelStats, Render, RenderOptions};
+use crate::render::{PixelStats, Render, RenderOptions, compute_image};
 use crate::scene::Scene;
-use crate::stage::{Stage, TraceSettings};
+use crate::tracer::{TraceFn, TraceSettings, Tracer};
 
 /// A scene a chapter can render: its name for `--scene`, and the function that builds it.
 pub type NamedScene = (&'static str, fn() -> Scene);
 
-/// A chapter, as its binary declares it.
-#[derive(Clone, Copy, Debug)]
+/// A chapter, as its binary declares it: the shared runner does the rest.
+#[derive(Clone, Copy)]
 pub struct Chapter {
     /// The binary's name, e.g. `ch02_intersection`.
     pub name: &'static str,
     /// One line for `--help`.
     pub title: &'static str,
-    pub stage: Stage,
     /// The chapter's scenes, by name; the first is the default, `--scene NAME` picks another.
     pub scenes: &'static [NamedScene],
     /// The tracer's settings unless the command line changes them.
     pub settings: TraceSettings,
+    /// The options of later chapters that this one accepts (`--offset`, `--max-depth`, …).
+    pub options: &'static [Opt],
     /// The pixel the diagram and `--explain` show when none is named, as a fraction of the
     /// image's width and height.
     pub probe: (f32, f32),
-    pub uses: Uses,
+    /// Chapter 7: heat maps of depth and rays per pixel beside the image.
+    pub heat_maps: bool,
 }
 
 impl Chapter {
@@ -43,52 +46,55 @@ impl Chapter {
         let at = |f: f32, n: u32| ((f * n as f32) as u32).min(n - 1);
         (at(self.probe.0, width), at(self.probe.1, height))
     }
-}
 
-/// Runs a chapter binary with the process's arguments.
-pub fn main(chapter: &Chapter) -> ExitCode {
-    run(chapter, std::env::args_os().skip(1))
+    /// Runs the chapter with the process's arguments: renders with `trace`, draws `diagram`.
+    pub fn run(&self, trace: TraceFn, diagram: Diagram) -> ExitCode {
+        run(self, trace, diagram, std::env::args_os().skip(1))
+    }
 }
 
 /// Runs a chapter with the given arguments: 0 done, 1 an output could not be written, 2 bad
 /// arguments (nothing written).
-pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: I) -> ExitCode {
-    let bad_arguments = |reason: String| {
-        eprintln!("{}: {reason} (see --help)", chapter.name);
-        ExitCode::from(2)
-    };
+pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(
+    chapter: &Chapter,
+    trace: TraceFn,
+    diagram: Diagram,
+    args: I,
+) -> ExitCode {
     let scene_names: Vec<&str> = chapter.scenes.iter().map(|(name, _)| *name).collect();
-    let options = match cli::parse(chapter.name, chapter.uses, &scene_names, args) {
+    let cli = ChapterCli {
+        name: chapter.name,
+        title: chapter.title,
+        accepts: chapter.options,
+        scenes: &scene_names,
+        settings: &chapter.settings,
+    };
+    let options = match cli::parse(&cli, args) {
         Ok(Command::Run(o)) => o,
         Ok(Command::Help) => {
-            print!(
-                "{}",
-                cli::help(chapter.name, chapter.title, chapter.uses, &scene_names)
-            );
+            print!("{}", cli::help(&cli));
             return ExitCode::SUCCESS;
         }
-        Err(reason) => return bad_arguments(reason),
+        Err(reason) => return bad_arguments(chapter, &reason),
     };
     if options.default_paths {
         let _ = std::fs::create_dir_all("out");
     }
     for (flag, path) in [("--out", &options.out), ("--diagram", &options.diagram)] {
         if let Err(reason) = output::check_writable(path) {
-            return bad_arguments(format!("{flag} {}: {reason}", path.display()));
+            return bad_arguments(chapter, &format!("{flag} {}: {reason}", path.display()));
         }
     }
-
-    let make_scene = options
+    let scene = options
         .scene
         .as_deref()
         .and_then(|name| chapter.scenes.iter().find(|(n, _)| *n == name))
         .or(chapter.scenes.first())
-        .map(|(_, make)| *make);
-    let Some(make_scene) = make_scene else {
+        .map(|(_, make)| make());
+    let Some(scene) = scene else {
         eprintln!("{}: the chapter declares no scene", chapter.name);
         return ExitCode::FAILURE;
     };
-    let scene = make_scene();
     let camera = match Camera::new(&scene.camera, options.width, options.height) {
         Ok(c) => c,
         Err(e) => {
@@ -99,35 +105,89 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
     let probe = options
         .explain
         .unwrap_or_else(|| chapter.default_probe(options.width, options.height));
+    let rows_done = AtomicUsize::new(0);
+    let render_options = RenderOptions {
+        spp: options.spp,
+        threads: options.threads,
+        probes: probes(&scene, &camera, probe, diagram),
+        progress: Some(&rows_done),
+        pixel_stats: chapter.heat_maps,
+    };
+    let tracer = Tracer::new(&scene, options.settings);
+    let show = !options.quiet && std::io::stderr().is_terminal();
+    let render = with_progress(chapter.name, camera.height, &rows_done, show, || {
+        compute_image(&camera, &tracer, &render_options, trace)
+    });
+    let drawing = |render: &Render| {
+        (diagram.draw)(&Drawing {
+            chapter: chapter.name,
+            scene: &scene,
+            camera: &camera,
+            probes: &render.probes,
+        })
+    };
+    match write_outputs(chapter, render, &options, drawing) {
+        Ok(written) => {
+            report(chapter, &written, &options, &scene);
+            ExitCode::SUCCESS
+        }
+        Err((path, e)) => write_failed(chapter, &path, e),
+    }
+}
 
-    let mut render = render_with_progress(chapter, &scene, &camera, &options, probe);
+/// The one line and exit status 2 for bad arguments.
+fn bad_arguments(chapter: &Chapter, reason: &str) -> ExitCode {
+    eprintln!("{}: {reason} (see --help)", chapter.name);
+    ExitCode::from(2)
+}
 
-    // Each large buffer is dropped as soon as it is written, so that no two are held at
-    // once (peak memory at 1920×1080: docs/performance.md).
-    let image = output::to_srgb8(
-        render.width,
-        render.height,
-        &std::mem::take(&mut render.pixels),
-    );
-    if let Err(e) = output::write_png_atomic(
+/// The pixels whose rays are logged: the probe first, then those the diagram asks for.
+fn probes(scene: &Scene, camera: &Camera, probe: (u32, u32), diagram: Diagram) -> Vec<(u32, u32)> {
+    let mut probes = vec![probe];
+    for p in (diagram.pixels)(scene, camera, probe) {
+        if !probes.contains(&p) {
+            probes.push(p);
+        }
+    }
+    probes
+}
+
+/// What a finished run wrote, for the report.
+struct Written {
+    render: Render,
+    nonfinite_pixels: usize,
+    heat_maps: Vec<PathBuf>,
+}
+
+/// Writes the image, the diagram and (chapter 7) the heat maps. Each large buffer is
+/// dropped as soon as it is written, so that no two are held at once (peak memory at
+/// 1920×1080: docs/performance.md).
+fn write_outputs(
+    chapter: &Chapter,
+    mut render: Render,
+    options: &Options,
+    draw: impl Fn(&Render) -> tiny_skia::Pixmap,
+) -> Result<Written, (PathBuf, std::io::Error)> {
+    let failed = |path: &Path| {
+        let path = path.to_path_buf();
+        move |e| (path, e)
+    };
+    let pixels = std::mem::take(&mut render.pixels);
+    let image = output::to_srgb8(render.width, render.height, &pixels);
+    drop(pixels);
+    output::write_png_atomic(
         &options.out,
         image.width,
         image.height,
         PngColor::Rgb8,
         &image.bytes,
-    ) {
-        return write_failed(chapter, &options.out, e);
-    }
+    )
+    .map_err(failed(&options.out))?;
     let nonfinite_pixels = image.nonfinite_pixels;
     drop(image);
-    let pixmap = chapter.stage.diagram(&scene, &camera, &render);
-    if let Err(e) = diagram::write(&pixmap, &options.diagram) {
-        return write_failed(chapter, &options.diagram, e);
-    }
-    drop(pixmap);
-    // Chapter 7: heat maps of the depth reached and the rays traced, beside the image.
+    diagram::write(&draw(&render), &options.diagram).map_err(failed(&options.diagram))?;
     let mut heat_maps = Vec::new();
-    if chapter.stage.heat_maps() {
+    if chapter.heat_maps {
         type Field = fn(&PixelStats) -> u32;
         let depth: Field = |s| s.depth;
         let rays: Field = |s| s.rays;
@@ -138,16 +198,23 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
             let values: Vec<u32> = render.pixel_stats.iter().map(field).collect();
             let path = beside(&options.out, suffix);
             let map = diagram::heatmap::draw(&values, render.width, render.height, title, unit);
-            if let Err(e) = diagram::write(&map, &path) {
-                return write_failed(chapter, &path, e);
-            }
+            diagram::write(&map, &path).map_err(failed(&path))?;
             heat_maps.push(path);
         }
     }
+    Ok(Written {
+        render,
+        nonfinite_pixels,
+        heat_maps,
+    })
+}
 
+/// Prints what `--explain`, `--json` and the summary line ask for.
+fn report(chapter: &Chapter, w: &Written, options: &Options, scene: &Scene) {
+    let render = &w.render;
     if options.explain.is_some() {
         if let Some(p) = render.probes.first() {
-            let text = raylog::explain(p, &scene);
+            let text = raylog::explain(p, scene);
             // Keep stdout pure JSON when --json is given.
             if options.json {
                 eprint!("{text}")
@@ -159,24 +226,23 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(chapter: &Chapter, args: 
     if options.json {
         println!(
             "{}",
-            summary_json(chapter.name, &render, &options, nonfinite_pixels)
+            summary_json(chapter.name, render, options, w.nonfinite_pixels)
         );
     }
     if !options.quiet {
-        eprintln!("{}", summary_line(chapter, &render, nonfinite_pixels));
+        eprintln!("{}", summary_line(chapter.name, render, w.nonfinite_pixels));
         eprintln!("  image:   {}", options.out.display());
         eprintln!("  diagram: {}", options.diagram.display());
-        for path in &heat_maps {
+        for path in &w.heat_maps {
             eprintln!("  heat map: {}", path.display());
         }
-        if nonfinite_pixels > 0 {
+        if w.nonfinite_pixels > 0 {
             eprintln!(
                 "  warning: {} pixels were NaN or infinite (painted magenta)",
-                nonfinite_pixels
+                w.nonfinite_pixels
             );
         }
     }
-    ExitCode::SUCCESS
 }
 
 /// The one line and the exit status for an output that could not be written.
@@ -193,24 +259,16 @@ pub fn beside(image: &Path, suffix: &str) -> std::path::PathBuf {
     image.with_file_name(format!("{stem}-{suffix}.png"))
 }
 
-/// Renders, showing a progress line on a terminal when the render takes over a second.
-fn render_with_progress(
-    chapter: &Chapter,
-    scene: &Scene,
-    camera: &Camera,
-    options: &Options,
-    probe: (u32, u32),
+/// Runs `render`, showing (when `show`) a progress line from the count of `rows_done` of
+/// `height` rows once it takes over a second.
+fn with_progress(
+    name: &str,
+    height: u32,
+    rows_done: &AtomicUsize,
+    show: bool,
+    render: impl FnOnce() -> Render,
 ) -> Render {
-    let rows_done = AtomicUsize::new(0);
     let finished = AtomicBool::new(false);
-    let show = !options.quiet && std::io::stderr().is_terminal();
-    let render_options = RenderOptions {
-        spp: options.spp,
-        threads: options.threads,
-        probes: chapter.stage.probes(scene, camera, probe),
-        progress: Some(&rows_done),
-        pixel_stats: chapter.stage.heat_maps(),
-    };
     std::thread::scope(|s| {
         if show {
             s.spawn(|| {
@@ -219,8 +277,8 @@ fn render_with_progress(
                 while !finished.load(Ordering::Relaxed) {
                     std::thread::sleep(Duration::from_millis(100));
                     if start.elapsed() > Duration::from_secs(1) {
-                        let done = rows_done.load(Ordering::Relaxed) as f64 / camera.height as f64;
-                        eprint!("\r{}: rendering {:>3.0} %", chapter.name, 100.0 * done);
+                        let done = rows_done.load(Ordering::Relaxed) as f64 / f64::from(height);
+                        eprint!("\r{name}: rendering {:>3.0} %", 100.0 * done);
                         shown = true;
                     }
                 }
@@ -229,25 +287,7 @@ fn render_with_progress(
                 }
             });
         }
-        let mut settings = chapter.settings;
-        if let Some(offset) = options.offset {
-            settings.offset = offset;
-        }
-        if let Some(depth) = options.max_depth {
-            settings.max_depth = depth;
-        }
-        if let Some(fresnel) = options.fresnel {
-            settings.fresnel = fresnel;
-        }
-        if let Some(w) = options.min_weight {
-            settings.min_weight = w;
-        }
-        if let Some(on) = options.material_stop {
-            settings.material_stop = on;
-        }
-        let render = chapter
-            .stage
-            .render(scene, camera, &render_options, &settings);
+        let render = render();
         finished.store(true, Ordering::Relaxed);
         render
     })
@@ -262,15 +302,15 @@ fn rays_per_second(render: &Render) -> f64 {
     }
 }
 
-/// The one-line summary printed on stderr.
-pub fn summary_line(chapter: &Chapter, render: &Render, nonfinite: usize) -> String {
+/// The one-line summary printed on stderr. It names the acne pixels when shadow rays were
+/// traced.
+pub fn summary_line(chapter: &str, render: &Render, nonfinite: usize) -> String {
     let c = &render.counts;
-    let acne = if chapter.stage.has_shadows() {
+    let acne = if c.shadow > 0 {
         format!(", {} acne pixels", render.acne_pixels)
     } else {
         String::new()
     };
-    let chapter = chapter.name;
     format!(
         "{chapter}: {}×{}, {} ray{}/pixel, {:.3} s on {} thread{}, rays: {} primary, {} shadow, {} reflection, {} refraction, {} total, {:.2} M rays/s, max depth {}, {} non-finite pixels{acne}",
         render.width,

@@ -34,8 +34,7 @@
 
 use glam::{DVec2, Vec3};
 
-use crate::ray::{Ray, RayKind, TRange};
-use crate::raylog::TraceContext;
+use crate::ray::Ray;
 
 /// Where the camera is and where it looks. Image size comes separately (it is a command-line
 /// option, the rest belongs to the scene).
@@ -208,28 +207,6 @@ pub fn sample_offset(k: u32) -> DVec2 {
     (DVec2::splat(0.5) + f64::from(k) * a).fract()
 }
 // ANCHOR_END: sample_offset
-
-// ANCHOR: trace_direction
-/// Chapter 1's `trace()`: there is nothing to hit yet, so a ray's colour is its direction,
-/// `(d + 1) / 2` per channel, with a darker line every 10° of elevation and of azimuth (the
-/// angle around `+y`, 0 along `−z`) so that the perspective of the camera shows.
-pub fn trace_direction(ray: &Ray, ctx: &mut TraceContext) -> Vec3 {
-    ctx.record(RayKind::Primary, 0, None, ray, TRange::FORWARD, None);
-    let d = ray.dir;
-    let color = (d + Vec3::ONE) * 0.5;
-    let elevation = d.y.clamp(-1.0, 1.0).asin().to_degrees();
-    let azimuth = d.x.atan2(-d.z).to_degrees();
-    let on_line = |angle: f32| (angle - (angle / 10.0).round() * 10.0).abs() < GRID_LINE_HALF_WIDTH;
-    if on_line(elevation) || on_line(azimuth) {
-        color * 0.35
-    } else {
-        color
-    }
-}
-// ANCHOR_END: trace_direction
-
-/// Half the width of chapter 1's 10° grid lines, in degrees (about one pixel at 640×480).
-const GRID_LINE_HALF_WIDTH: f32 = 0.1;
 
 #[cfg(test)]
 mod tests {

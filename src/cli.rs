@@ -1,15 +1,16 @@
 //! The command line every chapter binary shares.
 //!
 //! One parser for all chapters, so that every chapter behaves the same. A chapter declares
-//! which of the later options it uses ([`Uses`]); an option it does not use is an error
-//! that says where that option arrives, never silently ignored. Every error is one line;
+//! which of the later options it accepts ([`Opt`]); one it does not accept is an error that
+//! says where that option arrives ([`LATER`], one table for all), never silently ignored. Every error is one line;
 //! the binary prints it with a `--help` hint and exits with status 2 before writing anything.
 
 use std::ffi::OsString;
 use std::path::PathBuf;
 
+use crate::offset::{FIXED_T_MIN, OffsetPolicy};
 use crate::refraction::Fresnel;
-use crate::shadows::{FIXED_T_MIN, OffsetPolicy};
+use crate::tracer::TraceSettings;
 
 /// The largest image side accepted: 16384 pixels.
 pub const MAX_SIDE: u32 = 16_384;
@@ -22,17 +23,96 @@ pub const MAX_THREADS: usize = 256;
 /// The deepest recursion accepted for `--max-depth`.
 pub const MAX_DEPTH: u32 = 1000;
 
-/// Which of the options that arrive in later chapters a chapter accepts.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Uses {
-    /// `--offset`, from chapter 4 on.
-    pub offset: bool,
-    /// `--fresnel`, from chapter 6 on.
-    pub fresnel: bool,
-    /// `--max-depth`, from chapter 5 on.
-    pub max_depth: bool,
-    /// `--min-weight` and `--material-stop`, from chapter 7 on.
-    pub min_weight: bool,
+/// An option that arrives in a later chapter. A chapter lists those it accepts; the
+/// others are refused with a message that says where they arrive ([`LATER`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Opt {
+    Offset,
+    MaxDepth,
+    Fresnel,
+    MinWeight,
+    MaterialStop,
+}
+
+/// What the help and the error messages say about a later option.
+pub struct Later {
+    pub opt: Opt,
+    /// The flag, with the placeholder of its value, as `--help` shows it.
+    pub flag: &'static str,
+    pub value: &'static str,
+    /// One line for `--help`; the default is added from the chapter's settings.
+    pub help: &'static str,
+    /// The chapter it arrives in, and the idea that brings it.
+    pub arrives: &'static str,
+    pub idea: &'static str,
+}
+
+/// Every option that arrives after chapter 1, in the order `--help` lists them.
+pub const LATER: [Later; 5] = [
+    Later {
+        opt: Opt::Offset,
+        flag: "--offset",
+        value: "POLICY",
+        help: "where rays spawned from a surface start: bound (error bound), fixed (t_min 1e-4), none",
+        arrives: "ch04_shadows",
+        idea: "spawned rays",
+    },
+    Later {
+        opt: Opt::MaxDepth,
+        flag: "--max-depth",
+        value: "N",
+        help: "deepest recursion (reflections and refractions)",
+        arrives: "ch05_reflection",
+        idea: "recursion",
+    },
+    Later {
+        opt: Opt::Fresnel,
+        flag: "--fresnel",
+        value: "F",
+        help: "how glass splits reflection and refraction: exact, schlick",
+        arrives: "ch06_refraction",
+        idea: "refraction",
+    },
+    Later {
+        opt: Opt::MinWeight,
+        flag: "--min-weight",
+        value: "W",
+        help: "stop a branch when its weight falls below W (0 = never)",
+        arrives: "ch07_termination",
+        idea: "the stopping rules",
+    },
+    Later {
+        opt: Opt::MaterialStop,
+        flag: "--material-stop",
+        value: "S",
+        help: "on: no ray a material gives no weight; off, to compare",
+        arrives: "ch07_termination",
+        idea: "the stopping rules",
+    },
+];
+
+impl Later {
+    /// This option's default under `settings`, as `--help` shows it.
+    fn default_in(&self, settings: &TraceSettings) -> String {
+        match self.opt {
+            Opt::Offset => settings.offset.name().to_string(),
+            Opt::MaxDepth => settings.max_depth.to_string(),
+            Opt::Fresnel => settings.fresnel.name().to_string(),
+            Opt::MinWeight => settings.min_weight.to_string(),
+            Opt::MaterialStop => if settings.material_stop { "on" } else { "off" }.to_string(),
+        }
+    }
+}
+
+/// What the parser needs to know of a chapter: its name, the later options it accepts,
+/// its scenes (the first is the default) and its settings (for the defaults `--help` shows).
+#[derive(Clone, Copy, Debug)]
+pub struct ChapterCli<'a> {
+    pub name: &'a str,
+    pub title: &'a str,
+    pub accepts: &'a [Opt],
+    pub scenes: &'a [&'a str],
+    pub settings: &'a TraceSettings,
 }
 
 /// The parsed options of a chapter run.
@@ -47,14 +127,9 @@ pub struct Options {
     /// created if missing; a folder the user names must exist).
     pub default_paths: bool,
     pub explain: Option<(u32, u32)>,
-    /// `--offset`: where spawned rays start; `None` when not given (the default policy).
-    pub offset: Option<OffsetPolicy>,
-    pub max_depth: Option<u32>,
-    pub min_weight: Option<f32>,
-    /// `--fresnel exact|schlick`; `None` when not given.
-    pub fresnel: Option<Fresnel>,
-    /// `--material-stop on|off`; `None` when not given.
-    pub material_stop: Option<bool>,
+    /// The chapter's settings with what `--offset`, `--max-depth`, `--fresnel`,
+    /// `--min-weight` and `--material-stop` change.
+    pub settings: TraceSettings,
     /// `--scene NAME`, for a chapter with more than one scene; `None` for its default.
     pub scene: Option<String>,
     /// 0 = one per core.
@@ -71,41 +146,34 @@ pub enum Command {
 }
 
 /// The help text of a chapter.
-pub fn help(chapter: &str, title: &str, uses: Uses, scenes: &[&str]) -> String {
+pub fn help(chapter: &ChapterCli) -> String {
+    let name = chapter.name;
     let mut s = format!(
-        "{chapter} — {title}\n\n\
-         Usage: cargo run --bin {chapter} -- [OPTIONS]\n\n\
+        "{name} — {}\n\n\
+         Usage: cargo run --bin {name} -- [OPTIONS]\n\n\
          Options:\n  \
          --width N          image width in pixels (default 640, 1..={MAX_SIDE})\n  \
          --height N         image height in pixels (default 480, 1..={MAX_SIDE})\n  \
          --spp N            rays per pixel (default 1, 1..={MAX_SPP})\n  \
-         --out PATH         image, PNG (default out/{chapter}.png)\n  \
-         --diagram PATH     ray diagram, PNG (default out/{chapter}-diagram.png)\n  \
-         --explain X,Y      print the ray tree of pixel (X,Y) and draw it in the diagram\n"
+         --out PATH         image, PNG (default out/{name}.png)\n  \
+         --diagram PATH     ray diagram, PNG (default out/{name}-diagram.png)\n  \
+         --explain X,Y      print the ray tree of pixel (X,Y) and draw it in the diagram\n",
+        chapter.title
     );
-    if uses.offset {
-        s.push_str(
-            "  --offset POLICY    where shadow rays start: bound (error bound, default), fixed (t_min 1e-4), none\n",
-        );
-    }
-    if uses.max_depth {
-        s.push_str("  --max-depth N      deepest recursion (reflections and refractions)\n");
-    }
-    if uses.fresnel {
-        s.push_str("  --fresnel F        how glass splits reflection and refraction: exact (default), schlick\n");
-    }
-    if scenes.len() > 1 {
+    for later in LATER.iter().filter(|l| chapter.accepts.contains(&l.opt)) {
+        let flag = format!("{} {}", later.flag, later.value);
         s.push_str(&format!(
-            "  --scene NAME       {} (default {})\n",
-            scenes.join(", "),
-            scenes[0]
+            "  {flag:<18} {} (default {})\n",
+            later.help,
+            later.default_in(chapter.settings)
         ));
     }
-    if uses.min_weight {
-        s.push_str(
-            "  --min-weight W     stop a branch when its weight falls below W (0 = never)\n",
-        );
-        s.push_str("  --material-stop S  on (default): no ray a material gives no weight; off, to compare\n");
+    if chapter.scenes.len() > 1 {
+        s.push_str(&format!(
+            "  --scene NAME       {} (default {})\n",
+            chapter.scenes.join(", "),
+            chapter.scenes[0]
+        ));
     }
     s.push_str(
         "  --threads N        worker threads, 0 = one per core (default 0)\n  \
@@ -146,28 +214,152 @@ fn png_path(name: &str, value: &str) -> Result<PathBuf, String> {
     Ok(path)
 }
 
+/// Does the option `name` take a value? An error when the chapter does not accept it.
+fn takes_value(chapter: &ChapterCli, name: &str) -> Result<bool, String> {
+    match name {
+        "--width" | "--height" | "--spp" | "--out" | "--diagram" | "--explain" | "--threads" => {
+            return Ok(true);
+        }
+        "--json" | "--quiet" => return Ok(false),
+        "--scene" if chapter.scenes.len() > 1 => return Ok(true),
+        "--scene" => {
+            return Err(format!(
+                "{} has one scene only; {name} is not used",
+                chapter.name
+            ));
+        }
+        _ => {}
+    }
+    let later = LATER
+        .iter()
+        .find(|l| l.flag == name)
+        .ok_or_else(|| format!("unknown option {name}"))?;
+    if chapter.accepts.contains(&later.opt) {
+        Ok(true)
+    } else {
+        Err(format!(
+            "{name} is not used by {}: {} arrives in {}",
+            chapter.name, later.idea, later.arrives
+        ))
+    }
+}
+
+/// One of the words `choices` lists, as the value it stands for.
+fn choice<T: Copy>(name: &str, value: &str, choices: &[(&str, T)]) -> Result<T, String> {
+    choices
+        .iter()
+        .find(|(word, _)| *word == value)
+        .map(|(_, v)| *v)
+        .ok_or_else(|| {
+            let words: Vec<&str> = choices.iter().map(|(w, _)| *w).collect();
+            format!(
+                "{name} expects {}, got \"{value}\"",
+                match words.split_last() {
+                    Some((last, [])) => last.to_string(),
+                    Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+                    None => String::new(),
+                }
+            )
+        })
+}
+
+/// Sets what option `name` with `value` asks for in `o` (the settings overrides in
+/// `o.settings`); `explain` keeps `--explain`'s text until the image size is known.
+fn apply(
+    o: &mut Options,
+    explain: &mut Option<String>,
+    chapter: &ChapterCli,
+    name: &str,
+    value: String,
+) -> Result<(), String> {
+    let side = |v: &str| in_range(name, v, 1, u64::from(MAX_SIDE)).map(|n| n as u32);
+    let s = &mut o.settings;
+    match name {
+        "--width" => o.width = side(&value)?,
+        "--height" => o.height = side(&value)?,
+        "--spp" => o.spp = in_range(name, &value, 1, u64::from(MAX_SPP))? as u32,
+        "--out" => o.out = png_path(name, &value)?,
+        "--diagram" => o.diagram = png_path(name, &value)?,
+        "--explain" => *explain = Some(value),
+        "--threads" => o.threads = in_range(name, &value, 0, MAX_THREADS as u64)? as usize,
+        "--scene" => {
+            o.scene = Some(
+                choice(
+                    name,
+                    &value,
+                    &chapter.scenes.iter().map(|&n| (n, n)).collect::<Vec<_>>(),
+                )?
+                .to_string(),
+            )
+        }
+        "--offset" => {
+            s.offset = choice(
+                name,
+                &value,
+                &[
+                    ("bound", OffsetPolicy::ErrorBound),
+                    ("fixed", OffsetPolicy::FixedTMin(FIXED_T_MIN)),
+                    ("none", OffsetPolicy::None),
+                ],
+            )?
+        }
+        "--max-depth" => s.max_depth = in_range(name, &value, 0, u64::from(MAX_DEPTH))? as u32,
+        "--fresnel" => {
+            s.fresnel = choice(
+                name,
+                &value,
+                &[("exact", Fresnel::Exact), ("schlick", Fresnel::Schlick)],
+            )?
+        }
+        "--material-stop" => {
+            s.material_stop = choice(name, &value, &[("on", true), ("off", false)])?
+        }
+        _ => {
+            let w: f32 = number(name, &value, "a number from 0 to 1")?;
+            if !(0.0..=1.0).contains(&w) {
+                return Err(format!("{name} expects a number from 0 to 1, got {value}"));
+            }
+            s.min_weight = w;
+        }
+    }
+    Ok(())
+}
+
+/// The pixel `--explain X,Y` names, checked against the final image size.
+fn explain_pixel(text: &str, width: u32, height: u32) -> Result<(u32, u32), String> {
+    let bad = || {
+        format!("--explain expects X,Y with 0 ≤ X < {width} and 0 ≤ Y < {height}, got \"{text}\"")
+    };
+    let (x, y) = text.split_once(',').ok_or_else(bad)?;
+    let x: u32 = x.trim().parse().map_err(|_| bad())?;
+    let y: u32 = y.trim().parse().map_err(|_| bad())?;
+    if x >= width || y >= height {
+        return Err(bad());
+    }
+    Ok((x, y))
+}
+
 /// Parses the arguments after the program name.
-pub fn parse<I>(chapter: &str, uses: Uses, scenes: &[&str], args: I) -> Result<Command, String>
+pub fn parse<I>(chapter: &ChapterCli, args: I) -> Result<Command, String>
 where
     I: IntoIterator<Item = OsString>,
 {
-    let mut seen: Vec<String> = Vec::new();
-    let mut width = 640;
-    let mut height = 480;
-    let mut spp = 1;
-    let mut out = None;
-    let mut diagram = None;
-    let mut explain_text = None;
-    let mut offset = None;
-    let mut fresnel = None;
-    let mut material_stop = None;
-    let mut scene = None;
-    let mut max_depth = None;
-    let mut min_weight = None;
-    let mut threads = 0;
-    let mut json = false;
-    let mut quiet = false;
-
+    let name = chapter.name;
+    let mut o = Options {
+        width: 640,
+        height: 480,
+        spp: 1,
+        out: PathBuf::from(format!("out/{name}.png")),
+        diagram: PathBuf::from(format!("out/{name}-diagram.png")),
+        default_paths: true,
+        explain: None,
+        settings: *chapter.settings,
+        scene: None,
+        threads: 0,
+        json: false,
+        quiet: false,
+    };
+    let (mut seen, mut explain) = (Vec::<String>::new(), None);
     let mut args = args.into_iter();
     while let Some(arg) = args.next() {
         let arg = arg
@@ -181,175 +373,62 @@ where
                 "unexpected argument \"{arg}\" (options start with --)"
             ));
         }
-        let (name, inline) = match arg.split_once('=') {
+        let (flag, inline) = match arg.split_once('=') {
             Some((n, v)) => (n.to_string(), Some(v.to_string())),
             None => (arg.clone(), None),
         };
-        let takes_value = match name.as_str() {
-            "--width" | "--height" | "--spp" | "--out" | "--diagram" | "--explain"
-            | "--threads" => true,
-            "--offset" if uses.offset => true,
-            "--fresnel" if uses.fresnel => true,
-            "--scene" if scenes.len() > 1 => true,
-            "--fresnel" => {
-                return Err(format!(
-                    "{name} is not used by {chapter}: refraction arrives in ch06_refraction"
-                ));
-            }
-            "--scene" => return Err(format!("{chapter} has one scene only; {name} is not used")),
-            "--max-depth" if uses.max_depth => true,
-            "--offset" => {
-                return Err(format!(
-                    "{name} is not used by {chapter}: spawned rays arrive in ch04_shadows"
-                ));
-            }
-            "--min-weight" | "--material-stop" if uses.min_weight => true,
-            "--max-depth" => {
-                return Err(format!(
-                    "{name} is not used by {chapter}: recursion arrives in ch05_reflection"
-                ));
-            }
-            "--min-weight" | "--material-stop" => {
-                return Err(format!(
-                    "{name} is not used by {chapter}: the stopping rules arrive in ch07_termination"
-                ));
-            }
-            "--json" | "--quiet" => false,
-            _ => return Err(format!("unknown option {name}")),
-        };
-        if seen.contains(&name) {
-            return Err(format!("{name} is given twice"));
+        let takes = takes_value(chapter, &flag)?;
+        if seen.contains(&flag) {
+            return Err(format!("{flag} is given twice"));
         }
-        seen.push(name.clone());
-        if !takes_value {
+        seen.push(flag.clone());
+        if !takes {
             if inline.is_some() {
-                return Err(format!("{name} takes no value"));
+                return Err(format!("{flag} takes no value"));
             }
-            match name.as_str() {
-                "--json" => json = true,
-                _ => quiet = true,
+            match flag.as_str() {
+                "--json" => o.json = true,
+                _ => o.quiet = true,
             }
             continue;
         }
         let value = match inline {
             Some(v) => v,
-            None => args
-                .next()
-                .ok_or_else(|| format!("{name} needs a value"))?
-                .into_string()
-                .map_err(|a| format!("the value of {name}, {a:?}, is not valid UTF-8"))?,
+            None => match args.next().map(OsString::into_string) {
+                // No value: the end of the line, or the next option.
+                None => return Err(format!("{flag} needs a value")),
+                Some(Ok(v)) if v.starts_with("--") => {
+                    return Err(format!("{flag} needs a value (got the option {v})"));
+                }
+                Some(Ok(v)) => v,
+                Some(Err(a)) => {
+                    return Err(format!("the value of {flag}, {a:?}, is not valid UTF-8"));
+                }
+            },
         };
-        match name.as_str() {
-            "--width" => width = in_range(&name, &value, 1, u64::from(MAX_SIDE))? as u32,
-            "--height" => height = in_range(&name, &value, 1, u64::from(MAX_SIDE))? as u32,
-            "--spp" => spp = in_range(&name, &value, 1, u64::from(MAX_SPP))? as u32,
-            "--out" => out = Some(png_path(&name, &value)?),
-            "--diagram" => diagram = Some(png_path(&name, &value)?),
-            "--explain" => explain_text = Some(value),
-            "--threads" => threads = in_range(&name, &value, 0, MAX_THREADS as u64)? as usize,
-            "--material-stop" => {
-                material_stop = Some(match value.as_str() {
-                    "on" => true,
-                    "off" => false,
-                    _ => {
-                        return Err(format!(
-                            "--material-stop expects on or off, got \"{value}\""
-                        ));
-                    }
-                })
-            }
-            "--fresnel" => {
-                fresnel = Some(match value.as_str() {
-                    "exact" => Fresnel::Exact,
-                    "schlick" => Fresnel::Schlick,
-                    _ => {
-                        return Err(format!(
-                            "--fresnel expects exact or schlick, got \"{value}\""
-                        ));
-                    }
-                })
-            }
-            "--scene" => {
-                if !scenes.contains(&value.as_str()) {
-                    return Err(format!(
-                        "--scene expects one of {}, got \"{value}\"",
-                        scenes.join(", ")
-                    ));
-                }
-                scene = Some(value);
-            }
-            "--offset" => {
-                offset = Some(match value.as_str() {
-                    "bound" => OffsetPolicy::ErrorBound,
-                    "fixed" => OffsetPolicy::FixedTMin(FIXED_T_MIN),
-                    "none" => OffsetPolicy::None,
-                    _ => {
-                        return Err(format!(
-                            "--offset expects bound, fixed or none, got \"{value}\""
-                        ));
-                    }
-                })
-            }
-            "--max-depth" => {
-                max_depth = Some(in_range(&name, &value, 0, u64::from(MAX_DEPTH))? as u32)
-            }
-            _ => {
-                let w: f32 = number(&name, &value, "a number from 0 to 1")?;
-                if !(0.0..=1.0).contains(&w) {
-                    return Err(format!("{name} expects a number from 0 to 1, got {value}"));
-                }
-                min_weight = Some(w);
-            }
-        }
+        apply(&mut o, &mut explain, chapter, &flag, value)?;
     }
+    finish(o, explain, &seen)
+}
 
-    if u64::from(width) * u64::from(height) > MAX_PIXELS {
+/// The checks that need every option: the image size, `--explain` within it, the two
+/// output files apart.
+fn finish(mut o: Options, explain: Option<String>, seen: &[String]) -> Result<Command, String> {
+    let pixels = u64::from(o.width) * u64::from(o.height);
+    if pixels > MAX_PIXELS {
         return Err(format!(
-            "{width}×{height} is {} pixels; at most {MAX_PIXELS} are accepted",
-            u64::from(width) * u64::from(height)
+            "{}×{} is {pixels} pixels; at most {MAX_PIXELS} are accepted",
+            o.width, o.height
         ));
     }
-    let explain = match explain_text {
-        None => None,
-        Some(text) => {
-            let bad = || {
-                format!(
-                    "--explain expects X,Y with 0 ≤ X < {width} and 0 ≤ Y < {height}, got \"{text}\""
-                )
-            };
-            let (x, y) = text.split_once(',').ok_or_else(bad)?;
-            let x: u32 = x.trim().parse().map_err(|_| bad())?;
-            let y: u32 = y.trim().parse().map_err(|_| bad())?;
-            if x >= width || y >= height {
-                return Err(bad());
-            }
-            Some((x, y))
-        }
-    };
-    let default_paths = out.is_none() && diagram.is_none();
-    let out = out.unwrap_or_else(|| PathBuf::from(format!("out/{chapter}.png")));
-    let diagram = diagram.unwrap_or_else(|| PathBuf::from(format!("out/{chapter}-diagram.png")));
-    if out == diagram {
-        return Err(format!("--out and --diagram are both {}", out.display()));
+    o.explain = explain
+        .map(|t| explain_pixel(&t, o.width, o.height))
+        .transpose()?;
+    o.default_paths = !seen.iter().any(|f| f == "--out" || f == "--diagram");
+    if o.out == o.diagram {
+        return Err(format!("--out and --diagram are both {}", o.out.display()));
     }
-    Ok(Command::Run(Options {
-        width,
-        height,
-        spp,
-        out,
-        diagram,
-        default_paths,
-        explain,
-        offset,
-        max_depth,
-        min_weight,
-        fresnel,
-        material_stop,
-        scene,
-        threads,
-        json,
-        quiet,
-    }))
+    Ok(Command::Run(o))
 }
 
 #[cfg(test)]
@@ -357,12 +436,14 @@ mod tests {
     use super::*;
 
     fn run(args: &[&str]) -> Result<Command, String> {
-        parse(
-            "ch02_intersection",
-            Uses::default(),
-            &["three_spheres"],
-            args.iter().map(OsString::from),
-        )
+        let chapter = ChapterCli {
+            name: "ch02_intersection",
+            title: "",
+            accepts: &[],
+            scenes: &["three_spheres"],
+            settings: &TraceSettings::DEFAULT,
+        };
+        parse(&chapter, args.iter().map(OsString::from))
     }
 
     #[test]

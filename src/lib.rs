@@ -2,10 +2,13 @@
 //!
 //! Each chapter of the workbook (`chapters/chNN_name.rs`, `docs/chNN_name.md`) adds one idea
 //! to this one library. The functions carry the course's names — [`render::compute_image`],
-//! [`intersection::trace_first_hit`], [`shading::direct_illumination`],
-//! [`shadows::in_shadow`], [`reflection::trace`], [`shading::reflect`],
+//! [`Tracer::trace`](tracer::Tracer::trace),
+//! [`Tracer::direct_illumination`](tracer::Tracer::direct_illumination),
+//! [`Tracer::in_shadow`](tracer::Tracer::in_shadow), [`shading::reflect`],
 //! [`refraction::refract`] — so the course's pseudo-code can be found in them line for line,
-//! with the robustness the course leaves out added and explained.
+//! with the robustness the course leaves out added and explained. They take what the
+//! course's pseudo-code takes: the scene, the settings and the ray log travel in the
+//! [`Tracer`](tracer::Tracer) they are methods of.
 //!
 //! ## Conventions (stated once, here)
 //! - **Space**: right-handed, `+y` is up. Units are arbitrary ("scene units").
@@ -24,26 +27,37 @@
 //! - **Determinism**: the same arguments give the same bytes, whatever the number of threads.
 //!   Sub-pixel sample positions come from the pixel and sample index only ([`camera`]).
 //!
-//! ## Map
+//! ## The course's modules, chapter by chapter
 //! | module | idea | chapter |
 //! |---|---|---|
 //! | [`camera`] | camera basis, field of view, primary rays through pixel centres | ch01 |
-//! | [`intersection`] | ray–sphere and ray–plane, closest hit, front/back face | ch02 |
+//! | [`ray`] | `r(t) = o + t·d`, the interval in which hits count, the kinds of ray | ch01 |
+//! | [`intersection`] | ray–sphere and ray–plane, front/back face, error bounds | ch02 |
+//! | [`scene`] | objects, materials, lights, sky; the closest hit and any hit | ch02 |
 //! | [`shading`] | `direct_illumination`: ambient + Phong diffuse and specular per light | ch03 |
-//! | [`shadows`] | `in_shadow`, shadow acne, where spawned rays start | ch04 |
+//! | [`shadows`] | `in_shadow`, and what counts as shadow acne | ch04 |
+//! | [`offset`] | where a ray spawned from a surface starts | ch04 |
 //! | [`reflection`] | the recursive `trace`: reflected and refracted rays, weights, depth | ch05 |
 //! | [`refraction`] | `refract` (Snell), total internal reflection, Fresnel, the index table | ch06 |
-//! | [`render`] | `compute_image`: one or more rays per pixel, in parallel, counted | all |
-//! | [`raylog`] | the rays the tracer really traced, for `--explain` and the diagrams | all |
-//! | [`diagram`] | ray diagrams drawn with tiny-skia from a [`raylog::RayLog`] | all |
-//! | [`output`] | linear → sRGB, PNG written whole or not at all | all |
-//! | [`metrics`] | RMSE, PSNR and largest error of an image against a reference | all |
-//! | [`plot`], [`report`] | the speed-against-error report and its plots | all |
-//! | [`cli`], [`app`] | the command line every chapter binary shares | all |
+//! | [`tracer`] | the [`Tracer`](tracer::Tracer) that carries scene, settings and log; the stopping rules | ch01–ch07 |
+//! | [`render`] | `compute_image`: one or more rays per pixel, in parallel | all |
+//! | [`scenes`] | the chapters' scenes | all |
+//!
+//! ## The workbook's machinery
+//! | module | what |
+//! |---|---|
+//! | [`raylog`] | the rays the tracer really traced, for `--explain` and the diagrams |
+//! | [`diagram`] | ray diagrams drawn with tiny-skia from a [`raylog::RayLog`] |
+//! | [`output`] | linear → sRGB, PNG written whole or not at all |
+//! | [`metrics`] | RMSE, PSNR and largest error of an image against a reference |
+//! | [`app`], [`cli`] | the runner and the command line every chapter binary shares |
+//! | [`measure`] | timing renders, the speed-against-error report and its plots |
+//!
+//! `docs/architecture.md` follows one ray through these modules.
 
 // `!(x > 0.0)` is written on purpose throughout: unlike `x <= 0.0` it is true for NaN, so a
-// NaN fails the check instead of slipping through it (HARD_CASES: "write range checks so
-// that NaN fails them"). Clippy's lint against negated float comparisons says the opposite.
+// NaN fails the check instead of slipping through it (docs/numerics.md, "NaN and
+// infinity"). Clippy's lint against negated float comparisons says the opposite.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod app;
@@ -51,19 +65,19 @@ pub mod camera;
 pub mod cli;
 pub mod diagram;
 pub mod intersection;
+pub mod measure;
 pub mod metrics;
+pub mod offset;
 pub mod output;
-pub mod plot;
 pub mod ray;
 pub mod raylog;
 pub mod reflection;
 pub mod refraction;
 pub mod render;
-pub mod report;
 pub mod scene;
 pub mod scenes;
 pub mod shading;
 pub mod shadows;
-pub mod stage;
+pub mod tracer;
 
 pub use glam::Vec3;

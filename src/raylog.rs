@@ -66,7 +66,7 @@ pub struct RayNode {
 /// What `direct_illumination` found for one light at one hit (chapter 3).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LightNote {
-    /// Log index of the ray whose hit was lit.
+    /// Log index of the ray whose hit was lit (filled in by [`TraceLog::light`]).
     pub ray: Option<usize>,
     /// Index of the light in `Scene::lights`.
     pub light: usize,
@@ -121,10 +121,16 @@ impl RayLog {
     }
 }
 
-/// What every `trace()` carries: the ray counts, the deepest recursion so far, and — for a
-/// probe pixel only — the log.
-#[derive(Debug, Default)]
-pub struct TraceContext {
+/// What a [`Tracer`](crate::tracer::Tracer) keeps besides the picture: the rays it traced,
+/// counted by kind, the deepest recursion, the shadow acne it saw, and — for a probe pixel
+/// only — every ray in a [`RayLog`].
+///
+/// The course's functions never pass log indices around: the log knows which ray's hit is
+/// being worked on from the depth of the rays it records (the ray at depth `d` is the parent
+/// of the next ray at depth `d + 1`), so a shadow ray, a light note or a pruned ray hangs
+/// under the right node by itself. When not logging, that bookkeeping is skipped.
+#[derive(Clone, Debug, Default)]
+pub struct TraceLog {
     pub counts: RayCounts,
     /// The deepest reflection or refraction level reached (0: primary rays only). Shadow
     /// rays do not count: they end the tree, they do not recurse.
@@ -134,40 +140,53 @@ pub struct TraceContext {
     /// The sample being traced (set by the render loop).
     pub sample: u32,
     /// `Some` only while a probe pixel is traced.
-    pub log: Option<RayLog>,
+    pub rays: Option<RayLog>,
+    /// While logging: the log index of the latest ray recorded at each depth, the path from
+    /// the eye to the ray whose hit is being worked on.
+    path: Vec<usize>,
 }
 
-impl TraceContext {
-    /// A context that counts but does not log.
-    pub fn counting() -> TraceContext {
-        TraceContext::default()
+impl TraceLog {
+    /// A log that counts but keeps no rays.
+    pub fn counting() -> TraceLog {
+        TraceLog::default()
     }
 
-    /// A context that counts and logs every ray.
-    pub fn logging() -> TraceContext {
-        TraceContext {
-            log: Some(RayLog::default()),
-            ..TraceContext::default()
+    /// A log that counts and keeps every ray.
+    pub fn logging() -> TraceLog {
+        TraceLog {
+            rays: Some(RayLog::default()),
+            ..TraceLog::default()
         }
     }
 
-    /// Notes that `ray` was traced at recursion `depth` (0 for a primary ray): counts it
-    /// and, when logging, keeps it. Returns the ray's index in the log, to pass as `parent`
-    /// to the rays it spawns (`None` when not logging).
-    pub fn record(
+    /// Notes that `ray` was traced at recursion `depth` (0 for a primary ray) and what it
+    /// hit: counts it and, when logging, keeps it under its parent, the ray one level up.
+    /// `weight` is what it can add to the pixel.
+    pub fn ray(
         &mut self,
         kind: RayKind,
         depth: u32,
-        parent: Option<usize>,
+        weight: Vec3,
         ray: &Ray,
         range: TRange,
         hit: Option<&Hit>,
-    ) -> Option<usize> {
+    ) {
         self.counts.count(kind);
         if kind != RayKind::Shadow {
             self.max_depth_reached = self.max_depth_reached.max(depth);
         }
-        let log = self.log.as_mut()?;
+        let Some(log) = self.rays.as_mut() else {
+            return;
+        };
+        let depth = if kind == RayKind::Shadow {
+            self.path.len() as u32
+        } else {
+            depth
+        };
+        let parent = depth
+            .checked_sub(1)
+            .and_then(|d| self.path.get(d as usize).copied());
         log.nodes.push(RayNode {
             sample: self.sample,
             parent,
@@ -176,29 +195,41 @@ impl TraceContext {
             ray: *ray,
             range,
             hit: hit.copied(),
-            weight: Vec3::ONE,
+            weight,
         });
-        Some(log.nodes.len() - 1)
-    }
-}
-
-impl TraceContext {
-    /// Keeps the weight of a logged ray (a no-op when not logging).
-    pub fn note_weight(&mut self, id: Option<usize>, weight: Vec3) {
-        if let (Some(log), Some(id)) = (self.log.as_mut(), id) {
-            log.nodes[id].weight = weight;
+        if kind != RayKind::Shadow {
+            self.path.truncate(depth as usize);
+            self.path.push(log.nodes.len() - 1);
         }
     }
 
-    /// Notes a ray the stopping rules cut off (when logging).
-    pub fn note_pruned(
+    /// Notes a shadow ray and what blocked it (`blocker`: the object and its `t`); it hangs
+    /// under the ray whose hit it leaves. `hit_on` builds the blocker's full hit, and is
+    /// called only when logging.
+    pub fn shadow_ray(
         &mut self,
-        parent: Option<usize>,
-        kind: RayKind,
-        weight: Vec3,
-        reason: Pruned,
+        ray: &Ray,
+        range: TRange,
+        blocker: Option<(usize, f32)>,
+        hit_on: impl FnOnce(usize, f32) -> Hit,
     ) {
-        if let Some(log) = self.log.as_mut() {
+        let hit = match (&self.rays, blocker) {
+            (Some(_), Some((object, t))) => Some(hit_on(object, t)),
+            _ => None,
+        };
+        self.ray(RayKind::Shadow, 0, Vec3::ONE, ray, range, hit.as_ref());
+    }
+
+    /// The log index of the ray at `depth` on the current path (when logging).
+    fn at_depth(&self, depth: u32) -> Option<usize> {
+        self.path.get(depth as usize).copied()
+    }
+
+    /// Notes a ray that the stopping rules cut off, spawned at the hit of the ray at
+    /// `depth` (when logging).
+    pub fn pruned(&mut self, depth: u32, kind: RayKind, weight: Vec3, reason: Pruned) {
+        let parent = self.at_depth(depth);
+        if let Some(log) = self.rays.as_mut() {
             log.pruned.push(PrunedNote {
                 parent,
                 kind,
@@ -208,11 +239,20 @@ impl TraceContext {
         }
     }
 
-    /// Keeps what a light did at a hit, when logging; `note` is not even built otherwise.
-    pub fn note_light(&mut self, note: impl FnOnce() -> LightNote) {
-        if let Some(log) = self.log.as_mut() {
-            log.lights.push(note());
+    /// Keeps what a light did at the hit being worked on, when logging; `note` is not even
+    /// built otherwise.
+    pub fn light(&mut self, note: impl FnOnce() -> LightNote) {
+        let ray = self.path.last().copied();
+        if let Some(log) = self.rays.as_mut() {
+            log.lights.push(LightNote { ray, ..note() });
         }
+    }
+
+    /// Adds what another log counted (not its rays).
+    pub fn add_counts(&mut self, other: &TraceLog) {
+        self.counts.add(&other.counts);
+        self.self_occluded += other.self_occluded;
+        self.max_depth_reached = self.max_depth_reached.max(other.max_depth_reached);
     }
 }
 
@@ -308,7 +348,7 @@ pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
                 out,
                 "{indent}   light {} at {}: n·l = {}, {}",
                 note.light,
-                light.map_or("?".into(), |l| vec3(l.position)),
+                light.map_or("?".into(), |l| vec3(l.position())),
                 num(note.n_dot_l),
                 if note.n_dot_l <= 0.0 {
                     "behind the surface, adds nothing".to_string()

@@ -38,160 +38,103 @@
 
 use glam::Vec3;
 
-use crate::intersection::closest_hit;
+use crate::intersection::Hit;
+use crate::offset::spawn_ray;
 use crate::ray::{Ray, RayKind, TRange};
-use crate::raylog::{Pruned, TraceContext};
-use crate::refraction::{Fresnel, interface, refract};
-use crate::scene::Scene;
-use crate::shading::direct_illumination;
+use crate::refraction::Split;
 pub use crate::shading::reflect;
-use crate::shadows::{OffsetPolicy, spawn_ray};
+use crate::tracer::Tracer;
+pub use crate::tracer::{Branch, TraceSettings};
 
-/// The knobs of the tracer.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TraceSettings {
-    /// Where rays spawned from a surface start (chapter 4); the error bound by default.
-    pub offset: OffsetPolicy,
-    /// Shadow rays on (chapter 4 on) or off (chapter 3).
-    pub shadows: bool,
-    /// The deepest ray: 0 traces primary rays only, `N` allows `N` bounces (chapter 5).
-    pub max_depth: u32,
-    /// How reflected and refracted light are split at glass (chapter 6).
-    pub fresnel: Fresnel,
-    /// Stop a branch when its weight (largest channel) falls below this; 0 = never
-    /// (chapter 7).
-    pub min_weight: f32,
-    /// Spawn no ray a material gives no weight to (chapter 7 turns it off to compare).
-    pub material_stop: bool,
-}
+impl Tracer<'_> {
+    // ANCHOR: trace
+    /// The course's `trace()`: the colour seen along `ray`, whose hits count for `t` in
+    /// `range`; `branch` says where the ray sits in the ray tree (its kind, depth and
+    /// weight).
+    pub fn trace(&mut self, ray: &Ray, range: TRange, branch: Branch) -> Vec3 {
+        // The first hit.
+        let hit = self.scene.closest_hit(ray, range);
+        self.log.ray(
+            branch.kind,
+            branch.depth,
+            branch.weight,
+            ray,
+            range,
+            hit.as_ref(),
+        );
+        let Some(hit) = hit else {
+            return self.scene.sky.color(ray.dir);
+        };
 
-impl TraceSettings {
-    /// Error-bound offsets, shadows, depth 3 (the course's "often enough"), exact Fresnel.
-    pub const DEFAULT: TraceSettings = TraceSettings {
-        offset: OffsetPolicy::ErrorBound,
-        shadows: true,
-        max_depth: 3,
-        fresnel: Fresnel::Exact,
-        min_weight: 0.0,
-        material_stop: true,
-    };
-}
+        // Direct illumination: what the lights do here.
+        let mut color = self.direct_illumination(&hit, -ray.dir);
 
-impl Default for TraceSettings {
-    fn default() -> Self {
-        TraceSettings::DEFAULT
-    }
-}
+        // How much is reflected (k_r) and refracted (k_t), and where the refracted ray goes.
+        let Split {
+            k_r,
+            k_t,
+            refracted,
+        } = self.split(&hit, ray.dir);
 
-/// Where a ray sits in the ray tree: why it was traced, how deep, its parent in the log,
-/// and its weight (the product of the `k`s from the eye to here).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Branch {
-    pub kind: RayKind,
-    pub depth: u32,
-    pub parent: Option<usize>,
-    pub weight: Vec3,
-}
+        // The reflected ray, r = 2(n·l)n − l with l = −d, weighted by k_r.
+        let reflected = reflect(-ray.dir, hit.facing_normal());
+        color += self.trace_secondary(&hit, reflected, branch, RayKind::Reflection, k_r);
 
-impl Branch {
-    /// A primary ray: depth 0, weight 1.
-    pub const PRIMARY: Branch = Branch {
-        kind: RayKind::Primary,
-        depth: 0,
-        parent: None,
-        weight: Vec3::ONE,
-    };
-}
-
-// ANCHOR: trace
-/// The course's `trace()`: the colour seen along `ray` (hits count for `t` in `range`).
-pub fn trace(
-    scene: &Scene,
-    ray: &Ray,
-    range: TRange,
-    branch: Branch,
-    settings: &TraceSettings,
-    ctx: &mut TraceContext,
-) -> Vec3 {
-    // The first hit.
-    let hit = closest_hit(scene, ray, range);
-    let id = ctx.record(
-        branch.kind,
-        branch.depth,
-        branch.parent,
-        ray,
-        range,
-        hit.as_ref(),
-    );
-    ctx.note_weight(id, branch.weight);
-    let Some(hit) = hit else { return scene.sky };
-    let m = &scene.objects[hit.object].material;
-
-    // Direct illumination: what the lights do here.
-    let shadows = settings.shadows.then_some(settings.offset);
-    let mut color = direct_illumination(scene, &hit, -ray.dir, shadows, ctx, id, branch.depth);
-
-    // How much is reflected (k_r) and refracted (k_t), and where the refracted ray goes.
-    let mut k_r = m.reflectance;
-    let (mut k_t, mut refracted) = (Vec3::ZERO, None);
-    if m.transmission != Vec3::ZERO || !settings.material_stop {
-        // Chapter 6: which way the ray crosses, Snell, and Fresnel's split.
-        let (n, eta) = interface(hit.normal, hit.front_face, m.ior, m.outside_ior);
-        match refract(ray.dir, n, eta) {
-            Some(t) => {
-                let r = settings.fresnel.reflectance(-n.dot(ray.dir), eta);
-                k_r += Vec3::splat(r) * m.transmission;
-                k_t = (1.0 - r) * m.transmission;
-                refracted = Some(t.normalize());
-            }
-            // Total internal reflection: all of it is reflected.
-            None => k_r += m.transmission,
+        // The refracted ray, weighted by k_t = (1 − R)·transmission.
+        if let Some(refracted) = refracted {
+            color += self.trace_secondary(&hit, refracted, branch, RayKind::Refraction, k_t);
         }
+        color
+    }
+    // ANCHOR_END: trace
+
+    /// `trace` for a primary ray: what `compute_image` calls for chapters 5 on.
+    pub fn trace_primary(&mut self, ray: &Ray) -> Vec3 {
+        self.trace(ray, TRange::FORWARD, Branch::PRIMARY)
     }
 
-    // The reflected ray, r = 2(n·l)n − l with l = −d, weighted by k_r; then the refracted
-    // ray, weighted by k_t = (1 − R)·transmission.
-    let reflected = Some(reflect(-ray.dir, hit.facing_normal()));
-    for (kind, k, dir) in [
-        (RayKind::Reflection, k_r, reflected),
-        (RayKind::Refraction, k_t, refracted),
-    ] {
-        let Some(dir) = dir else { continue };
-        let weight = branch.weight * k;
-        // The three ways to stop: the material gives this ray nothing, it would be too
-        // deep, or it could change the pixel too little.
-        let stop = if settings.material_stop && k == Vec3::ZERO {
-            continue;
-        } else if branch.depth >= settings.max_depth {
-            Some(Pruned::Depth)
-        } else if weight.max_element() < settings.min_weight {
-            Some(Pruned::Weight)
+    // ANCHOR: trace_secondary
+    /// `k · trace(the ray leaving hit along dir)`, unless one of the three ways to stop
+    /// says the ray is not worth tracing: the material gives it nothing, it would be too
+    /// deep, or it could change the pixel too little. `parent` is the branch of the ray
+    /// that found `hit`.
+    fn trace_secondary(
+        &mut self,
+        hit: &Hit,
+        dir: Vec3,
+        parent: Branch,
+        kind: RayKind,
+        k: Vec3,
+    ) -> Vec3 {
+        // The material gives this ray nothing: it is not traced.
+        if self.settings.material_stop && k == Vec3::ZERO {
+            return Vec3::ZERO;
+        }
+        // Too deep, or too little weight left to change the pixel: noted, not traced.
+        let child = parent.child(kind, k);
+        if let Some(rule) = self.settings.stops(parent.depth, child.weight) {
+            self.log.pruned(parent.depth, kind, child.weight, rule);
+            return Vec3::ZERO;
+        }
+        // Spawned off the surface (chapter 4), traced, and weighted by k.
+        let (ray, range) = spawn_ray(hit, dir, self.settings.offset);
+        k * self.trace(&ray, range, child)
+    }
+    // ANCHOR_END: trace_secondary
+
+    /// The [`Split`] at `hit` for a ray of direction `d`: chapter 6's Fresnel split for a
+    /// material that lets light through, the mirror colour alone for an opaque one
+    /// ([`Material::split`](crate::scene::Material::split)).
+    ///
+    /// With the material rule off (chapter 7 measures what it saves), an opaque surface
+    /// also works out the refracted ray it gives no weight, so that it is traced.
+    fn split(&self, hit: &Hit, d: Vec3) -> Split {
+        let m = &self.scene.objects[hit.object].material;
+        let fresnel = self.settings.fresnel;
+        if self.settings.material_stop {
+            m.split(hit, d, fresnel)
         } else {
-            None
-        };
-        if let Some(reason) = stop {
-            ctx.note_pruned(id, kind, weight, reason);
-            continue;
+            m.fresnel_split(hit, d, fresnel)
         }
-        let (r, r_range) = spawn_ray(&hit, dir, settings.offset);
-        let child = Branch {
-            kind,
-            depth: branch.depth + 1,
-            parent: id,
-            weight,
-        };
-        color += k * trace(scene, &r, r_range, child, settings, ctx);
     }
-    color
-}
-// ANCHOR_END: trace
-
-/// `trace` for a primary ray: what `compute_image` calls for chapters 5 on.
-pub fn trace_primary(
-    scene: &Scene,
-    ray: &Ray,
-    settings: &TraceSettings,
-    ctx: &mut TraceContext,
-) -> Vec3 {
-    trace(scene, ray, TRange::FORWARD, Branch::PRIMARY, settings, ctx)
 }

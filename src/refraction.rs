@@ -16,13 +16,14 @@
 //! ```
 //!
 //! When the value under the root is negative there is no refracted ray: **total internal
-//! reflection** (TIR), which happens going into a slower-to-faster medium (η > 1) past the
-//! critical angle θc = asin(1/η). [`refract`] returns `None` then, never a NaN vector.
+//! reflection** (TIR), which happens going from a denser medium into a less dense one
+//! (η = η₁/η₂ > 1) past the critical angle θc = asin(1/η). [`refract`] returns `None` then,
+//! never a NaN vector.
 //!
-//! The value under the root is computed as `(1 − η)(1 + η) + (η·c₁)²`, which equals
-//! `1 − η²(1 − c₁²)` but rounds once less: at η = 1 it is exactly `c₁²`, so a ray that
-//! passes between two media of the same index goes on exactly as it came (the textbook form
-//! moves grazing rays by up to 1.7e-4).
+//! The value under the root is computed as `(1 − η)(1 + η) + (η·c₁)²` ([`cos_transmitted`]),
+//! which equals `1 − η²(1 − c₁²)` without ever forming `1 − c₁²`: at η = 1 it is `c₁²`
+//! itself, so a ray that passes between two media of the same index goes on exactly as it
+//! came (the textbook form moves grazing rays by up to 1.7e-4).
 //!
 //! ## Which side, which index
 //!
@@ -69,13 +70,9 @@ pub mod index {
 pub fn refract(i: Vec3, n: Vec3, eta: f32) -> Option<Vec3> {
     // c₁ = cos θ₁ = −n·i.
     let c1 = -n.dot(i);
-    // 1 − η²(1 − c₁²), written to round once less: (1 − η)(1 + η) + (η·c₁)².
-    let k = (1.0 - eta) * (1.0 + eta) + (eta * c1) * (eta * c1);
-    if !(k >= 0.0) {
-        return None; // total internal reflection (or NaN input)
-    }
-    // c₂ = cos θ₂, and t = η·i + (η·c₁ − c₂)·n.
-    let c2 = k.sqrt();
+    // c₂ = cos θ₂ = √(1 − η²(1 − c₁²)), or total internal reflection.
+    let c2 = cos_transmitted(c1, eta)?;
+    // t = η·i + (η·c₁ − c₂)·n.
     Some(eta * i + (eta * c1 - c2) * n)
 }
 // ANCHOR_END: refract
@@ -97,6 +94,23 @@ pub fn interface(
     }
 }
 
+// ANCHOR: cos_transmitted
+/// `cos θ₂` of the refracted ray for `cos_i = cos θ₁` and `eta = η₁/η₂`: Snell's law,
+/// `√(1 − η²(1 − c₁²))`, with the radicand written `(1 − η)(1 + η) + (η·c₁)²` so that
+/// `1 − c₁²` is never formed: for a grazing ray `c₁²` is tiny, rounding `1 − c₁²` drops its
+/// low bits, and subtracting from 1 then leaves little but rounding error. At η = 1 the
+/// rearranged form is `c₁²` itself. `None` when the radicand is negative (total internal
+/// reflection) or NaN. (The TIR radicand lives here only: `refract`, `fresnel_exact` and
+/// `schlick` all call this.)
+pub fn cos_transmitted(cos_i: f32, eta: f32) -> Option<f32> {
+    let k = (1.0 - eta) * (1.0 + eta) + (eta * cos_i) * (eta * cos_i);
+    if !(k >= 0.0) {
+        return None; // total internal reflection (or NaN input)
+    }
+    Some(k.sqrt())
+}
+// ANCHOR_END: cos_transmitted
+
 // ANCHOR: fresnel
 /// The exact Fresnel reflectance of unpolarised light at a dielectric boundary, for
 /// `cos_i = cos θ₁ ≥ 0` and `eta = η₁/η₂`: `(R_s + R_p) / 2` with
@@ -108,11 +122,9 @@ pub fn interface(
 ///
 /// (divided through by η₂). 1 on total internal reflection. `T = 1 − R`.
 pub fn fresnel_exact(cos_i: f32, eta: f32) -> f32 {
-    let k = (1.0 - eta) * (1.0 + eta) + (eta * cos_i) * (eta * cos_i);
-    if !(k >= 0.0) {
+    let Some(cos_t) = cos_transmitted(cos_i, eta) else {
         return 1.0;
-    }
-    let cos_t = k.sqrt();
+    };
     let rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
     let rp = (eta * cos_t - cos_i) / (eta * cos_t + cos_i);
     0.5 * (rs * rs + rp * rp)
@@ -127,11 +139,10 @@ pub fn schlick(cos_i: f32, eta: f32) -> f32 {
     let r0 = ((1.0 - eta) / (1.0 + eta)).powi(2);
     let cos = if eta > 1.0 {
         // Leaving the denser medium: use the angle outside, or TIR.
-        let k = (1.0 - eta) * (1.0 + eta) + (eta * cos_i) * (eta * cos_i);
-        if !(k >= 0.0) {
+        let Some(cos_t) = cos_transmitted(cos_i, eta) else {
             return 1.0;
-        }
-        k.sqrt()
+        };
+        cos_t
     } else {
         cos_i
     };
@@ -164,6 +175,56 @@ impl Fresnel {
         }
     }
 }
+
+/// How light splits where a ray meets a surface: the weight of the reflected ray `k_r`, of
+/// the refracted ray `k_t`, and where the refracted ray goes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Split {
+    pub k_r: Vec3,
+    pub k_t: Vec3,
+    /// The refracted direction (unit length); `None` for an opaque surface or on total
+    /// internal reflection.
+    pub refracted: Option<Vec3>,
+}
+
+impl Split {
+    /// An opaque surface: its mirror colour, no refracted ray.
+    pub fn opaque(reflectance: Vec3) -> Split {
+        Split {
+            k_r: reflectance,
+            k_t: Vec3::ZERO,
+            refracted: None,
+        }
+    }
+}
+
+// ANCHOR: split
+/// Fresnel's split at a surface with mirror colour `reflectance` and transmission filter
+/// `transmission`, for a ray of unit direction `d` meeting it with the normal `n` facing
+/// the ray and `eta = η₁/η₂`: `R·transmission` joins the reflected ray and
+/// `(1 − R)·transmission` goes to the refracted one; on total internal reflection all of
+/// it is reflected.
+pub fn split(
+    reflectance: Vec3,
+    transmission: Vec3,
+    d: Vec3,
+    (n, eta): (Vec3, f32),
+    fresnel: Fresnel,
+) -> Split {
+    match refract(d, n, eta) {
+        Some(t) => {
+            let r = fresnel.reflectance(-n.dot(d), eta);
+            Split {
+                k_r: reflectance + Vec3::splat(r) * transmission,
+                k_t: (1.0 - r) * transmission,
+                refracted: Some(t.normalize()),
+            }
+        }
+        // Total internal reflection: all of it is reflected.
+        None => Split::opaque(reflectance + transmission),
+    }
+}
+// ANCHOR_END: split
 
 #[cfg(test)]
 mod tests {

@@ -13,8 +13,8 @@ use glam::Vec3;
 use rayon::prelude::*;
 
 use crate::camera::Camera;
-use crate::ray::Ray;
-use crate::raylog::{PixelLog, RayCounts, TraceContext};
+use crate::raylog::{PixelLog, RayCounts, TraceLog};
+use crate::tracer::{TraceFn, Tracer};
 
 /// How to render, apart from the scene and the camera.
 #[derive(Clone, Debug)]
@@ -83,157 +83,178 @@ pub struct PixelStats {
     pub depth: u32,
 }
 
-/// What one row reports besides its pixels and their statistics (which it writes in place).
-struct Row {
-    counts: RayCounts,
-    max_depth_reached: u32,
-    self_occluded_rays: u64,
+// ANCHOR: compute_image
+/// The course's `computeImage()`: for every pixel, `spp` primary rays from the camera, each
+/// followed by the chapter's `trace`, and the mean of their colours. Rows are rendered in
+/// parallel, each with tracers of its own.
+pub fn compute_image(
+    camera: &Camera,
+    tracer: &Tracer,
+    options: &RenderOptions,
+    trace: TraceFn,
+) -> Render {
+    let start = Instant::now();
+    let spp = options.spp.max(1);
+    let mut image = Image::new(camera.width, camera.height, options.pixel_stats);
+    let rows = in_parallel(options.threads, image.rows(), |y, mut row| {
+        let mut tally = RowTally::default();
+        for x in 0..camera.width {
+            // A tracer for this pixel: it counts the pixel's rays, and logs them for a probe.
+            let probe = options.probes.iter().position(|&p| p == (x, y));
+            let mut pixel = tracer.fresh(probe.is_some());
+            let mut sum = Vec3::ZERO;
+            for sample in 0..spp {
+                pixel.log.sample = sample;
+                sum += trace(&mut pixel, &camera.primary_ray(x, y, sample));
+            }
+            let color = sum / spp as f32;
+            row.set(x, color, &pixel.log);
+            tally.add(pixel.log, probe, (x, y, spp, color));
+        }
+        if let Some(done) = options.progress {
+            done.fetch_add(1, Ordering::Relaxed);
+        }
+        tally
+    });
+    image.finish(rows, spp, start.elapsed().as_secs_f64())
+}
+// ANCHOR_END: compute_image
+
+/// The image being rendered, with its optional per-pixel statistics.
+struct Image {
+    width: u32,
+    height: u32,
+    pixels: Vec<Vec3>,
+    stats: Vec<PixelStats>,
+}
+
+/// One row of the image, to write pixels into.
+struct Row<'a> {
+    pixels: &'a mut [Vec3],
+    stats: &'a mut [PixelStats],
+}
+
+impl Row<'_> {
+    /// Writes pixel `x` and, when statistics are kept, what its rays cost.
+    fn set(&mut self, x: u32, color: Vec3, log: &TraceLog) {
+        self.pixels[x as usize] = color;
+        if let Some(stats) = self.stats.get_mut(x as usize) {
+            stats.rays = log.counts.total() as u32;
+            stats.depth = log.max_depth_reached;
+        }
+    }
+}
+
+impl Image {
+    fn new(width: u32, height: u32, pixel_stats: bool) -> Image {
+        let n = width as usize * height as usize;
+        Image {
+            width,
+            height,
+            pixels: vec![Vec3::ZERO; n],
+            stats: vec![PixelStats::default(); if pixel_stats { n } else { 0 }],
+        }
+    }
+
+    /// The rows, top first, each a slice of the one buffer (and of the statistics, or an
+    /// empty slice when none are kept).
+    fn rows(&mut self) -> Vec<Row<'_>> {
+        let w = self.width as usize;
+        let mut stats: Vec<&mut [PixelStats]> = self.stats.chunks_mut(w).collect();
+        stats.resize_with(self.height as usize, Default::default);
+        self.pixels
+            .chunks_mut(w)
+            .zip(stats)
+            .map(|(pixels, stats)| Row { pixels, stats })
+            .collect()
+    }
+
+    /// The finished render: the rows' tallies summed in row order.
+    fn finish(self, rows: (Vec<RowTally>, usize), spp: u32, seconds: f64) -> Render {
+        let (tallies, threads) = rows;
+        let mut total = RowTally::default();
+        for tally in tallies {
+            total.log.add_counts(&tally.log);
+            total.acne_pixels += tally.acne_pixels;
+            total.probes.extend(tally.probes);
+        }
+        total.probes.sort_by_key(|(index, _)| *index);
+        Render {
+            width: self.width,
+            height: self.height,
+            spp,
+            pixels: self.pixels,
+            counts: total.log.counts,
+            max_depth_reached: total.log.max_depth_reached,
+            self_occluded_rays: total.log.self_occluded,
+            acne_pixels: total.acne_pixels,
+            probes: total.probes.into_iter().map(|(_, log)| log).collect(),
+            pixel_stats: self.stats,
+            seconds,
+            threads,
+        }
+    }
+}
+
+/// What a row's pixels add up to: their ray counts, the pixels shadow acne spoils, and the
+/// logs of its probe pixels (with their place in `RenderOptions::probes`).
+#[derive(Default)]
+struct RowTally {
+    log: TraceLog,
     acne_pixels: u64,
     probes: Vec<(usize, PixelLog)>,
 }
 
-// ANCHOR: compute_image
-/// Renders the image: for every pixel, `spp` primary rays from the camera, each followed by
-/// `trace`, and the mean of their colours.
-///
-/// `trace` is the chapter's `trace()`; it must record every ray it traces in the
-/// [`TraceContext`] (that is how rays are counted and probe pixels logged).
-pub fn compute_image<F>(camera: &Camera, options: &RenderOptions, trace: F) -> Render
-where
-    F: Fn(&Ray, &mut TraceContext) -> Vec3 + Sync,
-{
-    let (width, height, spp) = (camera.width, camera.height, options.spp.max(1));
-    let render_row = |y: u32, pixels: &mut [Vec3], stats: &mut [PixelStats]| -> Row {
-        let mut row = Row {
-            counts: RayCounts::default(),
-            max_depth_reached: 0,
-            self_occluded_rays: 0,
-            acne_pixels: 0,
-            probes: Vec::new(),
-        };
-        // The mean of spp primary rays through pixel (x, y).
-        let shade_pixel = |x: u32, ctx: &mut TraceContext| -> Vec3 {
-            let mut sum = Vec3::ZERO;
-            for sample in 0..spp {
-                ctx.sample = sample;
-                sum += trace(&camera.primary_ray(x, y, sample), ctx);
-            }
-            sum / spp as f32
-        };
-        let mut ctx = TraceContext::counting();
-        let probes_in_row: Vec<usize> = (0..options.probes.len())
-            .filter(|&i| options.probes[i].1 == y)
-            .collect();
-        for x in 0..width {
-            let probe = probes_in_row.iter().find(|&&i| options.probes[i].0 == x);
-            // A probe pixel gets a context of its own that logs every ray.
-            let mut logging = probe.map(|_| TraceContext::logging());
-            let c = logging.as_mut().unwrap_or(&mut ctx);
-            let (rays_before, occluded_before, depth_before) =
-                (c.counts.total(), c.self_occluded, c.max_depth_reached);
-            c.max_depth_reached = 0;
-            let color = shade_pixel(x, c);
-            row.acne_pixels += u64::from(c.self_occluded > occluded_before);
-            if let Some(stats) = stats.get_mut(x as usize) {
-                stats.rays = (c.counts.total() - rays_before) as u32;
-                stats.depth = c.max_depth_reached;
-            }
-            c.max_depth_reached = c.max_depth_reached.max(depth_before);
-            if let (Some(&index), Some(logging)) = (probe, logging) {
-                row.counts.add(&logging.counts);
-                row.self_occluded_rays += logging.self_occluded;
-                row.max_depth_reached = row.max_depth_reached.max(logging.max_depth_reached);
-                let log = logging.log.unwrap_or_default();
-                row.probes.push((
-                    index,
-                    PixelLog {
-                        x,
-                        y,
-                        samples: spp,
-                        color,
-                        log,
-                    },
-                ));
-            }
-            pixels[x as usize] = color;
+impl RowTally {
+    /// Adds one finished pixel: its log, whether it is a probe (and which), and, for a
+    /// probe, its place and colour.
+    fn add(
+        &mut self,
+        log: TraceLog,
+        probe: Option<usize>,
+        (x, y, spp, color): (u32, u32, u32, Vec3),
+    ) {
+        self.acne_pixels += u64::from(log.self_occluded > 0);
+        self.log.add_counts(&log);
+        if let Some(index) = probe {
+            let log = log.rays.unwrap_or_default();
+            self.probes.push((
+                index,
+                PixelLog {
+                    x,
+                    y,
+                    samples: spp,
+                    color,
+                    log,
+                },
+            ));
         }
-        row.counts.add(&ctx.counts);
-        row.self_occluded_rays += ctx.self_occluded;
-        row.max_depth_reached = row.max_depth_reached.max(ctx.max_depth_reached);
-        if let Some(done) = options.progress {
-            done.fetch_add(1, Ordering::Relaxed);
-        }
-        row
-    };
+    }
+}
 
-    let start = Instant::now();
-    // Parallel over rows, each written in place into the one image buffer (and the one
-    // statistics buffer, when asked for); `collect` keeps the rows' reports in order.
-    // Without a pool, serially.
-    let (w, n) = (width as usize, width as usize * height as usize);
-    let mut pixels = vec![Vec3::ZERO; n];
-    let mut pixel_stats = vec![PixelStats::default(); if options.pixel_stats { n } else { 0 }];
-    // Each row's slice of the statistics; an empty slice per row when none are kept.
-    let stat_rows: Vec<&mut [PixelStats]> = if options.pixel_stats {
-        pixel_stats.chunks_mut(w).collect()
-    } else {
-        (0..height).map(|_| Default::default()).collect()
-    };
-    let render =
-        |(y, (p, s)): (usize, (&mut [Vec3], &mut [PixelStats]))| render_row(y as u32, p, s);
-    let (rows, threads): (Vec<Row>, usize) = match rayon::ThreadPoolBuilder::new()
-        .num_threads(options.threads)
-        .build()
-    {
+/// Runs `render_row` on every row, on `threads` worker threads (0: one per core), and
+/// returns the rows' results in row order with the number of threads used. Without a
+/// thread pool, serially: the result is the same either way.
+fn in_parallel<T: Send>(
+    threads: usize,
+    rows: Vec<Row<'_>>,
+    render_row: impl Fn(u32, Row<'_>) -> T + Sync,
+) -> (Vec<T>, usize) {
+    let render = |(y, row): (usize, Row<'_>)| render_row(y as u32, row);
+    match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
         Ok(pool) => (
             pool.install(|| {
-                (pixels.par_chunks_mut(w).zip(stat_rows))
+                rows.into_par_iter()
                     .enumerate()
-                    // One row per task, so an idle thread can always take one. Without
-                    // it, on chapter 5's uneven rows two threads rendered only 1.6× as fast
-                    // as one (docs/performance.md).
+                    // One row per task, so an idle thread can always take one. Without it,
+                    // on chapter 5's uneven rows two threads rendered only 1.6× as fast as
+                    // one (docs/performance.md).
                     .with_max_len(1)
                     .map(render)
                     .collect()
             }),
             pool.current_num_threads(),
         ),
-        Err(_) => (
-            pixels
-                .chunks_mut(w)
-                .zip(stat_rows)
-                .enumerate()
-                .map(render)
-                .collect(),
-            1,
-        ),
-    };
-    let seconds = start.elapsed().as_secs_f64();
-    // ANCHOR_END: compute_image
-
-    let mut render = Render {
-        width,
-        height,
-        spp,
-        pixels,
-        counts: RayCounts::default(),
-        max_depth_reached: 0,
-        self_occluded_rays: 0,
-        acne_pixels: 0,
-        probes: Vec::new(),
-        pixel_stats,
-        seconds,
-        threads,
-    };
-    let mut probes = Vec::new();
-    for row in rows {
-        render.counts.add(&row.counts);
-        render.self_occluded_rays += row.self_occluded_rays;
-        render.acne_pixels += row.acne_pixels;
-        render.max_depth_reached = render.max_depth_reached.max(row.max_depth_reached);
-        probes.extend(row.probes);
+        Err(_) => (rows.into_iter().enumerate().map(render).collect(), 1),
     }
-    probes.sort_by_key(|(index, _)| *index);
-    render.probes = probes.into_iter().map(|(_, log)| log).collect();
-    render
 }

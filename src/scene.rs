@@ -3,8 +3,9 @@
 use glam::Vec3;
 
 use crate::camera::CameraSettings;
-use crate::intersection::{Shape, SphereFormula};
-use crate::refraction::index;
+use crate::intersection::{Hit, Shape, SphereFormula};
+use crate::ray::{Ray, TRange};
+use crate::refraction::{Fresnel, Split, index, interface, split};
 
 /// What an object looks like: its colour, the weights of the Phong terms (chapter 3), how
 /// much it mirrors (chapter 5) and lets through (chapter 6). Every term a material does
@@ -123,11 +124,34 @@ impl Material {
         }
     }
 
+    /// How light splits where a ray of unit direction `d` meets this material at `hit`
+    /// (chapter 6): an opaque material keeps its mirror colour and spawns no refracted ray;
+    /// one that lets light through is split by Fresnel, on the side the ray crosses from.
+    pub fn split(&self, hit: &Hit, d: Vec3, fresnel: Fresnel) -> Split {
+        if self.transmission == Vec3::ZERO {
+            return Split::opaque(self.reflectance);
+        }
+        self.fresnel_split(hit, d, fresnel)
+    }
+
+    /// Fresnel's split at `hit` whatever the transmission (see [`split`]): which way the
+    /// ray crosses, then Snell and Fresnel.
+    pub fn fresnel_split(&self, hit: &Hit, d: Vec3, fresnel: Fresnel) -> Split {
+        let crossing = interface(hit.normal, hit.front_face, self.ior, self.outside_ior);
+        split(self.reflectance, self.transmission, d, crossing, fresnel)
+    }
+
     /// This material with another highlight exponent.
     pub const fn with_shininess(mut self, shininess: f32) -> Material {
         self.shininess = shininess;
         self
     }
+}
+
+/// The closed set of lights. Chapter 10 adds area lights; until then a light is a point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Light {
+    Point(PointLight),
 }
 
 /// A point light: it shines equally in all directions, with no fall-off with distance (as
@@ -137,6 +161,40 @@ pub struct PointLight {
     pub position: Vec3,
     /// Linear RGB intensity; may exceed 1.
     pub color: Vec3,
+}
+
+impl Light {
+    /// Where shadow rays aim and `l` points: the point light's position.
+    pub fn position(&self) -> Vec3 {
+        match self {
+            Light::Point(p) => p.position,
+        }
+    }
+
+    /// The light's linear RGB intensity.
+    pub fn color(&self) -> Vec3 {
+        match self {
+            Light::Point(p) => p.color,
+        }
+    }
+}
+
+/// What a ray that hits nothing sees. The closed set of skies: one colour everywhere for
+/// now; the business card of chapter 11 needs one that depends on the direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Sky {
+    /// The same linear RGB in every direction.
+    Uniform(Vec3),
+}
+
+impl Sky {
+    /// The linear RGB seen along the unit direction `dir`.
+    pub fn color(&self, dir: Vec3) -> Vec3 {
+        let _ = dir;
+        match self {
+            Sky::Uniform(c) => *c,
+        }
+    }
 }
 
 /// One thing in the scene.
@@ -153,11 +211,11 @@ pub struct Object {
 pub struct Scene {
     pub camera: CameraSettings,
     pub objects: Vec<Object>,
-    pub lights: Vec<PointLight>,
+    pub lights: Vec<Light>,
     /// Linear RGB of the ambient light, the stand-in for light bounced around the scene.
     pub ambient: Vec3,
-    /// Linear RGB seen by rays that hit nothing.
-    pub sky: Vec3,
+    /// What rays that hit nothing see.
+    pub sky: Sky,
     /// How ray–sphere hits are solved; [`SphereFormula::Stable`] unless a comparison asks
     /// for the textbook form.
     pub sphere_formula: SphereFormula,
@@ -182,7 +240,7 @@ impl Scene {
             objects: Vec::new(),
             lights: Vec::new(),
             ambient: Vec3::ONE,
-            sky,
+            sky: Sky::Uniform(sky),
             sphere_formula: SphereFormula::default(),
             diagram_cut: DiagramCut::default(),
         }
@@ -216,7 +274,9 @@ impl Scene {
             }
         }
         for light in &mut self.lights {
-            light.position = map(light.position);
+            match light {
+                Light::Point(p) => p.position = map(p.position),
+            }
         }
         self.camera.position = map(self.camera.position);
         self
@@ -224,7 +284,55 @@ impl Scene {
 
     /// Adds a point light.
     pub fn with_light(mut self, position: Vec3, color: Vec3) -> Scene {
-        self.lights.push(PointLight { position, color });
+        self.lights
+            .push(Light::Point(PointLight { position, color }));
         self
+    }
+}
+
+impl Scene {
+    // ANCHOR: closest_hit
+    /// The closest hit of `ray` among all objects, with `t` in `range`.
+    pub fn closest_hit(&self, ray: &Ray, range: TRange) -> Option<Hit> {
+        let mut best: Option<(usize, f32)> = None;
+        let mut range = range;
+        for (index, object) in self.objects.iter().enumerate() {
+            if let Some(t) = object.shape.hit_t(ray, range, self.sphere_formula) {
+                // A closer hit: only hits nearer than this one can beat it now.
+                range.max = t;
+                best = Some((index, t));
+            }
+        }
+        // Only the winner pays for its normal and an accurate hit point.
+        let (object, t) = best?;
+        Some(self.hit_on(ray, object, t))
+    }
+    // ANCHOR_END: closest_hit
+
+    // ANCHOR: any_hit
+    /// *Some* hit of `ray` with `t` in `range`, not necessarily the closest: enough to know
+    /// that something is in the way (shadow rays). It stops at the first object that reports
+    /// a hit, and returns that object's index and the hit's `t`.
+    pub fn any_hit(&self, ray: &Ray, range: TRange) -> Option<(usize, f32)> {
+        self.objects.iter().enumerate().find_map(|(object, o)| {
+            o.shape
+                .hit_t(ray, range, self.sphere_formula)
+                .map(|t| (object, t))
+        })
+    }
+    // ANCHOR_END: any_hit
+
+    /// The full [`Hit`] of `ray` on object `object` at `t`: the point moved onto the
+    /// surface, with its error bound and normal.
+    pub fn hit_on(&self, ray: &Ray, object: usize, t: f32) -> Hit {
+        let surface = self.objects[object].shape.surface_at(ray, t);
+        Hit {
+            t,
+            point: surface.point,
+            normal: surface.normal,
+            error: surface.error,
+            front_face: ray.dir.dot(surface.normal) < 0.0,
+            object,
+        }
     }
 }

@@ -14,17 +14,17 @@
 //! plastic's highlight is white.
 //!
 //! Edge cases: a light behind the surface (`n·l ≤ 0`) adds nothing — not a negative amount;
-//! a highlight is computed only where `r·v > 0` and the material has `k_s > 0`. With
-//! chapter 4's shadows on, a light for which [`in_shadow`] is true
+//! a highlight is computed only where `r·v > 0` and the material has `k_s > 0` ([`phong`]).
+//! With chapter 4's shadows on, a light for which [`Tracer::in_shadow`] is true
 //! adds nothing either, so a point in shadow of every light shows the ambient term alone.
 
 use glam::Vec3;
 
-use crate::intersection::{Hit, closest_hit};
+use crate::intersection::Hit;
 use crate::ray::{Ray, RayKind, TRange};
-use crate::raylog::{LightNote, TraceContext};
-use crate::scene::Scene;
-use crate::shadows::{OffsetPolicy, in_shadow};
+use crate::raylog::LightNote;
+use crate::scene::Material;
+use crate::tracer::Tracer;
 
 // ANCHOR: reflect
 /// The mirror image of `l` about the unit normal `n`: `r = 2(n·l)n − l`, the course's form.
@@ -37,86 +37,98 @@ pub fn reflect(l: Vec3, n: Vec3) -> Vec3 {
 }
 // ANCHOR_END: reflect
 
-// ANCHOR: direct_illumination
-/// The light that reaches the eye from `hit` directly from the lights: ambient, plus diffuse
-/// and specular for each light that is in front of the surface (and, when `shadows` is
-/// `Some`, not in shadow). `view` is the unit vector from the hit point towards the eye.
-/// `parent` (the log index of the ray that found `hit`) and its `depth` place any shadow
-/// rays in the ray tree.
-pub fn direct_illumination(
-    scene: &Scene,
-    hit: &Hit,
-    view: Vec3,
-    shadows: Option<OffsetPolicy>,
-    ctx: &mut TraceContext,
-    parent: Option<usize>,
-    depth: u32,
-) -> Vec3 {
-    let m = &scene.objects[hit.object].material;
-    let n = hit.facing_normal();
-    // Ambient: light from everywhere, whatever the lights do.
-    let albedo = m.color_at(hit.point);
-    let mut color = m.ambient * albedo * scene.ambient;
-    for (index, light) in scene.lights.iter().enumerate() {
-        let to_light = light.position - hit.point;
-        let l = to_light.normalize();
-        let n_dot_l = n.dot(l);
-        // A light behind the surface adds nothing.
-        let facing = n_dot_l > 0.0;
-        // Chapter 4: nor does a light something else hides.
-        let shadowed = facing
-            && shadows
-                .is_some_and(|p| in_shadow(scene, hit, light.position, p, ctx, parent, depth + 1));
-        let (mut diffuse, mut specular, mut r_dot_v) = (Vec3::ZERO, Vec3::ZERO, 0.0);
-        if facing && !shadowed {
-            // Lambert: k_d·C·I·(n·l).
-            diffuse = m.diffuse * n_dot_l * albedo * light.color;
-            // Phong highlight: k_s·I·(r·v)^shininess, r the mirror image of l.
-            r_dot_v = reflect(l, n).dot(view);
-            if m.specular > 0.0 && r_dot_v > 0.0 {
-                specular = m.specular * r_dot_v.powf(m.shininess) * light.color;
-            }
-            color += diffuse + specular;
-        }
-        ctx.note_light(|| LightNote {
-            ray: parent,
-            light: index,
-            point: hit.point,
-            normal: n,
-            view,
-            to_light: l,
-            n_dot_l,
-            r_dot_v,
-            diffuse,
-            specular,
-            shadowed,
-        });
-    }
-    color
+/// The two Phong terms of one light at one point (the `Σ` of the module docs, for one
+/// light): Lambert's `k_d·C·I·(n·l)` and the highlight `k_s·I·(r·v)^shininess`, for a light
+/// in front of the surface (`n·l > 0`). Returns `(diffuse, specular, r·v)`.
+///
+/// `n`, `l` and `view` are unit vectors: the normal facing the viewer, the direction to the
+/// light, the direction to the eye; `albedo` is the material's colour at the point and
+/// `light` the light's colour. The highlight is computed only where `r·v > 0` and
+/// `k_s > 0`: `r·v` below zero means the mirror direction points away from the eye, and
+/// raising it to a whole power would give a highlight on the wrong side (even powers) or a
+/// negative light (odd ones).
+pub fn phong(
+    m: &Material,
+    albedo: Vec3,
+    (n, l, view): (Vec3, Vec3, Vec3),
+    n_dot_l: f32,
+    light: Vec3,
+) -> (Vec3, Vec3, f32) {
+    // Lambert: k_d·C·I·(n·l).
+    let diffuse = m.diffuse * n_dot_l * albedo * light;
+    // Phong highlight: k_s·I·(r·v)^shininess, r the mirror image of l.
+    let r_dot_v = reflect(l, n).dot(view);
+    let specular = if m.specular > 0.0 && r_dot_v > 0.0 {
+        m.specular * r_dot_v.powf(m.shininess) * light
+    } else {
+        Vec3::ZERO
+    };
+    (diffuse, specular, r_dot_v)
 }
-// ANCHOR_END: direct_illumination
 
-// ANCHOR: trace_local
-/// Chapters 3 and 4's `trace()`: the first hit, lit by [`direct_illumination`]; the sky for
-/// a miss. No reflected or refracted rays yet.
-pub fn trace_local(
-    scene: &Scene,
-    ray: &Ray,
-    shadows: Option<OffsetPolicy>,
-    ctx: &mut TraceContext,
-) -> Vec3 {
-    let hit = closest_hit(scene, ray, TRange::FORWARD);
-    let id = ctx.record(
-        RayKind::Primary,
-        0,
-        None,
-        ray,
-        TRange::FORWARD,
-        hit.as_ref(),
-    );
-    match hit {
-        Some(hit) => direct_illumination(scene, &hit, -ray.dir, shadows, ctx, id, 0),
-        None => scene.sky,
+impl Tracer<'_> {
+    // ANCHOR: direct_illumination
+    /// The course's `directIllumination()`: the light that reaches the eye from `hit`
+    /// directly from the lights — ambient, plus diffuse and specular for each light that is
+    /// in front of the surface and (with shadows on) not in shadow. `view` is the unit
+    /// vector from the hit point towards the eye.
+    pub fn direct_illumination(&mut self, hit: &Hit, view: Vec3) -> Vec3 {
+        let scene = self.scene;
+        let m = &scene.objects[hit.object].material;
+        let n = hit.facing_normal();
+        // Ambient: light from everywhere, whatever the lights do.
+        let albedo = m.color_at(hit.point);
+        let mut color = m.ambient * albedo * scene.ambient;
+        for (index, light) in scene.lights.iter().enumerate() {
+            let l = (light.position() - hit.point).normalize();
+            let n_dot_l = n.dot(l);
+            // A light behind the surface adds nothing; with shadows on (chapter 4), nor
+            // does a light something else hides.
+            let facing = n_dot_l > 0.0;
+            let shadowed = facing && self.settings.shadows && self.in_shadow(hit, light.position());
+            let lit = facing && !shadowed;
+            let (diffuse, specular, r_dot_v) = if lit {
+                phong(m, albedo, (n, l, view), n_dot_l, light.color())
+            } else {
+                (Vec3::ZERO, Vec3::ZERO, 0.0)
+            };
+            color += diffuse + specular;
+            self.log.light(|| LightNote {
+                ray: None,
+                light: index,
+                point: hit.point,
+                normal: n,
+                view,
+                to_light: l,
+                n_dot_l,
+                r_dot_v,
+                diffuse,
+                specular,
+                shadowed,
+            });
+        }
+        color
     }
+    // ANCHOR_END: direct_illumination
+
+    // ANCHOR: trace_local
+    /// Chapters 3 and 4's `trace()`: the first hit, lit by
+    /// [`direct_illumination`](Tracer::direct_illumination); the sky for a miss. No
+    /// reflected or refracted rays yet.
+    pub fn trace_local(&mut self, ray: &Ray) -> Vec3 {
+        let hit = self.scene.closest_hit(ray, TRange::FORWARD);
+        self.log.ray(
+            RayKind::Primary,
+            0,
+            Vec3::ONE,
+            ray,
+            TRange::FORWARD,
+            hit.as_ref(),
+        );
+        match hit {
+            Some(hit) => self.direct_illumination(&hit, -ray.dir),
+            None => self.scene.sky.color(ray.dir),
+        }
+    }
+    // ANCHOR_END: trace_local
 }
-// ANCHOR_END: trace_local

@@ -3,187 +3,59 @@
 //! The course's `inShadow()` traces a *shadow ray* from the hit point towards the light and
 //! asks whether it hits anything with `0 < t < t_max`, `t_max` the distance to the light.
 //! Unlike a primary ray it does not need the *closest* hit: any hit will do
-//! ([`crate::intersection::any_hit`]), so the search stops at the first.
+//! ([`Scene::any_hit`](crate::scene::Scene::any_hit)), so the search stops at the first.
 //!
-//! ## Where the shadow ray starts: shadow acne
-//!
-//! The hit point is computed in floating point, so it lies a little above or below the true
-//! surface. A shadow ray started exactly there finds the surface it starts on in about half
-//! the cases, at a tiny `t`, and the point shadows itself: *shadow acne*, a speckle of dark
-//! pixels. Three policies ([`OffsetPolicy`]):
-//!
-//! - `None`: start at the hit point (acne; kept to show it);
-//! - `FixedTMin(ε)`: ignore hits closer than a fixed `ε = 1e-4`, as most tutorials do. It
-//!   works at the scale it was tuned for; it fails where the point's error exceeds `ε`
-//!   (large scenes, far from the origin), and lets rays skip surfaces closer than `ε`
-//!   (thin shells);
-//! - `ErrorBound` (the default): the hit point is computed on the primitive with a bound on
-//!   its error (`Hit::error`), and the ray's origin is pushed along the normal, to the side
-//!   the new ray leaves, by exactly that bound, then rounded one ulp further (pbrt-v4
-//!   §6.8.6, [`offset_ray_origin`]). The push scales with the point's own error, so it holds
-//!   at every scale, and is far smaller than any real gap.
+//! Where the shadow ray starts decides whether a surface shadows itself (*shadow acne*):
+//! see [`crate::offset`], and the `--offset` option of chapter 4.
 //!
 //! ## Where it ends
 //!
 //! `t_max` is the distance to the light, less a relative `1e-4`
-//! ([`SHADOW_T_MAX_FRACTION`]): a light that sits exactly on a surface (on the floor, on a
+//! ([`SHADOW_T_MAX_FRACTION`](crate::offset::SHADOW_T_MAX_FRACTION)): a light that sits exactly on a surface (on the floor, on a
 //! sphere) must not be hidden by that very surface at `t ≈ t_max`.
 
 use glam::Vec3;
 
-use crate::intersection::{Hit, Shape, any_hit, hit_on};
-use crate::ray::{Ray, RayKind, TRange};
-use crate::raylog::TraceContext;
-use crate::scene::Scene;
+use crate::intersection::{Hit, Shape};
+use crate::offset::spawn_ray_to;
+use crate::ray::{Ray, TRange};
+use crate::tracer::Tracer;
 
-/// Where rays spawned from a surface start. See the module docs.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum OffsetPolicy {
-    /// Start at the hit point itself: shows shadow acne.
-    None,
-    /// Start at the hit point but ignore hits closer than this `t` (tutorials use 1e-3 to
-    /// 1e-5; [`FIXED_T_MIN`] here).
-    FixedTMin(f32),
-    /// Push the origin off the surface by the hit point's error bound. The default.
-    ErrorBound,
-}
+impl Tracer<'_> {
+    // ANCHOR: in_shadow
+    /// The course's `inShadow()`: is the light at `light` hidden from `hit`? One shadow
+    /// ray, from the hit point (offset as the settings' `offset` policy says) to the
+    /// light; any hit with `t_min < t < t_max` blocks it.
+    pub fn in_shadow(&mut self, hit: &Hit, light: Vec3) -> bool {
+        let (ray, range) = spawn_ray_to(hit, light, self.settings.offset);
+        let blocker = self.scene.any_hit(&ray, range);
+        self.note_shadow_ray(hit, &ray, range, blocker);
+        blocker.is_some()
+    }
+    // ANCHOR_END: in_shadow
 
-impl OffsetPolicy {
-    /// The name `--offset` takes.
-    pub fn name(self) -> &'static str {
-        match self {
-            OffsetPolicy::None => "none",
-            OffsetPolicy::FixedTMin(_) => "fixed",
-            OffsetPolicy::ErrorBound => "bound",
+    /// Counts and logs a shadow ray. A shadow ray blocked by the very object it starts on is
+    /// counted as *acne* (`TraceLog::self_occluded`) when that cannot really happen: a line
+    /// meets a plane only once, and a ray leaving the *outside* of a sphere (a front-face
+    /// hit) cannot meet the sphere again. From the inside of a sphere (a back-face hit,
+    /// inside glass) the far wall really can be in the way, so that is not counted.
+    fn note_shadow_ray(
+        &mut self,
+        hit: &Hit,
+        ray: &Ray,
+        range: TRange,
+        blocker: Option<(usize, f32)>,
+    ) {
+        if blocker.is_some_and(|(object, _)| object == hit.object) {
+            let impossible = match self.scene.objects[hit.object].shape {
+                Shape::Plane(_) => true,
+                Shape::Sphere(_) => hit.front_face,
+            };
+            self.log.self_occluded += u64::from(impossible);
         }
+        let scene = self.scene;
+        self.log.shadow_ray(ray, range, blocker, |object, t| {
+            scene.hit_on(ray, object, t)
+        });
     }
 }
-
-/// The fixed `t_min` of [`OffsetPolicy::FixedTMin`] as the chapters use it.
-pub const FIXED_T_MIN: f32 = 1e-4;
-
-/// A shadow ray ends this fraction of the way to the light (`1 − 1e-4`), so that the surface
-/// a light sits on does not hide it.
-pub const SHADOW_T_MAX_FRACTION: f32 = 1.0 - 1e-4;
-
-// ANCHOR: offset_ray_origin
-/// The origin for a ray leaving `hit` in direction `dir`: the hit point pushed along the
-/// normal, to the side `dir` goes, by the point's error bound projected on the normal
-/// (`Σ |nᵢ|·errorᵢ`), then each coordinate rounded one ulp further away (pbrt-v4 §6.8.6).
-pub fn offset_ray_origin(hit: &Hit, dir: Vec3) -> Vec3 {
-    let n = hit.normal;
-    let d = n.abs().dot(hit.error);
-    // Push to the side the new ray leaves.
-    let offset = if dir.dot(n) < 0.0 { -d * n } else { d * n };
-    let p = hit.point + offset;
-    // Round away from the surface, so that the rounding of the sum cannot undo the push.
-    let away = |p: f32, o: f32| {
-        if o > 0.0 {
-            p.next_up()
-        } else if o < 0.0 {
-            p.next_down()
-        } else {
-            p
-        }
-    };
-    Vec3::new(
-        away(p.x, offset.x),
-        away(p.y, offset.y),
-        away(p.z, offset.z),
-    )
-}
-// ANCHOR_END: offset_ray_origin
-
-/// A ray leaving `hit` in the unit direction `dir` (a reflected or refracted ray), with the
-/// range in which its hits count, under `policy`.
-pub fn spawn_ray(hit: &Hit, dir: Vec3, policy: OffsetPolicy) -> (Ray, TRange) {
-    match policy {
-        OffsetPolicy::None => (
-            Ray {
-                origin: hit.point,
-                dir,
-            },
-            TRange::FORWARD,
-        ),
-        OffsetPolicy::FixedTMin(eps) => (
-            Ray {
-                origin: hit.point,
-                dir,
-            },
-            TRange::new(eps, f32::INFINITY),
-        ),
-        OffsetPolicy::ErrorBound => (
-            Ray {
-                origin: offset_ray_origin(hit, dir),
-                dir,
-            },
-            TRange::FORWARD,
-        ),
-    }
-}
-
-/// A ray from `hit` towards `target`, with the range in which a hit is a real blocker
-/// (everything short of `target`), under `policy`.
-pub fn spawn_ray_to(hit: &Hit, target: Vec3, policy: OffsetPolicy) -> (Ray, TRange) {
-    let (origin, t_min) = match policy {
-        OffsetPolicy::None => (hit.point, 0.0),
-        OffsetPolicy::FixedTMin(eps) => (hit.point, eps),
-        OffsetPolicy::ErrorBound => (offset_ray_origin(hit, target - hit.point), 0.0),
-    };
-    let to_target = target - origin;
-    let distance = to_target.length();
-    (
-        Ray {
-            origin,
-            dir: to_target / distance,
-        },
-        TRange::new(t_min, distance * SHADOW_T_MAX_FRACTION),
-    )
-}
-
-// ANCHOR: in_shadow
-/// Is the light at `light` hidden from `hit`? One shadow ray, any hit with
-/// `t_min < t < t_max` blocks it. `depth` is the shadow ray's place in the ray tree (one
-/// below the ray that found `hit`).
-///
-/// A shadow ray that is blocked by the very object it starts on is counted as *acne*
-/// (`TraceContext::self_occluded`) when that cannot really happen: a line meets a plane
-/// only once, and a ray leaving the *outside* of a sphere (a front-face hit) cannot meet the
-/// sphere again. From the inside of a sphere (a back-face hit, inside glass) the far wall
-/// really can be in the way, so that is not counted.
-pub fn in_shadow(
-    scene: &Scene,
-    hit: &Hit,
-    light: Vec3,
-    policy: OffsetPolicy,
-    ctx: &mut TraceContext,
-    parent: Option<usize>,
-    depth: u32,
-) -> bool {
-    let (ray, range) = spawn_ray_to(hit, light, policy);
-    let blocker = any_hit(scene, &ray, range);
-    // Blocked by the surface it left, where that is impossible (its front face, or any
-    // plane): shadow acne.
-    let self_blocked = blocker.is_some_and(|(object, _)| object == hit.object);
-    if self_blocked
-        && (hit.front_face || matches!(scene.objects[hit.object].shape, Shape::Plane(_)))
-    {
-        ctx.self_occluded += 1;
-    }
-    // The blocker's full hit, for the log only.
-    let blocker_hit = if ctx.log.is_some() {
-        blocker.map(|(object, t)| hit_on(scene, &ray, object, t))
-    } else {
-        None
-    };
-    ctx.record(
-        RayKind::Shadow,
-        depth,
-        parent,
-        &ray,
-        range,
-        blocker_hit.as_ref(),
-    );
-    blocker.is_some()
-}
-// ANCHOR_END: in_shadow

@@ -10,7 +10,7 @@ use common::{IMAGE_TOLERANCE, Rng, assert_matches_reference, render_chapter};
 use glam::DVec3;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
-use whitted::intersection::{Plane, Shape, Sphere, SphereFormula, closest_hit};
+use whitted::intersection::{Plane, Shape, Sphere, SphereFormula};
 use whitted::ray::{Ray, TRange};
 use whitted::scene::{Material, Scene};
 
@@ -19,6 +19,35 @@ const BOTH: [SphereFormula; 2] = [SphereFormula::Stable, SphereFormula::Textbook
 
 fn ray(o: [f32; 3], d: [f32; 3]) -> Ray {
     Ray::new(Vec3::from(o), Vec3::from(d))
+}
+
+/// A hit as these tests look at it: where, and the outward normal there.
+#[derive(Debug, PartialEq)]
+struct ShapeHit {
+    t: f32,
+    normal: Vec3,
+}
+
+/// The two steps the tracer takes for a shape, put together: `hit_t` finds where, then
+/// `surface_at` gives the normal there.
+trait Intersect {
+    fn intersect(&self, r: &Ray, range: TRange, formula: SphereFormula) -> Option<ShapeHit>;
+}
+
+impl Intersect for Sphere {
+    fn intersect(&self, r: &Ray, range: TRange, formula: SphereFormula) -> Option<ShapeHit> {
+        let t = self.hit_t(r, range, formula)?;
+        let normal = self.surface_at(r.at(t)).normal;
+        Some(ShapeHit { t, normal })
+    }
+}
+
+impl Intersect for Plane {
+    fn intersect(&self, r: &Ray, range: TRange, _: SphereFormula) -> Option<ShapeHit> {
+        let t = self.hit_t(r, range)?;
+        let normal = self.surface_at(r.at(t)).normal;
+        Some(ShapeHit { t, normal })
+    }
 }
 
 fn unit_sphere_at(z: f32) -> Sphere {
@@ -95,7 +124,9 @@ fn a_ray_starting_inside_the_sphere_hits_the_far_side() {
         Vec3::ZERO,
     )
     .with("ball", Shape::Sphere(s), Material::matte(Vec3::ONE));
-    let hit = closest_hit(&scene, &r, TRange::FORWARD).expect("the inside of the sphere is hit");
+    let hit = scene
+        .closest_hit(&r, TRange::FORWARD)
+        .expect("the inside of the sphere is hit");
     assert_eq!(hit.t, 1.0);
     assert_eq!(hit.normal, Vec3::Y, "the normal is outward, along the ray");
     assert!(!hit.front_face, "hit from inside: back face");
@@ -126,26 +157,46 @@ fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
     // From height 2 at 30° below the horizon: t = 2 / sin 30° = 4. Tolerance 1e-6.
     let (s, c) = (30f32.to_radians().sin(), 30f32.to_radians().cos());
     let hit = floor
-        .intersect(&ray([0.0, 2.0, 0.0], [c, -s, 0.0]), TRange::FORWARD)
+        .intersect(
+            &ray([0.0, 2.0, 0.0], [c, -s, 0.0]),
+            TRange::FORWARD,
+            SphereFormula::Stable,
+        )
         .expect("hit");
     assert!((hit.t - 4.0).abs() < 1e-6, "t = {}", hit.t);
     // From below: hit, t = 4 as well, same outward normal (planes are two-sided).
     let from_below = floor
-        .intersect(&ray([0.0, -2.0, 0.0], [c, s, 0.0]), TRange::FORWARD)
+        .intersect(
+            &ray([0.0, -2.0, 0.0], [c, s, 0.0]),
+            TRange::FORWARD,
+            SphereFormula::Stable,
+        )
         .expect("hit");
     assert_eq!(from_below.normal, Vec3::Y);
     // Parallel above the plane, and lying in it: no hit, and nothing infinite or NaN.
     assert_eq!(
-        floor.intersect(&ray([0.0, 1.0, 0.0], [1.0, 0.0, 0.0]), TRange::FORWARD),
+        floor.intersect(
+            &ray([0.0, 1.0, 0.0], [1.0, 0.0, 0.0]),
+            TRange::FORWARD,
+            SphereFormula::Stable
+        ),
         None
     );
     assert_eq!(
-        floor.intersect(&ray([0.0, 0.0, 0.0], [1.0, 0.0, 0.0]), TRange::FORWARD),
+        floor.intersect(
+            &ray([0.0, 0.0, 0.0], [1.0, 0.0, 0.0]),
+            TRange::FORWARD,
+            SphereFormula::Stable
+        ),
         None
     );
     // Pointing away: the hit would be at t < 0.
     assert_eq!(
-        floor.intersect(&ray([0.0, 2.0, 0.0], [0.0, 1.0, 0.0]), TRange::FORWARD),
+        floor.intersect(
+            &ray([0.0, 2.0, 0.0], [0.0, 1.0, 0.0]),
+            TRange::FORWARD,
+            SphereFormula::Stable
+        ),
         None
     );
     // Almost parallel: d·n = −1e-39, a subnormal, so t = 1 / 1e-39 overflows f32 (max 3.4e38)
@@ -154,14 +205,19 @@ fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
         origin: Vec3::new(0.0, 1.0, 0.0),
         dir: Vec3::new(1.0, -1e-39, 0.0),
     };
-    assert_eq!(floor.intersect(&r, TRange::FORWARD), None);
+    assert_eq!(
+        floor.intersect(&r, TRange::FORWARD, SphereFormula::Stable),
+        None
+    );
     // At d·n = −1e-30 the plane really is hit, at the finite t = 1e30.
     let r = Ray {
         origin: Vec3::new(0.0, 1.0, 0.0),
         dir: Vec3::new(1.0, -1e-30, 0.0),
     };
     assert_eq!(
-        floor.intersect(&r, TRange::FORWARD).map(|h| h.t),
+        floor
+            .intersect(&r, TRange::FORWARD, SphereFormula::Stable)
+            .map(|h| h.t),
         Some(1e30)
     );
 }
@@ -172,7 +228,7 @@ fn non_finite_rays_never_hit() {
     for dir in [Vec3::NAN, Vec3::ZERO, Vec3::new(f32::INFINITY, 0.0, 0.0)] {
         let r = Ray::new(Vec3::new(0.0, 1.0, 6.0), dir);
         assert_eq!(
-            closest_hit(&scene, &r, TRange::FORWARD),
+            scene.closest_hit(&r, TRange::FORWARD),
             None,
             "direction {dir}"
         );
@@ -201,7 +257,7 @@ fn the_closest_hit_wins_whatever_the_order_of_the_objects() {
                 Material::matte(Vec3::ONE),
             );
         }
-        let hit = closest_hit(&scene, &r, TRange::FORWARD).unwrap();
+        let hit = scene.closest_hit(&r, TRange::FORWARD).unwrap();
         assert_eq!(
             (hit.t, scene.objects[hit.object].name.as_str()),
             (3.0, "z-4"),

@@ -11,9 +11,9 @@ use common::{IMAGE_TOLERANCE, assert_matches_reference, render_chapter};
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
 use whitted::intersection::{Hit, Shape, Sphere};
-use whitted::raylog::TraceContext;
 use whitted::scene::{Material, Scene};
-use whitted::shading::{direct_illumination, reflect};
+use whitted::shading::reflect;
+use whitted::tracer::{TraceSettings, Tracer};
 
 const EXE: &str = env!("CARGO_BIN_EXE_ch03_shading");
 
@@ -46,15 +46,11 @@ fn shade(scene: &Scene, eye: Vec3) -> Vec3 {
         front_face: true,
         object: 0,
     };
-    direct_illumination(
-        scene,
-        &hit,
-        eye,
-        None,
-        &mut TraceContext::counting(),
-        None,
-        0,
-    )
+    let no_shadows = TraceSettings {
+        shadows: false,
+        ..TraceSettings::DEFAULT
+    };
+    Tracer::new(scene, no_shadows).direct_illumination(&hit, eye)
 }
 
 fn assert_grey(got: Vec3, want: f32, tol: f32, why: &str) {

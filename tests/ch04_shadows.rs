@@ -12,12 +12,11 @@ use common::{
 use glam::DVec3;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
-use whitted::intersection::{Hit, Plane, Shape, Sphere, SphereFormula, any_hit, closest_hit};
+use whitted::intersection::{Hit, Plane, Shape, Sphere, SphereFormula};
+use whitted::offset::{FIXED_T_MIN, OffsetPolicy, offset_ray_origin, spawn_ray};
 use whitted::ray::{Ray, TRange};
-use whitted::raylog::TraceContext;
 use whitted::scene::{Material, Scene};
-use whitted::shading::direct_illumination;
-use whitted::shadows::{FIXED_T_MIN, OffsetPolicy, in_shadow, offset_ray_origin, spawn_ray};
+use whitted::tracer::{TraceSettings, Tracer};
 
 const EXE: &str = env!("CARGO_BIN_EXE_ch04_shadows");
 const POLICIES: [OffsetPolicy; 3] = [
@@ -54,7 +53,9 @@ fn floor_scene(blocker: Option<Vec3>) -> Scene {
 /// (x, 0, z): it stays below height 1, so it passes under the balls these tests put above.
 fn floor_hit(scene: &Scene, x: f32, z: f32) -> Hit {
     let ray = Ray::new(Vec3::new(x + 3.0, 1.0, z), Vec3::new(-3.0, -1.0, 0.0));
-    let hit = closest_hit(scene, &ray, TRange::FORWARD).expect("the floor is ahead");
+    let hit = scene
+        .closest_hit(&ray, TRange::FORWARD)
+        .expect("the floor is ahead");
     assert_eq!(
         scene.objects[hit.object].name, "floor",
         "the probe ray should reach the floor"
@@ -63,15 +64,7 @@ fn floor_hit(scene: &Scene, x: f32, z: f32) -> Hit {
 }
 
 fn shadowed(scene: &Scene, hit: &Hit, light: Vec3) -> bool {
-    in_shadow(
-        scene,
-        hit,
-        light,
-        OffsetPolicy::ErrorBound,
-        &mut TraceContext::counting(),
-        None,
-        1,
-    )
+    Tracer::new(scene, TraceSettings::DEFAULT).in_shadow(hit, light)
 }
 
 #[test]
@@ -120,35 +113,23 @@ fn in_shadow_of_every_light_leaves_the_ambient_term_alone() {
         .with_light(Vec3::new(0.0, 10.0, 0.0), Vec3::ONE)
         .with_light(Vec3::new(0.2, 8.0, 0.1), Vec3::ONE);
     let hit = floor_hit(&s, 0.0, 0.0);
-    let mut ctx = TraceContext::counting();
-    let shaded = direct_illumination(
-        &s,
-        &hit,
-        Vec3::Y,
-        Some(OffsetPolicy::ErrorBound),
-        &mut ctx,
-        None,
-        0,
-    );
+    let mut tracer = Tracer::new(&s, TraceSettings::DEFAULT);
+    let shaded = tracer.direct_illumination(&hit, Vec3::Y);
     assert_eq!(
         shaded,
         0.1 * Vec3::new(0.5, 0.7, 0.9),
         "in shadow of both lights only ambient remains"
     );
     assert_eq!(
-        ctx.counts.shadow, 2,
+        tracer.log.counts.shadow, 2,
         "one shadow ray per light in front of the surface"
     );
     // And without shadows both lights would add light.
-    let unshadowed = direct_illumination(
-        &s,
-        &hit,
-        Vec3::Y,
-        None,
-        &mut TraceContext::counting(),
-        None,
-        0,
-    );
+    let no_shadows = TraceSettings {
+        shadows: false,
+        ..TraceSettings::DEFAULT
+    };
+    let unshadowed = Tracer::new(&s, no_shadows).direct_illumination(&hit, Vec3::Y);
     assert!(unshadowed.min_element() > shaded.max_element());
 }
 
@@ -171,8 +152,10 @@ fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
         // The same shadow ray with t_max = the whole distance.
         let origin = offset_ray_origin(&hit, light - hit.point);
         let ray = Ray::new(origin, light - origin);
-        strict_false_shadows +=
-            usize::from(any_hit(&s, &ray, TRange::new(0.0, (light - origin).length())).is_some());
+        strict_false_shadows += usize::from(
+            s.any_hit(&ray, TRange::new(0.0, (light - origin).length()))
+                .is_some(),
+        );
     }
     assert_eq!(
         false_shadows, 0,
@@ -197,7 +180,9 @@ fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
         let a = (k as f32 / 500.0) * std::f32::consts::PI;
         let toward = Vec3::new(a.cos(), 0.6, 0.3 * a.sin()).normalize();
         let ray = Ray::new(ball + 5.0 * toward, -toward);
-        let hit = closest_hit(&s, &ray, TRange::FORWARD).expect("aimed at the ball");
+        let hit = s
+            .closest_hit(&ray, TRange::FORWARD)
+            .expect("aimed at the ball");
         if hit.normal.dot(light - hit.point) > 0.0 {
             hidden += usize::from(shadowed(&s, &hit, light));
         }
@@ -256,7 +241,7 @@ fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed:
         let start = center.as_dvec3() + toward * f64::from(radius) * 3.0;
         let aim = center.as_dvec3() + rng.unit_vector() * f64::from(radius) * 0.7;
         let ray = Ray::new(start.as_vec3(), (aim - start).as_vec3());
-        let Some(hit) = closest_hit(&outer_scene, &ray, TRange::FORWARD) else {
+        let Some(hit) = outer_scene.closest_hit(&ray, TRange::FORWARD) else {
             continue;
         };
         // Into the outer hemisphere.
@@ -265,7 +250,7 @@ fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed:
             d = -d;
         }
         let (r, range) = spawn_ray(&hit, d, policy);
-        out.self_hits += usize::from(outer.intersect(&r, range, SphereFormula::Stable).is_some());
+        out.self_hits += usize::from(outer.hit_t(&r, range, SphereFormula::Stable).is_some());
         // On into the shell: the inner wall must come before anything else.
         if !shell {
             continue;
@@ -274,11 +259,9 @@ fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed:
         // meeting it from inside means the near wall was skipped and this is the far side.
         let (r, range) = spawn_ray(&hit, ray.dir, policy);
         let to_inner = inner
-            .intersect(&r, range, SphereFormula::Stable)
-            .map(|h| (h.t, r.dir.dot(h.normal) < 0.0));
-        let to_outer = outer
-            .intersect(&r, range, SphereFormula::Stable)
-            .map(|h| h.t);
+            .hit_t(&r, range, SphereFormula::Stable)
+            .map(|t| (t, r.dir.dot(inner.surface_at(r.at(t)).normal) < 0.0));
+        let to_outer = outer.hit_t(&r, range, SphereFormula::Stable);
         match (to_inner, to_outer) {
             (Some((a, _)), Some(b)) if b < a => out.re_hits += 1,
             (Some((_, true)), _) => {}
@@ -393,19 +376,18 @@ fn the_error_bound_picture_does_not_depend_on_the_scenes_scale() {
     use whitted::camera::Camera;
     use whitted::metrics::image_error;
     use whitted::output::to_srgb8;
-    use whitted::reflection::TraceSettings;
-    use whitted::render::RenderOptions;
-    use whitted::stage::Stage;
+    use whitted::render::{RenderOptions, compute_image};
     let render = |scene: &Scene, offset| {
         let camera = Camera::new(&scene.camera, 160, 120).unwrap();
-        let r = Stage::Shadows.render(
-            scene,
+        let settings = TraceSettings {
+            offset,
+            ..TraceSettings::DEFAULT
+        };
+        let r = compute_image(
             &camera,
+            &Tracer::new(scene, settings),
             &RenderOptions::default(),
-            &TraceSettings {
-                offset,
-                ..TraceSettings::DEFAULT
-            },
+            |t, ray| t.trace_local(ray),
         );
         (to_srgb8(r.width, r.height, &r.pixels), r.acne_pixels)
     };

@@ -13,9 +13,9 @@ use whitted::Vec3;
 use whitted::camera::CameraSettings;
 use whitted::intersection::{Plane, Shape, Sphere};
 use whitted::ray::Ray;
-use whitted::raylog::TraceContext;
-use whitted::reflection::{TraceSettings, reflect, trace_primary};
+use whitted::reflection::reflect;
 use whitted::scene::{Material, Scene};
+use whitted::tracer::TraceSettings;
 
 const EXE: &str = env!("CARGO_BIN_EXE_ch05_reflection");
 
@@ -61,8 +61,7 @@ fn facing_mirrors_match_the_closed_form_at_every_depth() {
             max_depth: depth,
             ..TraceSettings::DEFAULT
         };
-        let mut ctx = TraceContext::counting();
-        let color = trace_primary(&scene, &ray, &settings, &mut ctx);
+        let (color, ctx) = common::trace_ray(&scene, &ray, settings, false);
         let want = a * (1.0 - rho.powi(depth as i32 + 1)) / (1.0 - rho);
         assert!(
             (color - Vec3::splat(want)).abs().max_element() < 1e-6,
@@ -82,28 +81,26 @@ fn depth_0_traces_no_reflected_ray_and_matte_surfaces_spawn_none() {
     // At depth 0 only the primary ray is traced, even at a mirror.
     let scene = facing_mirrors(0.1, 0.9);
     let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z);
-    let mut ctx = TraceContext::counting();
-    trace_primary(
+    let (_, ctx) = common::trace_ray(
         &scene,
         &ray,
-        &TraceSettings {
+        TraceSettings {
             max_depth: 0,
             ..TraceSettings::DEFAULT
         },
-        &mut ctx,
+        false,
     );
     assert_eq!((ctx.counts.primary, ctx.counts.reflection), (1, 0));
     // A matte ball (k_r = 0) spawns no reflected ray, whatever the depth allows.
     let matte = matte_ball();
-    let mut ctx = TraceContext::counting();
-    trace_primary(
+    let (_, ctx) = common::trace_ray(
         &matte,
         &ray,
-        &TraceSettings {
+        TraceSettings {
             max_depth: 10,
             ..TraceSettings::DEFAULT
         },
-        &mut ctx,
+        false,
     );
     assert_eq!(
         (
@@ -145,12 +142,7 @@ fn a_mirror_shows_what_lies_in_the_mirror_direction() {
         Material::matte(Vec3::X),
     );
     let ray = Ray::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(1.0, -1.0, 0.0));
-    let color = trace_primary(
-        &scene,
-        &ray,
-        &TraceSettings::DEFAULT,
-        &mut TraceContext::counting(),
-    );
+    let color = common::trace_ray(&scene, &ray, TraceSettings::DEFAULT, false).0;
     assert!(
         (color - Vec3::new(0.1, 0.0, 0.0)).abs().max_element() < 1e-6,
         "got {color}"

@@ -12,10 +12,9 @@ use whitted::Vec3;
 use whitted::camera::CameraSettings;
 use whitted::intersection::{Shape, Sphere};
 use whitted::ray::{Ray, RayKind};
-use whitted::raylog::TraceContext;
-use whitted::reflection::{TraceSettings, trace_primary};
 use whitted::refraction::{fresnel_exact, index, interface, refract, schlick};
 use whitted::scene::{Material, Scene};
+use whitted::tracer::TraceSettings;
 
 const EXE: &str = env!("CARGO_BIN_EXE_ch06_refraction");
 
@@ -301,17 +300,16 @@ fn a_bubble_in_glass_bends_light_as_its_four_interfaces_say() {
         bubble,
     );
     let ray = Ray::new(Vec3::new(0.0, 0.5, 10.0), -Vec3::Z);
-    let mut ctx = TraceContext::logging();
-    trace_primary(
+    let (_, ctx) = common::trace_ray(
         &scene,
         &ray,
-        &TraceSettings {
+        TraceSettings {
             max_depth: 4,
             ..TraceSettings::DEFAULT
         },
-        &mut ctx,
+        true,
     );
-    let log = ctx.log.unwrap();
+    let log = ctx.rays.unwrap();
     // Follow the refracted child at each step.
     let mut node = 0;
     for _ in 0..4 {

@@ -15,22 +15,20 @@ use whitted::app::beside;
 use whitted::camera::CameraSettings;
 use whitted::intersection::{Plane, Shape, Sphere};
 use whitted::ray::Ray;
-use whitted::raylog::TraceContext;
-use whitted::reflection::{TraceSettings, trace_primary};
+use whitted::raylog::TraceLog;
 use whitted::scene::{Material, Scene};
 use whitted::scenes;
+use whitted::tracer::TraceSettings;
 
 const EXE: &str = env!("CARGO_BIN_EXE_ch07_termination");
 
-fn between_the_mirrors(scene: &Scene, settings: TraceSettings) -> (Vec3, TraceContext) {
-    let mut ctx = TraceContext::counting();
-    let color = trace_primary(
+fn between_the_mirrors(scene: &Scene, settings: TraceSettings) -> (Vec3, TraceLog) {
+    common::trace_ray(
         scene,
         &Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z),
-        &settings,
-        &mut ctx,
-    );
-    (color, ctx)
+        settings,
+        false,
+    )
 }
 
 /// The first bounce k whose weight ρ^k falls below w: ⌈ln w / ln ρ⌉ (computed in f64).
@@ -192,8 +190,7 @@ fn a_closed_model_terminates_under_every_rule_with_the_predicted_count() {
             30,
         ),
     ] {
-        let mut ctx = TraceContext::counting();
-        let color = trace_primary(&scene, &ray, &settings, &mut ctx);
+        let (color, ctx) = common::trace_ray(&scene, &ray, settings, false);
         assert!(color.is_finite());
         assert_eq!(
             (ctx.counts.primary, ctx.counts.reflection, ctx.counts.shadow),
@@ -215,14 +212,13 @@ fn material_stopping_spawns_nothing_from_a_matte_surface() {
     );
     let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z);
     let run = |material_stop, min_weight| {
-        let mut ctx = TraceContext::counting();
         let settings = TraceSettings {
             max_depth: 6,
             min_weight,
             material_stop,
             ..TraceSettings::DEFAULT
         };
-        let color = trace_primary(&scene, &ray, &settings, &mut ctx);
+        let (color, ctx) = common::trace_ray(&scene, &ray, settings, false);
         (color, ctx.counts.reflection + ctx.counts.refraction)
     };
     let (on, spawned_on) = run(true, 0.0);
@@ -249,16 +245,15 @@ fn nested_glass_grows_exponentially_without_the_weight_rule() {
     let scene = scenes::nested_glass();
     let ray = Ray::new(scene.camera.position, Vec3::new(0.01, 0.0, -1.0));
     let count = |max_depth, min_weight| {
-        let mut ctx = TraceContext::counting();
-        trace_primary(
+        let (_, ctx) = common::trace_ray(
             &scene,
             &ray,
-            &TraceSettings {
+            TraceSettings {
                 max_depth,
                 min_weight,
                 ..TraceSettings::DEFAULT
             },
-            &mut ctx,
+            false,
         );
         ctx.counts.reflection + ctx.counts.refraction
     };
@@ -341,6 +336,7 @@ fn images_diagrams_and_heat_maps_match_the_references() {
 fn heat_map_statistics_belong_to_their_pixels() {
     use whitted::camera::Camera;
     use whitted::render::{RenderOptions, compute_image};
+    use whitted::tracer::Tracer;
     let scene = scenes::facing_mirrors();
     let settings = TraceSettings {
         max_depth: 12,
@@ -353,9 +349,12 @@ fn heat_map_statistics_belong_to_their_pixels() {
             pixel_stats: true,
             ..RenderOptions::default()
         };
-        compute_image(&camera, &options, |ray, ctx| {
-            trace_primary(&scene, ray, &settings, ctx)
-        })
+        compute_image(
+            &camera,
+            &Tracer::new(&scene, settings),
+            &options,
+            |t, ray| t.trace_primary(ray),
+        )
     };
     let (one, two) = (render(1), render(2));
     assert_eq!(one.pixel_stats, two.pixel_stats);
@@ -365,8 +364,7 @@ fn heat_map_statistics_belong_to_their_pixels() {
     let mut depths = std::collections::BTreeSet::new();
     for (i, stats) in one.pixel_stats.iter().enumerate() {
         let (x, y) = ((i % 48) as u32, (i / 48) as u32);
-        let mut ctx = TraceContext::counting();
-        trace_primary(&scene, &camera.primary_ray(x, y, 0), &settings, &mut ctx);
+        let (_, ctx) = common::trace_ray(&scene, &camera.primary_ray(x, y, 0), settings, false);
         assert_eq!(
             stats.rays as u64,
             ctx.counts.total(),

@@ -4,7 +4,7 @@
 mod common;
 
 use common::scratch_dir;
-use whitted::report::{Size, run};
+use whitted::measure::report::{Size, run};
 
 #[test]
 fn the_quick_report_covers_every_knob() {

@@ -8,7 +8,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use whitted::report::{Size, run};
+use whitted::measure::report::{Size, run};
 
 fn main() -> ExitCode {
     let mut size = Size::FULL;

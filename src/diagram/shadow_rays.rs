@@ -156,7 +156,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
         let o = section.project(s.ray.origin);
         let end = section.project(s.ray.at(s.range.max));
         let light = scene.lights.iter().position(|l| {
-            (l.position - s.ray.at(s.range.max)).length() < 1e-2 * (1.0 + l.position.length())
+            (l.position() - s.ray.at(s.range.max)).length() < 1e-2 * (1.0 + l.position().length())
         });
         match &s.hit {
             None => canvas.line(o, end, lit_pen),

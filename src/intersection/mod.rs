@@ -19,27 +19,18 @@ pub mod sphere;
 
 use glam::Vec3;
 
-use crate::ray::{Ray, RayKind, TRange};
-use crate::raylog::TraceContext;
-use crate::scene::Scene;
+use crate::ray::{Ray, TRange};
 
 pub use plane::Plane;
 pub use sphere::{Sphere, SphereFormula};
 
 /// The closed set of shapes. Adding one means adding a variant and extending each `match`;
-/// the compiler lists them.
+/// the compiler lists them (every `match` on `Shape` in the crate names each variant: no
+/// `_` arm, no `if let`, no `matches!`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Shape {
     Sphere(Sphere),
     Plane(Plane),
-}
-
-/// What a shape reports: where along the ray, and its outward normal there.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ShapeHit {
-    pub t: f32,
-    /// Outward unit normal at the hit point.
-    pub normal: Vec3,
 }
 
 /// A point on a surface, computed on the primitive itself, with a bound on its rounding
@@ -62,14 +53,6 @@ pub fn gamma(n: u32) -> f32 {
 }
 
 impl Shape {
-    /// The nearest hit with `t` strictly inside `range`, or `None`.
-    pub fn intersect(&self, ray: &Ray, range: TRange, formula: SphereFormula) -> Option<ShapeHit> {
-        match self {
-            Shape::Sphere(s) => s.intersect(ray, range, formula),
-            Shape::Plane(p) => p.intersect(ray, range),
-        }
-    }
-
     /// Only the `t` of the nearest hit in `range` (no normal): the searches' inner loop.
     pub fn hit_t(&self, ray: &Ray, range: TRange, formula: SphereFormula) -> Option<f32> {
         match self {
@@ -103,7 +86,7 @@ pub struct Hit {
     /// `true` when the ray hit the outside of the surface (`d·n < 0`), `false` when it hit
     /// it from inside (a ray leaving a sphere) or the back of a plane.
     pub front_face: bool,
-    /// Index of the object in [`Scene::objects`].
+    /// Index of the object in [`Scene::objects`](crate::scene::Scene::objects).
     pub object: usize,
 }
 
@@ -117,80 +100,3 @@ impl Hit {
         }
     }
 }
-
-// ANCHOR: closest_hit
-/// The closest hit of `ray` among all objects of `scene`, with `t` in `range`.
-pub fn closest_hit(scene: &Scene, ray: &Ray, range: TRange) -> Option<Hit> {
-    let mut best: Option<(usize, f32)> = None;
-    let mut range = range;
-    for (index, object) in scene.objects.iter().enumerate() {
-        if let Some(t) = object.shape.hit_t(ray, range, scene.sphere_formula) {
-            // A closer hit: only hits nearer than this one can beat it now.
-            range.max = t;
-            best = Some((index, t));
-        }
-    }
-    let (object, t) = best?;
-    // Only the winner pays for its normal and an accurate hit point.
-    let surface = scene.objects[object].shape.surface_at(ray, t);
-    Some(Hit {
-        t,
-        point: surface.point,
-        normal: surface.normal,
-        error: surface.error,
-        front_face: ray.dir.dot(surface.normal) < 0.0,
-        object,
-    })
-}
-// ANCHOR_END: closest_hit
-
-// ANCHOR: any_hit
-/// *Some* hit of `ray` with `t` in `range`, not necessarily the closest: enough to know that
-/// something is in the way (shadow rays). It stops at the first object that reports a hit,
-/// and returns that object's index and the hit's `t`.
-pub fn any_hit(scene: &Scene, ray: &Ray, range: TRange) -> Option<(usize, f32)> {
-    scene.objects.iter().enumerate().find_map(|(object, o)| {
-        o.shape
-            .hit_t(ray, range, scene.sphere_formula)
-            .map(|t| (object, t))
-    })
-}
-// ANCHOR_END: any_hit
-
-/// The full [`Hit`] of `ray` on object `object` at `t` (for logs and diagrams).
-pub fn hit_on(scene: &Scene, ray: &Ray, object: usize, t: f32) -> Hit {
-    let surface = scene.objects[object].shape.surface_at(ray, t);
-    Hit {
-        t,
-        point: surface.point,
-        normal: surface.normal,
-        error: surface.error,
-        front_face: ray.dir.dot(surface.normal) < 0.0,
-        object,
-    }
-}
-
-// ANCHOR: trace_first_hit
-/// Chapter 2's `trace()`: follow a primary ray to its first hit and show *which object* it
-/// hit and *how the surface faces the eye*: the object's colour, darkened by the cosine
-/// between the normal and the ray (`|n·d|`, 1 where the surface faces the eye, 0 at the
-/// silhouette). A ray that hits nothing gets the scene's sky colour.
-pub fn trace_first_hit(scene: &Scene, ray: &Ray, ctx: &mut TraceContext) -> Vec3 {
-    let hit = closest_hit(scene, ray, TRange::FORWARD);
-    ctx.record(
-        RayKind::Primary,
-        0,
-        None,
-        ray,
-        TRange::FORWARD,
-        hit.as_ref(),
-    );
-    match hit {
-        Some(hit) => {
-            let facing = ray.dir.dot(hit.normal).abs();
-            scene.objects[hit.object].material.color * (0.25 + 0.75 * facing)
-        }
-        None => scene.sky,
-    }
-}
-// ANCHOR_END: trace_first_hit

@@ -14,7 +14,7 @@
 
 use glam::Vec3;
 
-use super::{ShapeHit, SurfacePoint, gamma};
+use super::{SurfacePoint, gamma};
 use crate::ray::{Ray, TRange};
 
 /// An infinite plane through `point` with unit `normal` (the "outward" side).
@@ -60,13 +60,4 @@ impl Plane {
         range.surrounds(t).then_some(t)
     }
     // ANCHOR_END: plane_intersect
-
-    /// The hit with `t` strictly inside `range`, with the plane's normal.
-    pub fn intersect(&self, ray: &Ray, range: TRange) -> Option<ShapeHit> {
-        let t = self.hit_t(ray, range)?;
-        Some(ShapeHit {
-            t,
-            normal: self.normal,
-        })
-    }
 }

@@ -27,7 +27,7 @@
 
 use glam::Vec3;
 
-use super::{ShapeHit, SurfacePoint, gamma};
+use super::{SurfacePoint, gamma};
 use crate::ray::{Ray, TRange};
 
 /// A sphere with centre and radius.
@@ -52,13 +52,6 @@ pub enum SphereFormula {
 impl Sphere {
     pub fn new(center: Vec3, radius: f32) -> Sphere {
         Sphere { center, radius }
-    }
-
-    /// The nearest hit with `t` strictly inside `range`, and the outward normal there.
-    pub fn intersect(&self, ray: &Ray, range: TRange, formula: SphereFormula) -> Option<ShapeHit> {
-        let t = self.hit_t(ray, range, formula)?;
-        let normal = (ray.at(t) - self.center) / self.radius;
-        Some(ShapeHit { t, normal })
     }
 
     /// Only the `t` of the nearest hit in `range`: what the closest-hit and any-hit searches

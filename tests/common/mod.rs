@@ -233,3 +233,17 @@ pub fn matte_ball() -> whitted::scene::Scene {
         Material::matte(Vec3::ONE),
     )
 }
+
+/// Traces one primary ray through `scene` with `settings`, as `compute_image` would (the
+/// recursive `trace` of chapters 5–7): its colour, and the log that counted its rays
+/// (keeping them too when `keep` is true).
+pub fn trace_ray(
+    scene: &whitted::scene::Scene,
+    ray: &whitted::ray::Ray,
+    settings: whitted::tracer::TraceSettings,
+    keep: bool,
+) -> (whitted::Vec3, whitted::raylog::TraceLog) {
+    let mut tracer = whitted::tracer::Tracer::new(scene, settings).fresh(keep);
+    let color = tracer.trace_primary(ray);
+    (color, tracer.log)
+}

@@ -13,11 +13,11 @@
 use glam::Vec2;
 use tiny_skia::{Color, Pixmap};
 
-use super::{Anchor, Area, Canvas, Pen, Section, Swatch, palette, tint};
+use super::{Anchor, Area, Canvas, Drawing, Pen, Section, Swatch, palette, tint};
 use crate::camera::Camera;
 use crate::intersection::Shape;
-use crate::ray::RayKind;
-use crate::raylog::{PixelLog, RayNode};
+use crate::ray::{RayKind, TRange};
+use crate::raylog::RayNode;
 use crate::scene::{DiagramCut, Scene};
 
 const PLOT: Area = (24.0, 56.0, 860.0, 780.0);
@@ -59,13 +59,8 @@ fn pen_for(kind: RayKind, probe: bool, miss: bool) -> Pen {
 }
 
 /// Draws the cut through the probe pixel's row or column (`probes[0]` is the probe).
-pub fn draw(
-    scene: &Scene,
-    camera: &Camera,
-    probes: &[PixelLog],
-    labels: Labels,
-    title: &str,
-) -> Pixmap {
+pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Pixmap {
+    let (scene, camera, probes) = (d.scene, d.camera, d.probes);
     let mut canvas = Canvas::new();
     let Some((probe, probe_ray)) = super::probe_and_ray(probes) else {
         return canvas.into_pixmap();
@@ -438,4 +433,46 @@ fn exit_distance(o: Vec2, dir: Vec2, min: Vec2, max: Vec2) -> f32 {
         }
     };
     exit(o.x, dir.x, min.x, max.x).min(exit(o.y, dir.y, min.y, max.y))
+}
+
+/// Thirteen pixels for a refraction bundle: along the probe's row across the sphere the
+/// probe pixel looks at, or, for a scene cut along columns, down the probe's column.
+pub fn bundle(scene: &Scene, camera: &Camera, probe: (u32, u32)) -> Vec<(u32, u32)> {
+    let n = 13;
+    if scene.diagram_cut == DiagramCut::Column {
+        return (0..n)
+            .map(|k| {
+                (
+                    probe.0,
+                    ((k as f32 + 0.5) * camera.height as f32 / n as f32) as u32,
+                )
+            })
+            .collect();
+    }
+    let ray = camera.primary_ray(probe.0, probe.1, 0);
+    let sphere = scene.closest_hit(&ray, TRange::FORWARD).and_then(|h| {
+        match scene.objects[h.object].shape {
+            Shape::Sphere(s) => Some(s),
+            Shape::Plane(_) => None,
+        }
+    });
+    let Some(s) = sphere else { return Vec::new() };
+    // The sphere's silhouette along the row: where its leftmost and rightmost points land.
+    let side = |sign: f32| {
+        camera
+            .pixel_of(s.center + sign * s.radius * camera.u - camera.position)
+            .map(|p| p.0)
+    };
+    let (Some(x0), Some(x1)) = (side(-1.0), side(1.0)) else {
+        return Vec::new();
+    };
+    let (x0, x1) = (x0.max(0.0), x1.min(camera.width as f32 - 1.0));
+    (0..n)
+        .map(|k| {
+            (
+                (x0 + (x1 - x0) * (k as f32 + 0.5) / n as f32) as u32,
+                probe.1,
+            )
+        })
+        .collect()
 }

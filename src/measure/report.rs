@@ -9,23 +9,25 @@
 //! ([`crate::metrics`]).
 
 use std::fmt::Write as _;
-use std::time::Instant;
 
 use glam::Vec3;
 use tiny_skia::Pixmap;
 
-use crate::camera::Camera;
+use super::plot::{COLORS, Plot, Series, draw, pareto_front};
+use super::{Sample, measure};
 use crate::intersection::SphereFormula;
 use crate::metrics::{ImageError, image_error};
-use crate::output::{Rgb8, to_srgb8};
-use crate::plot::{COLORS, Plot, Series, draw, pareto_front};
-use crate::reflection::TraceSettings;
+use crate::offset::{FIXED_T_MIN, OffsetPolicy};
 use crate::refraction::Fresnel;
-use crate::render::RenderOptions;
 use crate::scene::Scene;
 use crate::scenes;
-use crate::shadows::{FIXED_T_MIN, OffsetPolicy};
-use crate::stage::Stage;
+use crate::tracer::{TraceFn, TraceSettings};
+
+/// The `trace()`s the report renders with: chapter 2's first hit, chapters 3–4's local
+/// shading, and the recursive `trace` of chapters 5–7.
+const FIRST_HIT: TraceFn = |t, ray| t.trace_first_hit(ray);
+const LOCAL: TraceFn = |t, ray| t.trace_local(ray);
+const RECURSIVE: TraceFn = |t, ray| t.trace_primary(ray);
 
 /// How big a report to make.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,37 +62,15 @@ pub struct Report {
     pub figures: Vec<(String, Pixmap)>,
 }
 
-/// One measured render.
-struct Sample {
-    seconds: f64,
-    rays_per_pixel: f64,
-    image: Rgb8,
-    acne: u64,
-}
-
-fn measure(stage: Stage, scene: &Scene, settings: &TraceSettings, spp: u32, size: Size) -> Sample {
-    let camera = Camera::new(&scene.camera, size.width, size.height)
-        .expect("the report's scenes have valid cameras");
-    let options = RenderOptions {
-        spp,
-        threads: 1,
-        ..RenderOptions::default()
-    };
-    let mut times = Vec::with_capacity(size.runs);
-    let mut render = None;
-    for _ in 0..size.runs.max(1) {
-        let start = Instant::now();
-        render = Some(stage.render(scene, &camera, &options, settings));
-        times.push(start.elapsed().as_secs_f64());
-    }
-    times.sort_by(f64::total_cmp);
-    let r = render.expect("at least one run");
-    Sample {
-        seconds: times[times.len() / 2],
-        rays_per_pixel: r.counts.total() as f64 / f64::from(size.width * size.height),
-        image: to_srgb8(r.width, r.height, &r.pixels),
-        acne: r.acne_pixels,
-    }
+/// Renders at the report's size: median of `size.runs` runs.
+fn sample(trace: TraceFn, scene: &Scene, settings: &TraceSettings, spp: u32, size: Size) -> Sample {
+    measure(
+        trace,
+        scene,
+        settings,
+        (size.width, size.height, spp),
+        size.runs,
+    )
 }
 
 fn err(a: &Sample, reference: &Sample) -> ImageError {
@@ -175,6 +155,35 @@ fn plot_rows(title: &str, rows: &[Row], groups: &[&'static str]) -> Pixmap {
 pub fn run(size: Size) -> Report {
     let mut md = String::new();
     let mut figures = Vec::new();
+    preamble(&mut md, size);
+    let chosen = termination(&mut md, &mut figures, size);
+    let spp = rays_per_pixel(&mut md, &mut figures, size);
+    let textbook_far_wrong = sphere_formulas(&mut md, size);
+    let offsets = offsets(&mut md, size);
+    let fresnel = fresnel(&mut md, size);
+    let _ = writeln!(
+        md,
+        "\n## f32 against f64\n\nThe tracer works in f32 throughout, with f64 in exactly one place (the \
+         sphere's `c = f·f − r²`, for a camera just above a huge sphere; chapter 2). It offers no f64 \
+         build, so there is nothing to time here. The accuracy of the f32 code is tested against f64 \
+         oracles instead (chapters 2, 4, 6).\n"
+    );
+    defaults(
+        &mut md,
+        &chosen,
+        spp,
+        textbook_far_wrong,
+        &offsets,
+        &fresnel,
+    );
+    Report {
+        markdown: md,
+        figures,
+    }
+}
+
+/// The heading and how the figures were made.
+fn preamble(md: &mut String, size: Size) {
     let _ = writeln!(md, "# Speed against error\n");
     let _ = writeln!(
         md,
@@ -195,8 +204,13 @@ pub fn run(size: Size) -> Report {
         size.runs,
         if size.runs == 1 { "" } else { "s" }
     );
+}
 
-    // ---- Termination -------------------------------------------------------------------
+/// One scene's choice for the defaults list: (scene, rays per pixel, RMSE, reference's rays).
+type Chosen = (&'static str, f64, f64, f64);
+
+/// Chapter 7: depth against weight, on three scenes.
+fn termination(md: &mut String, figures: &mut Vec<(String, Pixmap)>, size: Size) -> Vec<Chosen> {
     let _ = writeln!(md, "## Termination: depth against weight (chapter 7)\n");
     let _ = writeln!(
         md,
@@ -223,8 +237,8 @@ pub fn run(size: Size) -> Report {
         ),
         ("nested glass", scenes::nested_glass()),
     ] {
-        let reference = measure(
-            Stage::Termination,
+        let reference = sample(
+            RECURSIVE,
             &scene,
             &TraceSettings {
                 max_depth: if size.quick { 40 } else { 200 },
@@ -241,7 +255,7 @@ pub fn run(size: Size) -> Report {
                 min_weight: 0.0,
                 ..TraceSettings::DEFAULT
             };
-            let sample = measure(Stage::Termination, &scene, &s, 1, size);
+            let sample = sample(RECURSIVE, &scene, &s, 1, size);
             let error = err(&sample, &reference);
             rows.push(Row {
                 rule: "depth only",
@@ -256,7 +270,7 @@ pub fn run(size: Size) -> Report {
                 min_weight: w,
                 ..TraceSettings::DEFAULT
             };
-            let sample = measure(Stage::Termination, &scene, &s, 1, size);
+            let sample = sample(RECURSIVE, &scene, &s, 1, size);
             let error = err(&sample, &reference);
             rows.push(Row {
                 rule: "weight",
@@ -270,7 +284,7 @@ pub fn run(size: Size) -> Report {
             "### {name}\n\nReference: {:.2} rays/pixel.\n",
             reference.rays_per_pixel
         );
-        table(&mut md, &rows);
+        table(md, &rows);
         let file = format!(
             "report-termination-{}.png",
             name.split_whitespace().next().unwrap_or("scene")
@@ -296,8 +310,11 @@ pub fn run(size: Size) -> Report {
             ));
         }
     }
+    chosen
+}
 
-    // ---- Rays per pixel ----------------------------------------------------------------
+/// Rays per pixel against error (anti-aliasing); returns (RMSE at 1 spp, the reference's spp).
+fn rays_per_pixel(md: &mut String, figures: &mut Vec<(String, Pixmap)>, size: Size) -> (f64, u32) {
     let _ = writeln!(md, "## Rays per pixel (anti-aliasing)\n");
     let spps: Vec<u32> = if size.quick {
         vec![1, 2, 4]
@@ -312,16 +329,10 @@ pub fn run(size: Size) -> Report {
     );
     let scene = scenes::lit_spheres();
     let s = TraceSettings::DEFAULT;
-    let reference = measure(
-        Stage::Shadows,
-        &scene,
-        &s,
-        ref_spp,
-        Size { runs: 1, ..size },
-    );
+    let reference = sample(LOCAL, &scene, &s, ref_spp, Size { runs: 1, ..size });
     let mut rows = Vec::new();
     for &n in &spps {
-        let sample = measure(Stage::Shadows, &scene, &s, n, size);
+        let sample = sample(LOCAL, &scene, &s, n, size);
         let error = err(&sample, &reference);
         rows.push(Row {
             rule: "spp",
@@ -330,7 +341,7 @@ pub fn run(size: Size) -> Report {
             error,
         });
     }
-    table(&mut md, &rows);
+    table(md, &rows);
     figures.push((
         "report-spp.png".into(),
         plot_rows("rays per pixel: error against cost", &rows, &["spp"]),
@@ -340,8 +351,11 @@ pub fn run(size: Size) -> Report {
         "\n![Error against rays per pixel](images/report-spp.png)\n"
     );
     let spp1 = rows[0].error.rmse;
+    (spp1, ref_spp)
+}
 
-    // ---- Sphere formula ----------------------------------------------------------------
+/// Chapter 2: stable against textbook; returns the pixels the textbook form changes far away.
+fn sphere_formulas(md: &mut String, size: Size) -> usize {
     let _ = writeln!(md, "## Ray–sphere: stable against textbook (chapter 2)\n");
     let _ = writeln!(
         md,
@@ -361,24 +375,12 @@ pub fn run(size: Size) -> Report {
         2.0 * ((22.5f32.to_radians().tan() * 6.0 / 2006.0).atan()).to_degrees();
     let mut textbook_far_wrong = 0;
     for (name, scene) in [("near (chapter 2)", near), ("2000 units away", far)] {
-        let stable = measure(
-            Stage::Intersection,
-            &scene,
-            &TraceSettings::DEFAULT,
-            1,
-            size,
-        );
+        let stable = sample(FIRST_HIT, &scene, &TraceSettings::DEFAULT, 1, size);
         let textbook_scene = Scene {
             sphere_formula: SphereFormula::Textbook,
             ..scene.clone()
         };
-        let textbook = measure(
-            Stage::Intersection,
-            &textbook_scene,
-            &TraceSettings::DEFAULT,
-            1,
-            size,
-        );
+        let textbook = sample(FIRST_HIT, &textbook_scene, &TraceSettings::DEFAULT, 1, size);
         let differ = stable
             .image
             .bytes
@@ -402,8 +404,17 @@ pub fn run(size: Size) -> Report {
             e.rmse
         );
     }
+    textbook_far_wrong
+}
 
-    // ---- Ray offsets -------------------------------------------------------------------
+/// What the offsets table found: acne of the fixed `t_min` at ×1000, and each policy's time.
+struct Offsets {
+    fixed_large_acne: u64,
+    policy_ms: Vec<(&'static str, f64)>,
+}
+
+/// Chapter 4: where spawned rays start, at two scales.
+fn offsets(md: &mut String, size: Size) -> Offsets {
     let _ = writeln!(md, "\n## Where spawned rays start (chapter 4)\n");
     let _ = writeln!(
         md,
@@ -425,7 +436,7 @@ pub fn run(size: Size) -> Report {
             scenes::lit_spheres().scaled_and_moved(1000.0, Vec3::new(1e4, 0.0, -1e4)),
         ),
     ] {
-        let bound = measure(Stage::Shadows, &scene, &TraceSettings::DEFAULT, 1, size);
+        let bound = sample(LOCAL, &scene, &TraceSettings::DEFAULT, 1, size);
         for (label, policy) in [
             ("bound", OffsetPolicy::ErrorBound),
             ("fixed", OffsetPolicy::FixedTMin(FIXED_T_MIN)),
@@ -434,8 +445,8 @@ pub fn run(size: Size) -> Report {
             let sample = if policy == OffsetPolicy::ErrorBound {
                 None
             } else {
-                Some(measure(
-                    Stage::Shadows,
+                Some(sample(
+                    LOCAL,
                     &scene,
                     &TraceSettings {
                         offset: policy,
@@ -459,17 +470,30 @@ pub fn run(size: Size) -> Report {
             );
         }
     }
+    Offsets {
+        fixed_large_acne,
+        policy_ms,
+    }
+}
 
-    // ---- Fresnel -----------------------------------------------------------------------
+/// What the Fresnel table found: Schlick's and exact's times, Schlick's error.
+struct FresnelRow {
+    schlick_ms: f64,
+    exact_ms: f64,
+    error: ImageError,
+}
+
+/// Chapter 6: exact Fresnel against Schlick.
+fn fresnel(md: &mut String, size: Size) -> FresnelRow {
     let _ = writeln!(md, "\n## Fresnel: exact against Schlick (chapter 6)\n");
     let scene = scenes::glass();
     let exact = TraceSettings {
         max_depth: 6,
         ..TraceSettings::DEFAULT
     };
-    let reference = measure(Stage::Refraction, &scene, &exact, 1, size);
-    let schlick = measure(
-        Stage::Refraction,
+    let reference = sample(RECURSIVE, &scene, &exact, 1, size);
+    let schlick = sample(
+        RECURSIVE,
         &scene,
         &TraceSettings {
             fresnel: Fresnel::Schlick,
@@ -478,7 +502,7 @@ pub fn run(size: Size) -> Report {
         1,
         size,
     );
-    let exact_again = measure(Stage::Refraction, &scene, &exact, 1, size);
+    let exact_again = sample(RECURSIVE, &scene, &exact, 1, size);
     let e = err(&schlick, &reference);
     let _ = writeln!(
         md,
@@ -492,16 +516,26 @@ pub fn run(size: Size) -> Report {
         e.rmse,
         e.max
     );
+    FresnelRow {
+        schlick_ms: schlick.seconds * 1e3,
+        exact_ms: exact_again.seconds * 1e3,
+        error: e,
+    }
+}
 
-    // ---- f32 against f64 ---------------------------------------------------------------
-    let _ = writeln!(
-        md,
-        "\n## f32 against f64\n\nThe tracer works in f32 throughout, with f64 in exactly one place (the \
-         sphere's `c = f·f − r²`, for a camera just above a huge sphere; chapter 2). It offers no f64 \
-         build, so there is nothing to time here. The accuracy of the f32 code is tested against f64 \
-         oracles instead (chapters 2, 4, 6).\n"
-    );
-
+/// What each chapter uses, and why, from the tables' figures.
+fn defaults(
+    md: &mut String,
+    chosen: &[Chosen],
+    (spp1, ref_spp): (f64, u32),
+    textbook_far_wrong: usize,
+    offsets: &Offsets,
+    fresnel: &FresnelRow,
+) {
+    let Offsets {
+        fixed_large_acne,
+        policy_ms,
+    } = offsets;
     let ms_of = |label: &str| {
         policy_ms
             .iter()
@@ -510,9 +544,8 @@ pub fn run(size: Size) -> Report {
             .sum::<f64>()
     };
 
-    // ---- Defaults ----------------------------------------------------------------------
     let _ = writeln!(md, "## What each chapter uses, and why\n");
-    for (name, rays, rmse, ref_rays) in &chosen {
+    for (name, rays, rmse, ref_rays) in chosen {
         let _ = writeln!(
             md,
             "- **Chapter 7, min weight 0.01** ({name}): {rays:.2} rays per pixel for an RMSE of {rmse:.2} \
@@ -535,13 +568,9 @@ pub fn run(size: Size) -> Report {
         100.0 * (1.0 - ms_of("fixed") / ms_of("bound")),
         ms_of("fixed"),
         ms_of("bound"),
-        schlick.seconds * 1e3,
-        exact_again.seconds * 1e3,
-        e.rmse,
-        e.max
+        fresnel.schlick_ms,
+        fresnel.exact_ms,
+        fresnel.error.rmse,
+        fresnel.error.max
     );
-    Report {
-        markdown: md,
-        figures,
-    }
 }

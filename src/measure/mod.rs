@@ -1,0 +1,64 @@
+//! The measuring tools, apart from the teaching library: one way to time a render and keep
+//! its image ([`measure`]), the speed-against-error report ([`report`]) and its plots
+//! ([`plot`]). The report binary, the depth-sweep example and the benches share them.
+
+pub mod plot;
+pub mod report;
+
+use std::time::Instant;
+
+use crate::camera::Camera;
+use crate::output::{Rgb8, to_srgb8};
+use crate::render::{RenderOptions, compute_image};
+use crate::scene::Scene;
+use crate::tracer::{TraceFn, TraceSettings, Tracer};
+
+/// One measured render: its median time, what it cost, and its image.
+pub struct Sample {
+    /// Median wall-clock seconds of the runs.
+    pub seconds: f64,
+    pub rays_per_pixel: f64,
+    /// The image as 8-bit sRGB.
+    pub image: Rgb8,
+    /// Pixels with shadow acne (chapter 4).
+    pub acne: u64,
+}
+
+/// Renders `scene` at `width × height` with `spp` rays per pixel and the chapter's `trace`
+/// on one thread, `runs` times (at least once); keeps the median time and the last image.
+pub fn measure(
+    trace: TraceFn,
+    scene: &Scene,
+    settings: &TraceSettings,
+    (width, height, spp): (u32, u32, u32),
+    runs: usize,
+) -> Sample {
+    let camera =
+        Camera::new(&scene.camera, width, height).expect("measured scenes have valid cameras");
+    let options = RenderOptions {
+        spp,
+        threads: 1,
+        ..RenderOptions::default()
+    };
+    let tracer = Tracer::new(scene, *settings);
+    let mut times = Vec::with_capacity(runs.max(1));
+    let mut render = None;
+    for _ in 0..runs.max(1) {
+        let start = Instant::now();
+        render = Some(compute_image(&camera, &tracer, &options, trace));
+        times.push(start.elapsed().as_secs_f64());
+    }
+    let r = render.expect("at least one run");
+    Sample {
+        seconds: median(&mut times),
+        rays_per_pixel: r.counts.total() as f64 / f64::from(width * height),
+        image: to_srgb8(r.width, r.height, &r.pixels),
+        acne: r.acne_pixels,
+    }
+}
+
+/// The median of `values` (the upper one of the middle two for an even count); NaN for none.
+pub fn median(values: &mut [f64]) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values.get(values.len() / 2).copied().unwrap_or(f64::NAN)
+}

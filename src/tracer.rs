@@ -1,0 +1,196 @@
+//! The tracer: the scene, the knobs, and the log, carried together so that the course's
+//! functions take only what the course's pseudo-code takes.
+//!
+//! `trace(ray, depth)`, `directIllumination(hit)`, `inShadow(hit, light)`: in the course
+//! these read the scene from the surrounding program. Here they are methods of a [`Tracer`],
+//! which holds the [`Scene`], the [`TraceSettings`] and the [`TraceLog`] in which every ray
+//! is counted (and, for a probe pixel, kept for the diagrams). They are defined in the
+//! chapter's module that teaches each one:
+//!
+//! | method | module | chapter |
+//! |---|---|---|
+//! | [`Tracer::trace_direction`] | here | ch01 |
+//! | [`Tracer::trace_first_hit`] | here | ch02 |
+//! | [`Tracer::direct_illumination`], [`Tracer::trace_local`] | [`crate::shading`] | ch03, ch04 |
+//! | [`Tracer::in_shadow`] | [`crate::shadows`] | ch04 |
+//! | [`Tracer::trace`] | [`crate::reflection`] | ch05–ch07 |
+//!
+//! A tracer is cheap to make (a reference and a few numbers): the render loop makes one for
+//! each pixel, so that each pixel's rays are counted on their own.
+
+use glam::Vec3;
+
+use crate::offset::OffsetPolicy;
+use crate::ray::{Ray, RayKind, TRange};
+use crate::raylog::{Pruned, TraceLog};
+use crate::refraction::Fresnel;
+use crate::scene::Scene;
+
+/// The scene, the knobs, and the log: everything the course's functions need besides their
+/// own arguments.
+#[derive(Clone, Debug)]
+pub struct Tracer<'s> {
+    pub scene: &'s Scene,
+    pub settings: TraceSettings,
+    pub log: TraceLog,
+}
+
+/// The shape of a chapter's `trace()` as the render loop calls it for a primary ray.
+pub type TraceFn = fn(&mut Tracer, &Ray) -> Vec3;
+
+impl<'s> Tracer<'s> {
+    /// A tracer that counts its rays but keeps none.
+    pub fn new(scene: &'s Scene, settings: TraceSettings) -> Tracer<'s> {
+        Tracer {
+            scene,
+            settings,
+            log: TraceLog::counting(),
+        }
+    }
+
+    /// A tracer that keeps every ray it traces (for `--explain` and the diagrams).
+    pub fn logging(scene: &'s Scene, settings: TraceSettings) -> Tracer<'s> {
+        Tracer {
+            scene,
+            settings,
+            log: TraceLog::logging(),
+        }
+    }
+
+    /// The same scene and settings with a fresh log, logging or not.
+    pub fn fresh(&self, logging: bool) -> Tracer<'s> {
+        if logging {
+            Tracer::logging(self.scene, self.settings)
+        } else {
+            Tracer::new(self.scene, self.settings)
+        }
+    }
+
+    // ANCHOR: trace_direction
+    /// Chapter 1's `trace()`: there is nothing to hit yet, so a ray's colour is its
+    /// direction, `(d + 1) / 2` per channel, with a darker line every 10° of elevation and
+    /// of azimuth (the angle around `+y`, 0 along `−z`) so that the perspective shows.
+    pub fn trace_direction(&mut self, ray: &Ray) -> Vec3 {
+        self.log
+            .ray(RayKind::Primary, 0, Vec3::ONE, ray, TRange::FORWARD, None);
+        let d = ray.dir;
+        let color = (d + Vec3::ONE) * 0.5;
+        let elevation = d.y.clamp(-1.0, 1.0).asin().to_degrees();
+        let azimuth = d.x.atan2(-d.z).to_degrees();
+        let on_line =
+            |angle: f32| (angle - (angle / 10.0).round() * 10.0).abs() < GRID_LINE_HALF_WIDTH;
+        if on_line(elevation) || on_line(azimuth) {
+            color * 0.35
+        } else {
+            color
+        }
+    }
+    // ANCHOR_END: trace_direction
+
+    // ANCHOR: trace_first_hit
+    /// Chapter 2's `trace()`: follow a primary ray to its first hit and show *which object*
+    /// it hit and *how the surface faces the eye*: the object's colour, darkened by the
+    /// cosine between the normal and the ray (`|n·d|`, 1 where the surface faces the eye, 0
+    /// at the silhouette). A ray that hits nothing gets the sky.
+    pub fn trace_first_hit(&mut self, ray: &Ray) -> Vec3 {
+        let hit = self.scene.closest_hit(ray, TRange::FORWARD);
+        self.log.ray(
+            RayKind::Primary,
+            0,
+            Vec3::ONE,
+            ray,
+            TRange::FORWARD,
+            hit.as_ref(),
+        );
+        match hit {
+            Some(hit) => {
+                let facing = ray.dir.dot(hit.normal).abs();
+                self.scene.objects[hit.object].material.color * (0.25 + 0.75 * facing)
+            }
+            None => self.scene.sky.color(ray.dir),
+        }
+    }
+    // ANCHOR_END: trace_first_hit
+}
+
+/// Half the width of chapter 1's 10° grid lines, in degrees (about one pixel at 640×480).
+const GRID_LINE_HALF_WIDTH: f32 = 0.1;
+
+/// The knobs of the tracer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TraceSettings {
+    /// Where rays spawned from a surface start (chapter 4); the error bound by default.
+    pub offset: OffsetPolicy,
+    /// Shadow rays: off in chapter 3, on from chapter 4 (the default).
+    pub shadows: bool,
+    /// The deepest ray: 0 traces primary rays only, `N` allows `N` bounces (chapter 5).
+    pub max_depth: u32,
+    /// How reflected and refracted light are split at glass (chapter 6).
+    pub fresnel: Fresnel,
+    /// Stop a branch when its weight (largest channel) falls below this; 0 = never
+    /// (chapter 7).
+    pub min_weight: f32,
+    /// Spawn no ray a material gives no weight to. Always on, except in chapter 7, which
+    /// turns it off to measure what it saves.
+    pub material_stop: bool,
+}
+
+impl TraceSettings {
+    /// Error-bound offsets, shadows, depth 3 (the course's "often enough"), exact Fresnel,
+    /// no weight rule.
+    pub const DEFAULT: TraceSettings = TraceSettings {
+        offset: OffsetPolicy::ErrorBound,
+        shadows: true,
+        max_depth: 3,
+        fresnel: Fresnel::Exact,
+        min_weight: 0.0,
+        material_stop: true,
+    };
+
+    // ANCHOR: stops
+    /// Chapter 7's depth and weight rules for a ray that would have `weight` and be spawned
+    /// from a ray at `depth`: `Some(rule)` when one of them stops it.
+    pub fn stops(&self, depth: u32, weight: Vec3) -> Option<Pruned> {
+        if depth >= self.max_depth {
+            Some(Pruned::Depth)
+        } else if weight.max_element() < self.min_weight {
+            Some(Pruned::Weight)
+        } else {
+            None
+        }
+    }
+    // ANCHOR_END: stops
+}
+
+impl Default for TraceSettings {
+    fn default() -> Self {
+        TraceSettings::DEFAULT
+    }
+}
+
+/// Where a ray sits in the ray tree: why it was traced, how deep, and its weight (the
+/// product of the `k`s from the eye to here, what it can still add to the pixel).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Branch {
+    pub kind: RayKind,
+    pub depth: u32,
+    pub weight: Vec3,
+}
+
+impl Branch {
+    /// A primary ray: depth 0, weight 1.
+    pub const PRIMARY: Branch = Branch {
+        kind: RayKind::Primary,
+        depth: 0,
+        weight: Vec3::ONE,
+    };
+
+    /// The branch of a ray of `kind` spawned from this one with the factor `k`.
+    pub fn child(self, kind: RayKind, k: Vec3) -> Branch {
+        Branch {
+            kind,
+            depth: self.depth + 1,
+            weight: self.weight * k,
+        }
+    }
+}
