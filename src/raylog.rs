@@ -343,27 +343,31 @@ pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
             );
         }
         for note in pixel.log.lights_at(index) {
-            let light = scene.lights.get(note.light);
-            let _ = writeln!(
-                out,
-                "{indent}   light {} at {}: n·l = {}, {}",
-                note.light,
-                light.map_or("?".into(), |l| vec3(l.position())),
-                num(note.n_dot_l),
-                if note.n_dot_l <= 0.0 {
-                    "behind the surface, adds nothing".to_string()
-                } else if note.shadowed {
-                    "in shadow, adds nothing".to_string()
-                } else {
-                    format!(
-                        "r·v = {}, diffuse {}, specular {}",
-                        num(note.r_dot_v),
-                        vec3(note.diffuse),
-                        vec3(note.specular)
-                    )
-                }
-            );
+            let _ = writeln!(out, "{indent}   {}", light_line(note, scene));
         }
     }
     out
+}
+
+/// What one light did at a hit, as `explain` prints it.
+fn light_line(note: &LightNote, scene: &Scene) -> String {
+    let light = scene.lights.get(note.light);
+    let what = if note.n_dot_l <= 0.0 {
+        "behind the surface, adds nothing".to_string()
+    } else if note.shadowed {
+        "in shadow, adds nothing".to_string()
+    } else {
+        format!(
+            "r·v = {}, diffuse {}, specular {}",
+            num(note.r_dot_v),
+            vec3(note.diffuse),
+            vec3(note.specular)
+        )
+    };
+    format!(
+        "light {} at {}: n·l = {}, {what}",
+        note.light,
+        light.map_or("?".into(), |l| vec3(l.position())),
+        num(note.n_dot_l),
+    )
 }

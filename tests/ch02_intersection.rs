@@ -1,6 +1,6 @@
 //! Chapter 2: ray–sphere and ray–plane intersection, the closest hit.
 //!
-//! Known answers worked out by hand, the hard cases of `shared/HARD_CASES.md` against an
+//! Known answers worked out by hand, the hard cases of `docs/numerics.md` against an
 //! f64 oracle (with the textbook form's errors shown beside the stable form's), snapshots
 //! of probe pixels' ray trees, and the image and diagram against the references.
 
@@ -339,7 +339,7 @@ fn errors(sphere: &Sphere, rays: &[Ray], formula: SphereFormula) -> (usize, f64)
 
 #[test]
 fn far_and_small_spheres_stay_exact_with_the_stable_form() {
-    // HARD_CASES: the textbook discriminant b² − 4ac cancels catastrophically for a unit
+    // Hard case (docs/numerics.md): the textbook discriminant b² − 4ac cancels catastrophically for a unit
     // sphere 1e3 or 1e4 away. The stable form must agree with the f64 oracle on every ray's
     // hit or miss, and put t within 16ε relative (ε = 2⁻²³). Why 16: t comes from f·d, a
     // three-term dot product of numbers of size |f| ≈ t (three roundings of ε·t), a square
@@ -386,7 +386,7 @@ fn far_and_small_spheres_stay_exact_with_the_stable_form() {
 
 #[test]
 fn grazing_rays_just_outside_the_sphere_miss() {
-    // HARD_CASES: rays that pass a unit sphere at 1 + 1e-6 from its centre, starting 10
+    // Hard case (docs/numerics.md): rays that pass a unit sphere at 1 + 1e-6 from its centre, starting 10
     // away. They miss; the oracle confirms it for the rounded f32 inputs. The stable form
     // computes the closest approach directly and must report no hit at all.
     let sphere = Sphere::new(Vec3::ZERO, 1.0);
@@ -422,7 +422,7 @@ fn grazing_rays_just_outside_the_sphere_miss() {
     );
     assert!(
         textbook_hits > n / 2,
-        "the textbook form should fail on most of these (HARD_CASES), got {textbook_hits} of {n}"
+        "the textbook form should fail on most of these (docs/numerics.md), got {textbook_hits} of {n}"
     );
     insta::assert_snapshot!(
         "grazing_rays",
@@ -434,7 +434,7 @@ fn grazing_rays_just_outside_the_sphere_miss() {
 
 #[test]
 fn a_camera_just_above_a_huge_sphere_gets_t_right() {
-    // HARD_CASES: radius 1e5, eye 1 above the surface. In f32, c = f·f − r² is the small
+    // Hard case (docs/numerics.md): radius 1e5, eye 1 above the surface. In f32, c = f·f − r² is the small
     // difference of two numbers near 1e10 (ulp 1024): every pure-f32 form is ~1 % off. The
     // stable form computes c in f64. Looking 2° to 85° below the horizon, the relative
     // error in t must stay below 1e-4: near the horizon the f32 discriminant
@@ -468,9 +468,9 @@ fn a_camera_just_above_a_huge_sphere_gets_t_right() {
 
 #[test]
 fn sphere_hit_points_lie_on_the_sphere() {
-    // HARD_CASES invariant: ||p − c| − r| ≤ 8ε(|o − c| + r), over random spheres and rays
+    // Invariant (docs/numerics.md): ||p − c| − r| ≤ 8ε(|o − c| + r), over random spheres and rays
     // (radius 1e-3 to 1e3, centre up to 1e4 away). p = o + t·d carries the error of t, which
-    // scales with |o − c| + r. HARD_CASES states it for scenes near the origin; away from it
+    // scales with |o − c| + r. The usual statement is for scenes near the origin; away from it
     // the point's own f32 coordinates round by half an ulp each, (√3/2)·ε·|p| in all, which no
     // formula can avoid, so the bound here adds ε·|p|.
     let mut rng = Rng(11);

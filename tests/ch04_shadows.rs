@@ -135,7 +135,7 @@ fn in_shadow_of_every_light_leaves_the_ambient_term_alone() {
 
 #[test]
 fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
-    // HARD_CASES: a light lying exactly on a surface. Here it sits on the side of a unit
+    // Hard case (docs/numerics.md): a light lying exactly on a surface. Here it sits on the side of a unit
     // ball, at L = (1, 1, 0), whose outward normal there is +x. Every floor point with
     // x > 1.5 is on the outer side of the ball's tangent plane at L, so the segment to L
     // touches the ball only at L itself: lit. With t_max equal to the full distance the
@@ -163,7 +163,7 @@ fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
     );
     assert!(
         strict_false_shadows > 0,
-        "with t_max = distance some should fail (HARD_CASES); none did — is the case still hard?"
+        "with t_max = distance some should fail (docs/numerics.md); none did — is the case still hard?"
     );
     insta::assert_snapshot!(
         "light_on_a_surface",
@@ -273,7 +273,7 @@ fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed:
 
 #[test]
 fn spawned_rays_never_hit_their_own_surface_and_never_leak_at_any_scale() {
-    // HARD_CASES: the test that matters most. Radius 1e-3, 1, 1e3, centre at the origin
+    // The test that matters most (docs/numerics.md, "Self-intersection and shadow acne"). Radius 1e-3, 1, 1e3, centre at the origin
     // and 1e4 away. The error-bound policy must give zero of N everywhere; the table shows
     // what the fixed t_min and no offset do.
     let mut table =

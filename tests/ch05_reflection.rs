@@ -21,7 +21,7 @@ const EXE: &str = env!("CARGO_BIN_EXE_ch05_reflection");
 
 #[test]
 fn reflect_keeps_length_and_angle_and_undoes_itself() {
-    // HARD_CASES invariants over 100 000 random unit l, n (fixed seed): |r| = 1 within
+    // Invariants (docs/numerics.md) over 100 000 random unit l, n (fixed seed): |r| = 1 within
     // 1e-6; the angle to the normal is kept, r·n = l·n within 1e-6; reflecting twice gives
     // l back within 2e-6. And the course's form equals d − 2(d·n)n for d = −l.
     let mut rng = Rng(31);

@@ -1,6 +1,6 @@
 //! Chapter 6: refraction — Snell's law in vector form, total internal reflection, Fresnel.
 //!
-//! Property tests against f64 with the tolerances of HARD_CASES.md, the golden values of
+//! Property tests against f64 with the tolerances of docs/numerics.md, the golden values of
 //! Fresnel's equations, a slab's lateral shift, a bubble in glass against an f64 oracle,
 //! total internal reflection in the underwater scene, and the images against the references.
 
@@ -35,7 +35,7 @@ fn sine(a: Vec3, b: Vec3) -> f64 {
 
 #[test]
 fn snells_law_holds_and_the_refracted_ray_is_unit_and_goes_through() {
-    // HARD_CASES tolerances, over 200 000 random cases (fixed seed), η from 0.4 to 2.5:
+    // The tolerances of docs/numerics.md, over 200 000 random cases (fixed seed), η from 0.4 to 2.5:
     // |t| = 1 within 1e-6; η·sin θ₁ = sin θ₂ within 2e-5 relative (sines in f64, sin θ₂ >
     // 1e-3); t goes on through the surface (t·n < 0, like i); t lies in the plane of i and n.
     let mut rng = Rng(41);
@@ -191,7 +191,7 @@ fn a_slab_shifts_a_ray_sideways_and_sends_it_on_parallel() {
 fn fresnel_golden_values() {
     // R = ((1 − 1.5)/(1 + 1.5))² = 0.04 at normal incidence into glass.
     assert!((fresnel_exact(1.0, 1.0 / 1.5) - 0.04).abs() < 1e-7);
-    // At 80° incidence into 1.5: R = 0.387704, refracted angle 41.036411° (HARD_CASES).
+    // At 80° incidence into 1.5: R = 0.387704, refracted angle 41.036411° (docs/numerics.md).
     let c = 80f32.to_radians().cos();
     assert!(
         (fresnel_exact(c, 1.0 / 1.5) - 0.387_704).abs() < 1e-5,
@@ -250,7 +250,7 @@ fn fresnel_reflected_and_transmitted_energy_add_to_one() {
 
 #[test]
 fn schlicks_largest_error_is_as_measured() {
-    // HARD_CASES: Schlick's largest error against the exact formula is 0.036 for 1 → 1.5 and
+    // Hard case (docs/numerics.md): Schlick's largest error against the exact formula is 0.036 for 1 → 1.5 and
     // 0.074 for 1 → 2.42. Swept over 10 001 angles; the figures are quoted to ±0.002.
     let mut text = String::new();
     for (eta_out, want) in [(1.5f32, 0.036), (2.42, 0.074)] {

@@ -40,7 +40,7 @@ fn first_cut(rho: f64, w: f64) -> u32 {
 fn the_weight_rule_stops_where_the_logarithm_says() {
     // The ray's weight after k bounces is ρ^k. The rule traces bounce k while ρ^k ≥ w_min,
     // so the first bounce it cuts is k* = ⌈ln w_min / ln ρ⌉, and k* − 1 reflected rays are
-    // traced. ρ = 0.9, w = 0.01 → 44 (HARD_CASES); w = 1/256 → 53; and two more pairs. None of
+    // traced. ρ = 0.9, w = 0.01 → 44 (docs/numerics.md); w = 1/256 → 53; and two more pairs. None of
     // these has ρ^k within rounding of w.
     for (rho, w, want) in [
         (0.9f32, 0.01f32, 44u32),

@@ -35,7 +35,6 @@ pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Pixmap {
         "ch01 rays — the primary rays of pixel column {}, seen from the side",
         probe.x
     ));
-
     // The plane of the column: forward within it, and the camera's up.
     let forward = Section::forward_within(probe_ray.dir, camera.v);
     let section = Section {
@@ -44,29 +43,47 @@ pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Pixmap {
         y: camera.v,
     };
     // Where the image plane (distance 1 along w) lies in this plane, and its half height.
-    let plane_x = 1.0 / forward.dot(camera.w);
-    let h = camera.half_height;
-    let reach = 1.45 * plane_x;
+    let plane = ImagePlane {
+        x: 1.0 / forward.dot(camera.w),
+        h: camera.half_height,
+    };
+    let reach = 1.45 * plane.x;
+    let height = 1.18 * plane.h.max(0.3 * plane.x);
     canvas.set_view(
-        Vec2::new(-0.12 * plane_x, -1.18 * h.max(0.3 * plane_x)),
-        Vec2::new(reach * 1.04, 1.18 * h.max(0.3 * plane_x)),
+        Vec2::new(-0.12 * plane.x, -height),
+        Vec2::new(reach * 1.04, height),
         SIDE_VIEW,
     );
+    draw_field_of_view(&mut canvas, plane, reach);
+    draw_image_plane(&mut canvas, plane, camera.height);
+    for (i, pixel) in probes.iter().enumerate() {
+        draw_fan_ray(&mut canvas, &section, plane, pixel, i == 0);
+    }
+    draw_eye_and_axes(&mut canvas, camera, &section);
+    canvas.scale_bar();
+    canvas.frame(SIDE_VIEW);
+    draw_zoom(&mut canvas, camera, probe);
+    draw_legend(&mut canvas);
+    canvas.into_pixmap()
+}
 
-    // Field of view: the lines from the eye through the top and bottom edges of the image.
-    let top = Vec2::new(plane_x, h);
-    let bottom = Vec2::new(plane_x, -h);
+/// The image plane as the side view sees it: at `x` along the view, half height `h`.
+#[derive(Clone, Copy)]
+struct ImagePlane {
+    x: f32,
+    h: f32,
+}
+
+/// Field of view: the lines from the eye through the top and bottom edges of the image,
+/// and the angle between them.
+fn draw_field_of_view(canvas: &mut Canvas, plane: ImagePlane, reach: f32) {
+    let (top, bottom) = (Vec2::new(plane.x, plane.h), Vec2::new(plane.x, -plane.h));
     let edge = Pen::dashed(palette::GREY, 1.5);
-    canvas.line(Vec2::ZERO, top * (reach / plane_x), edge);
-    canvas.line(Vec2::ZERO, bottom * (reach / plane_x), edge);
-    let half_angle = (h / plane_x).atan();
-    canvas.arc(
-        Vec2::ZERO,
-        95.0,
-        -half_angle,
-        half_angle,
-        Pen::solid(palette::ORANGE, 2.5),
-    );
+    canvas.line(Vec2::ZERO, top * (reach / plane.x), edge);
+    canvas.line(Vec2::ZERO, bottom * (reach / plane.x), edge);
+    let half_angle = (plane.h / plane.x).atan();
+    let arc = Pen::solid(palette::ORANGE, 2.5);
+    canvas.arc(Vec2::ZERO, 95.0, -half_angle, half_angle, arc);
     let fov_here = 2.0 * half_angle.to_degrees();
     // Above the top edge of the field of view, clear of the fan.
     let above = Vec2::new(20.0, -(20.0 + 200.0 * half_angle.tan()).max(60.0));
@@ -76,119 +93,102 @@ pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Pixmap {
         &[(above, Anchor::Left)],
         palette::ORANGE,
     );
+}
 
-    // The image plane with its row boundaries (every one, or every k-th if they crowd).
+/// The image plane with its row boundaries (every one, or every k-th if they crowd).
+fn draw_image_plane(canvas: &mut Canvas, plane: ImagePlane, rows: u32) {
+    let (top, bottom) = (Vec2::new(plane.x, plane.h), Vec2::new(plane.x, -plane.h));
     canvas.line(bottom, top, Pen::solid(palette::BLACK, 3.0));
-    let rows = camera.height;
-    let spacing = 2.0 * h / rows as f32 * canvas.scale();
+    let spacing = 2.0 * plane.h / rows as f32 * canvas.scale();
     let every = [1, 2, 5, 10, 20, 40, 50, 100, 200, 500, 1000]
         .into_iter()
         .find(|&k| spacing * k as f32 >= 6.0)
         .unwrap_or(rows.max(1));
     for k in (0..=rows).step_by(every as usize) {
-        let y = h * (1.0 - 2.0 * k as f32 / rows as f32);
-        let p = canvas.px(Vec2::new(plane_x, y));
-        canvas.polyline_px(
-            &[p - Vec2::new(7.0, 0.0), p + Vec2::new(7.0, 0.0)],
-            Pen::solid(palette::BLACK, 1.5),
-            true,
-        );
+        let y = plane.h * (1.0 - 2.0 * k as f32 / rows as f32);
+        let p = canvas.px(Vec2::new(plane.x, y));
+        let tick = [p - Vec2::new(7.0, 0.0), p + Vec2::new(7.0, 0.0)];
+        canvas.polyline_px(&tick, Pen::solid(palette::BLACK, 1.5), true);
     }
     let grid_note = if every == 1 {
         "ticks: pixel row boundaries".to_string()
     } else {
         format!("ticks: every {every}th row boundary")
     };
-    canvas.label(
-        "image plane",
-        top,
-        &[
-            (Vec2::new(0.0, -22.0), Anchor::Center),
-            (Vec2::new(14.0, 12.0), Anchor::Left),
-        ],
-        palette::BLACK,
-    );
-    canvas.label(
-        &grid_note,
-        bottom,
-        &[(Vec2::new(0.0, 22.0), Anchor::Center)],
-        palette::GREY,
-    );
+    let above = [
+        (Vec2::new(0.0, -22.0), Anchor::Center),
+        (Vec2::new(14.0, 12.0), Anchor::Left),
+    ];
+    canvas.label("image plane", top, &above, palette::BLACK);
+    let below = [(Vec2::new(0.0, 22.0), Anchor::Center)];
+    canvas.label(&grid_note, bottom, &below, palette::GREY);
+}
 
-    // The fan: each traced primary ray of the column (sample 0), to beyond the image plane.
-    for (i, pixel) in probes.iter().enumerate() {
-        let Some(node) = pixel.log.nodes.iter().find(|n| n.kind == RayKind::Primary) else {
-            continue;
-        };
-        let dir = section.project(node.ray.origin + node.ray.dir);
-        let probe_ray = i == 0;
-        let pen = if probe_ray {
-            Pen::solid(palette::VERMILION, 3.0)
-        } else {
-            Pen::solid(palette::BLUE, 1.8)
-        };
-        canvas.arrow(Vec2::ZERO, dir * (reach / dir.x), pen);
-        let pierce = dir * (plane_x / dir.x);
-        canvas.dot(pierce, 4.0, pen.color);
-        let text = if probe_ray {
-            format!("probe: row {}", pixel.y)
-        } else {
-            format!("row {}", pixel.y)
-        };
-        canvas.label(
-            &text,
-            pierce,
-            &[
-                (Vec2::new(24.0, -12.0), Anchor::Left),
-                (Vec2::new(24.0, 12.0), Anchor::Left),
-                (Vec2::new(-24.0, -12.0), Anchor::Right),
-            ],
-            pen.color,
-        );
-    }
+/// One traced primary ray of the column (sample 0), to beyond the image plane, with the
+/// point where it pierces the plane and its row.
+fn draw_fan_ray(
+    canvas: &mut Canvas,
+    section: &Section,
+    plane: ImagePlane,
+    pixel: &PixelLog,
+    probe: bool,
+) {
+    let Some(node) = pixel.log.nodes.iter().find(|n| n.kind == RayKind::Primary) else {
+        return;
+    };
+    let reach = 1.45 * plane.x;
+    let dir = section.project(node.ray.origin + node.ray.dir);
+    let pen = if probe {
+        Pen::solid(palette::VERMILION, 3.0)
+    } else {
+        Pen::solid(palette::BLUE, 1.8)
+    };
+    canvas.arrow(Vec2::ZERO, dir * (reach / dir.x), pen);
+    let pierce = dir * (plane.x / dir.x);
+    canvas.dot(pierce, 4.0, pen.color);
+    let text = if probe {
+        format!("probe: row {}", pixel.y)
+    } else {
+        format!("row {}", pixel.y)
+    };
+    let beside = [
+        (Vec2::new(24.0, -12.0), Anchor::Left),
+        (Vec2::new(24.0, 12.0), Anchor::Left),
+        (Vec2::new(-24.0, -12.0), Anchor::Right),
+    ];
+    canvas.label(&text, pierce, &beside, pen.color);
+}
 
-    // The eye, and the camera's axes w (forward) and v (up) in an inset, as this plane sees
-    // them.
+/// The eye, and the camera's axes w (forward) and v (up) in an inset, as this plane sees
+/// them.
+fn draw_eye_and_axes(canvas: &mut Canvas, camera: &Camera, section: &Section) {
     canvas.dot(Vec2::ZERO, 7.0, palette::BLACK);
-    canvas.label(
-        "eye",
-        Vec2::ZERO,
-        &[
-            (Vec2::new(-12.0, 0.0), Anchor::Right),
-            (Vec2::new(0.0, 20.0), Anchor::Center),
-        ],
-        palette::BLACK,
-    );
+    let beside = [
+        (Vec2::new(-12.0, 0.0), Anchor::Right),
+        (Vec2::new(0.0, 20.0), Anchor::Center),
+    ];
+    canvas.label("eye", Vec2::ZERO, &beside, palette::BLACK);
     let inset = Vec2::new(SIDE_VIEW.0 + 40.0, SIDE_VIEW.3 - 40.0);
     let axes = Pen::solid(palette::GREEN, 2.5);
     let w = section.project(camera.position + camera.w);
     canvas.arrow_px(inset, inset + Vec2::new(w.x, -w.y) * 70.0, axes, false);
     canvas.arrow_px(inset, inset + Vec2::new(0.0, -70.0), axes, false);
-    canvas.text_px(
-        "w (forward)",
-        LABEL_SIZE,
-        inset + Vec2::new(78.0, 0.0),
-        Anchor::Left,
-        palette::GREEN,
-    );
-    canvas.text_px(
-        "v (up)",
-        LABEL_SIZE,
-        inset + Vec2::new(8.0, -82.0),
-        Anchor::Left,
-        palette::GREEN,
-    );
+    for (text, at) in [
+        ("w (forward)", inset + Vec2::new(78.0, 0.0)),
+        ("v (up)", inset + Vec2::new(8.0, -82.0)),
+    ] {
+        canvas.text_px(text, LABEL_SIZE, at, Anchor::Left, palette::GREEN);
+    }
     canvas.reserve((
         inset.x - 10.0,
         inset.y - 95.0,
         inset.x + 200.0,
         inset.y + 10.0,
     ));
-    canvas.scale_bar();
-    canvas.frame(SIDE_VIEW);
+}
 
-    draw_zoom(&mut canvas, camera, probe);
-
+/// The legend, top right.
+fn draw_legend(canvas: &mut Canvas) {
     canvas.legend(
         Vec2::new(830.0, 60.0),
         &[
@@ -218,7 +218,6 @@ pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Pixmap {
             ),
         ],
     );
-    canvas.into_pixmap()
 }
 
 /// The image plane around the probe pixel, in pixel units, with its samples.

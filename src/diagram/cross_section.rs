@@ -10,14 +10,14 @@
 //! cuts from them, planes as lines. Each traced ray is drawn to its hit point; rays that hit
 //! nothing run on, dashed, to the edge.
 
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 use tiny_skia::{Color, Pixmap};
 
-use super::{Anchor, Area, Canvas, Drawing, Pen, Section, Swatch, palette, tint};
+use super::{Anchor, Area, Canvas, Drawing, Pen, Section, Swatch, hit_labels, palette, tint};
 use crate::camera::Camera;
 use crate::intersection::Shape;
 use crate::ray::{RayKind, TRange};
-use crate::raylog::RayNode;
+use crate::raylog::{PixelLog, RayNode};
 use crate::scene::{DiagramCut, Scene};
 
 const PLOT: Area = (24.0, 56.0, 860.0, 780.0);
@@ -60,24 +60,39 @@ fn pen_for(kind: RayKind, probe: bool, miss: bool) -> Pen {
 
 /// Draws the cut through the probe pixel's row or column (`probes[0]` is the probe).
 pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Pixmap {
-    let (scene, camera, probes) = (d.scene, d.camera, d.probes);
     let mut canvas = Canvas::new();
-    let Some((probe, probe_ray)) = super::probe_and_ray(probes) else {
+    let Some((probe, probe_ray)) = super::probe_and_ray(d.probes) else {
         return canvas.into_pixmap();
     };
     canvas.title(title);
-    let section = match scene.diagram_cut {
+    let section = section_plane(d.scene.diagram_cut, d.camera, probe_ray.dir);
+    let rays = drawn_rays(d.probes, labels);
+    let cuts = sphere_cuts(d.scene, &section);
+    frame_view(&mut canvas, d, &section, &cuts, &rays, labels);
+    draw_objects(&mut canvas, d.scene, &section, &cuts);
+    draw_rays(&mut canvas, &section, &rays);
+    hit_labels::draw_hits(&mut canvas, d.scene, &section, &rays, labels);
+    canvas.scale_bar();
+    canvas.frame(PLOT);
+    legend(&mut canvas, probe, &rays, labels);
+    canvas.into_pixmap()
+}
+
+/// The plane of the cut: through the eye, along the camera's right and the probe ray's
+/// forward (a row), or along its up (a column).
+fn section_plane(cut: DiagramCut, camera: &Camera, probe_dir: Vec3) -> Section {
+    match cut {
         DiagramCut::Row => Section {
             origin: camera.position,
             x: camera.u,
-            y: Section::forward_within(probe_ray.dir, camera.u),
+            y: Section::forward_within(probe_dir, camera.u),
         },
         DiagramCut::Column => {
             // The plane of the column, drawn with the world's up (+y) upwards when it lies in
             // the plane (a camera without roll), so that a level surface looks level.
-            let forward = Section::forward_within(probe_ray.dir, camera.v);
+            let forward = Section::forward_within(probe_dir, camera.v);
             let normal = forward.cross(camera.v).normalize();
-            let up = glam::Vec3::Y - glam::Vec3::Y.dot(normal) * normal;
+            let up = Vec3::Y - Vec3::Y.dot(normal) * normal;
             let y = if up.length() > 1e-3 {
                 up.normalize()
             } else {
@@ -91,11 +106,16 @@ pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Pixmap {
                 y,
             }
         }
-    };
+    }
+}
 
-    // Sample 0 of each logged pixel: its rays, shadow rays aside (they leave the plane); in
-    // a ray tree, only the rays that still carry weight (the main paths, and TIR).
-    let rays: Vec<(usize, &RayNode)> = probes
+/// A logged ray to draw, with the index of its pixel in the probes (0: the probe).
+pub(super) type Drawn<'a> = (usize, &'a RayNode);
+
+/// Sample 0 of each logged pixel: its rays, shadow rays aside (they leave the plane); in a
+/// ray tree, only the rays that still carry weight (the main paths, and TIR).
+fn drawn_rays(probes: &[PixelLog], labels: Labels) -> Vec<Drawn<'_>> {
+    probes
         .iter()
         .enumerate()
         .flat_map(|(i, p)| {
@@ -108,87 +128,100 @@ pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Pixmap {
         .filter(|(_, n)| {
             labels == Labels::HitDistances || n.weight.max_element() >= MIN_DRAWN_WEIGHT
         })
-        .collect();
+        .collect()
+}
 
-    // Bounds: the eye, every hit point, and the cuts of the spheres in front.
-    let mut min = Vec2::new(-1.0, -0.6);
-    let mut max = Vec2::new(1.0, 1.0);
+/// The spheres the plane cuts: object index, centre and radius of the cut.
+fn sphere_cuts(scene: &Scene, section: &Section) -> Vec<(usize, Vec2, f32)> {
     let mut cuts = Vec::new();
     for (index, object) in scene.objects.iter().enumerate() {
-        if let Shape::Sphere(s) = object.shape {
-            if let Some((c, r)) = section.cut_sphere(s.center, s.radius) {
-                if c.dot(section.project(camera.position + camera.w)) > 0.0 {
-                    min = min.min(c - r);
-                    max = max.max(c + r);
+        match object.shape {
+            Shape::Sphere(s) => {
+                if let Some((c, r)) = section.cut_sphere(s.center, s.radius) {
+                    cuts.push((index, c, r));
                 }
-                cuts.push((index, c, r));
             }
+            Shape::Plane(_) => {}
         }
     }
-    // In a ray tree, stay near what the probe looks at: within three times its first hit.
+    cuts
+}
+
+/// Sets the view: the eye, the cuts of the spheres in front, and every hit point near what
+/// the probe looks at (within three times its first hit, in a ray tree).
+fn frame_view(
+    canvas: &mut Canvas,
+    d: &Drawing,
+    section: &Section,
+    cuts: &[(usize, Vec2, f32)],
+    rays: &[Drawn],
+    labels: Labels,
+) {
+    let camera = d.camera;
+    let (mut min, mut max) = (Vec2::new(-1.0, -0.6), Vec2::new(1.0, 1.0));
+    let ahead = section.project(camera.position + camera.w);
+    for &(_, c, r) in cuts.iter().filter(|(_, c, _)| c.dot(ahead) > 0.0) {
+        min = min.min(c - r);
+        max = max.max(c + r);
+    }
     let near = match labels {
         Labels::HitDistances => 30.0,
-        Labels::Weights => probes[0].log.nodes[0]
+        Labels::Weights => d.probes[0].log.nodes[0]
             .hit
             .map_or(30.0, |h| 3.0 * (h.point - camera.position).length()),
     };
-    for (_, n) in &rays {
-        if let Some(h) = &n.hit {
-            let p = section.project(h.point);
-            if p.length() < near {
-                min = min.min(p);
-                max = max.max(p);
-            }
+    for h in rays.iter().filter_map(|(_, n)| n.hit.as_ref()) {
+        let p = section.project(h.point);
+        if p.length() < near {
+            min = min.min(p);
+            max = max.max(p);
         }
     }
     let margin = (max - min) * 0.08;
     canvas.set_view(min - margin, max + margin, PLOT);
-    let (view_min, view_max) = canvas.view_bounds();
-    let reach = (view_max - view_min).length() * 2.0;
+}
 
-    // Objects: sphere cuts as discs, planes as lines. Clear ones lightly, mirrors darker.
-    let look = |index: usize| {
-        let m = &scene.objects[index].material;
-        if m.transmission != glam::Vec3::ZERO {
-            (Color::from_rgba8(200, 230, 245, 255), palette::SKY_BLUE)
-        } else if m.reflectance != glam::Vec3::ZERO {
-            (Color::from_rgba8(215, 215, 225, 255), palette::GREY)
-        } else {
-            (tint(m.color, 0.6), tint(m.color, 0.0))
-        }
-    };
-    for &(index, c, r) in &cuts {
-        let (fill, line) = look(index);
+/// How far a line must run to cross the whole view.
+fn reach(canvas: &Canvas) -> f32 {
+    let (view_min, view_max) = canvas.view_bounds();
+    (view_max - view_min).length() * 2.0
+}
+
+/// Fill and outline of an object: clear ones lightly, mirrors darker, others their colour.
+fn look(scene: &Scene, index: usize) -> (Color, Color) {
+    let m = &scene.objects[index].material;
+    if m.transmission != Vec3::ZERO {
+        (Color::from_rgba8(200, 230, 245, 255), palette::SKY_BLUE)
+    } else if m.reflectance != Vec3::ZERO {
+        (Color::from_rgba8(215, 215, 225, 255), palette::GREY)
+    } else {
+        (tint(m.color, 0.6), tint(m.color, 0.0))
+    }
+}
+
+/// Objects: sphere cuts as discs, planes as lines, with their names; the eye.
+fn draw_objects(
+    canvas: &mut Canvas,
+    scene: &Scene,
+    section: &Section,
+    cuts: &[(usize, Vec2, f32)],
+) {
+    for &(index, c, r) in cuts {
+        let (fill, line) = look(scene, index);
         canvas.circle(c, r, Some(fill), Some(Pen::solid(line, 2.0)));
     }
     for (index, object) in scene.objects.iter().enumerate() {
-        if let Shape::Plane(p) = object.shape {
-            if let Some((foot, dir)) = section.cut_plane(p.point, p.normal) {
-                canvas.line(
-                    foot - dir * reach,
-                    foot + dir * reach,
-                    Pen::solid(look(index).1, 4.0),
-                );
-                let along = 0.35 * (view_max - view_min).length();
-                for at in [foot + dir * along, foot - dir * along, foot] {
-                    if at.cmpge(view_min).all() && at.cmple(view_max).all() {
-                        canvas.label(
-                            &object.name,
-                            at,
-                            &[
-                                (Vec2::new(12.0, -14.0), Anchor::Left),
-                                (Vec2::new(-12.0, -14.0), Anchor::Right),
-                            ],
-                            palette::GREY,
-                        );
-                        break;
-                    }
+        match object.shape {
+            Shape::Plane(p) => {
+                if let Some((foot, dir)) = section.cut_plane(p.point, p.normal) {
+                    draw_plane(canvas, &object.name, foot, dir, look(scene, index).1);
                 }
             }
+            Shape::Sphere(_) => {}
         }
     }
     // Object names above their cuts, placed first so that the ray labels keep clear of them.
-    for &(index, c, r) in &cuts {
+    for &(index, c, r) in cuts {
         canvas.label(
             &scene.objects[index].name,
             c + Vec2::new(0.0, r),
@@ -209,9 +242,40 @@ pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Pixmap {
         ],
         palette::BLACK,
     );
+}
 
-    // The rays: to the hit, or dashed to the edge for a miss.
-    for &(i, node) in &rays {
+/// A plane's cut, the line through `foot` along `dir`, named where the name fits the view.
+fn draw_plane(canvas: &mut Canvas, name: &str, foot: Vec2, dir: Vec2, color: Color) {
+    let reach = reach(canvas);
+    let (view_min, view_max) = canvas.view_bounds();
+    canvas.line(
+        foot - dir * reach,
+        foot + dir * reach,
+        Pen::solid(color, 4.0),
+    );
+    let along = 0.35 * (view_max - view_min).length();
+    let inside = |at: &Vec2| at.cmpge(view_min).all() && at.cmple(view_max).all();
+    if let Some(at) = [foot + dir * along, foot - dir * along, foot]
+        .into_iter()
+        .find(inside)
+    {
+        canvas.label(
+            name,
+            at,
+            &[
+                (Vec2::new(12.0, -14.0), Anchor::Left),
+                (Vec2::new(-12.0, -14.0), Anchor::Right),
+            ],
+            palette::GREY,
+        );
+    }
+}
+
+/// The rays: to the hit, or dashed to the edge for a miss; then the hit points are kept
+/// clear of labels.
+fn draw_rays(canvas: &mut Canvas, section: &Section, rays: &[Drawn]) {
+    let reach = reach(canvas);
+    for &(i, node) in rays {
         let o = section.project(node.ray.origin);
         let dir = section.project(node.ray.origin + node.ray.dir) - o;
         let pen = pen_for(node.kind, i == 0, node.hit.is_none());
@@ -220,197 +284,53 @@ pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Pixmap {
             None => canvas.line(o, o + dir * reach, pen),
         }
     }
-    // Keep labels off the hit points.
-    for (_, node) in &rays {
-        if let Some(h) = &node.hit {
-            let p = canvas.px(section.project(h.point));
-            canvas.reserve((p.x - 6.0, p.y - 6.0, p.x + 6.0, p.y + 6.0));
-        }
+    for h in rays.iter().filter_map(|(_, n)| n.hit.as_ref()) {
+        let p = canvas.px(section.project(h.point));
+        canvas.reserve((p.x - 6.0, p.y - 6.0, p.x + 6.0, p.y + 6.0));
     }
-    // Then normals, hit points and labels on top.
-    let normal_len = 55.0 / canvas.scale();
-    for &(i, node) in &rays {
-        let o = section.project(node.ray.origin);
-        let dir = (section.project(node.ray.origin + node.ray.dir) - o).normalize_or_zero();
-        let side = Vec2::new(dir.y, -dir.x);
-        let t_exit = exit_distance(o, dir, view_min, view_max);
-        let probe_tree = i == 0;
-        match &node.hit {
-            // A hit beyond the figure (the floor far away): its t where the ray leaves it.
-            Some(h) if (section.project(h.point) - o).length() > t_exit => {
-                if labels == Labels::HitDistances || probe_tree {
-                    let at = o + dir * (t_exit * 0.93);
-                    let text = format!("t = {:.0} →", h.t);
-                    canvas.label(
-                        &text,
-                        at,
-                        &[
-                            (Vec2::new(14.0, 0.0), Anchor::Left),
-                            (Vec2::new(-14.0, 0.0), Anchor::Right),
-                        ],
-                        palette::BLACK,
-                    );
-                }
-            }
-            Some(h) => {
-                let p = section.project(h.point);
-                let show_normal = labels == Labels::HitDistances || probe_tree;
-                if show_normal && node.kind == RayKind::Primary || labels == Labels::HitDistances {
-                    let n = section.project(h.point + h.normal) - p;
-                    canvas.arrow(p, p + n * normal_len, Pen::solid(palette::GREEN, 2.0));
-                    if probe_tree && node.kind == RayKind::Primary {
-                        canvas.label(
-                            "N",
-                            p + n * normal_len,
-                            &[
-                                (Vec2::new(10.0, -10.0), Anchor::Left),
-                                (Vec2::new(-10.0, -10.0), Anchor::Right),
-                            ],
-                            palette::GREEN,
-                        );
-                    }
-                }
-                canvas.dot(p, 4.5, palette::BLACK);
-                let m = &scene.objects[h.object].material;
-                let text = match labels {
-                    Labels::HitDistances => Some(format!("t = {:.2}", h.t)),
-                    // At glass or water: the angle of incidence, and what Fresnel made of it.
-                    Labels::Weights if probe_tree && m.transmission != glam::Vec3::ZERO => {
-                        let (n, eta) = crate::refraction::interface(
-                            h.normal,
-                            h.front_face,
-                            m.ior,
-                            m.outside_ior,
-                        );
-                        let cos_i = (-n.dot(node.ray.dir)).clamp(0.0, 1.0);
-                        let theta = cos_i.acos().to_degrees();
-                        Some(
-                            if crate::refraction::refract(node.ray.dir, n, eta).is_none() {
-                                format!(
-                                    "θ {theta:.1}° > θc {:.1}°: TIR",
-                                    (1.0 / eta).asin().to_degrees()
-                                )
-                            } else {
-                                format!(
-                                    "θ {theta:.1}°: R {:.2}",
-                                    crate::refraction::fresnel_exact(cos_i, eta)
-                                )
-                            },
-                        )
-                    }
-                    Labels::Weights if probe_tree && node.kind != RayKind::Primary => {
-                        Some(format!(
-                            "{} {}: w {:.2}",
-                            node.kind.name(),
-                            node.depth,
-                            node.weight.max_element()
-                        ))
-                    }
-                    Labels::Weights => None,
-                };
-                if let Some(text) = text {
-                    let s = side * 14.0;
-                    let offsets = [
-                        (
-                            Vec2::new(s.x, -s.y),
-                            if s.x >= 0.0 {
-                                Anchor::Left
-                            } else {
-                                Anchor::Right
-                            },
-                        ),
-                        (
-                            Vec2::new(-s.x, s.y),
-                            if s.x >= 0.0 {
-                                Anchor::Right
-                            } else {
-                                Anchor::Left
-                            },
-                        ),
-                        (Vec2::new(12.0, 18.0), Anchor::Left),
-                        (Vec2::new(-12.0, 18.0), Anchor::Right),
-                        (Vec2::new(12.0, -22.0), Anchor::Left),
-                        (Vec2::new(-12.0, -22.0), Anchor::Right),
-                        (Vec2::new(30.0, 34.0), Anchor::Left),
-                        (Vec2::new(-30.0, 34.0), Anchor::Right),
-                    ];
-                    canvas.label(&text, p, &offsets, palette::BLACK);
-                }
-            }
-            None => {
-                if labels == Labels::HitDistances || probe_tree {
-                    // "miss" where the ray leaves the view, pulled back inside it.
-                    let at = o + dir * (t_exit * 0.93);
-                    canvas.label(
-                        "miss",
-                        at,
-                        &[
-                            (Vec2::new(0.0, 0.0), Anchor::Center),
-                            (Vec2::new(0.0, 22.0), Anchor::Center),
-                        ],
-                        palette::GREY,
-                    );
-                }
-            }
-        }
-    }
-    canvas.scale_bar();
-    canvas.frame(PLOT);
+}
 
-    let probe_entry = format!("probe pixel ({}, {})", probe.x, probe.y);
+/// The legend: the styles drawn, and what the labels mean.
+fn legend(canvas: &mut Canvas, probe: &PixelLog, rays: &[Drawn], labels: Labels) {
+    let line = |kind, probe, miss| Swatch::Line(pen_for(kind, probe, miss));
     let mut legend = vec![
         (
-            Swatch::Line(pen_for(RayKind::Primary, false, false)),
+            line(RayKind::Primary, false, false),
             "primary ray, to its hit".to_string(),
         ),
         (
-            Swatch::Line(pen_for(RayKind::Primary, false, true)),
+            line(RayKind::Primary, false, true),
             "primary ray that misses".to_string(),
         ),
         (
-            Swatch::Line(pen_for(RayKind::Primary, true, false)),
-            probe_entry,
+            line(RayKind::Primary, true, false),
+            format!("probe pixel ({}, {})", probe.x, probe.y),
         ),
     ];
+    let drawn = |kind| rays.iter().any(|(_, n)| n.kind == kind);
     for (kind, text) in [
         (RayKind::Reflection, "reflected ray"),
         (RayKind::Refraction, "refracted ray"),
     ] {
-        if rays.iter().any(|(_, n)| n.kind == kind) {
-            legend.push((Swatch::Line(pen_for(kind, false, false)), text.to_string()));
+        if drawn(kind) {
+            legend.push((line(kind, false, false), text.to_string()));
         }
     }
-    legend.push((
-        Swatch::Dot(palette::BLACK),
-        if labels == Labels::HitDistances {
-            "hit point, with its t"
-        } else {
-            "hit point"
-        }
-        .to_string(),
-    ));
-    legend.push((
-        Swatch::Arrow(Pen::solid(palette::GREEN, 2.0)),
-        "outward normal N".to_string(),
-    ));
-    legend.push((
-        Swatch::Fill(palette::LIGHT_GREY),
-        "object cut by the plane".to_string(),
-    ));
+    let hit_text = match labels {
+        Labels::HitDistances => "hit point, with its t",
+        Labels::Weights => "hit point",
+    };
+    legend.push((Swatch::Dot(palette::BLACK), hit_text.to_string()));
+    let normal = Swatch::Arrow(Pen::solid(palette::GREEN, 2.0));
+    legend.push((normal, "outward normal N".to_string()));
+    let cut = Swatch::Fill(palette::LIGHT_GREY);
+    legend.push((cut, "object cut by the plane".to_string()));
     if labels == Labels::Weights {
-        legend.push((
-            Swatch::Line(Pen::solid(palette::WHITE, 0.1)),
-            "w: weight of the bounce".to_string(),
-        ));
-        if rays.iter().any(|(_, n)| n.kind == RayKind::Refraction) {
-            legend.push((
-                Swatch::Line(Pen::solid(palette::WHITE, 0.1)),
-                "θ: angle of incidence".to_string(),
-            ));
-            legend.push((
-                Swatch::Line(Pen::solid(palette::WHITE, 0.1)),
-                format!("weight < {MIN_DRAWN_WEIGHT}: not drawn"),
-            ));
+        let note = || Swatch::Line(Pen::solid(palette::WHITE, 0.1));
+        legend.push((note(), "w: weight of the bounce".to_string()));
+        if drawn(RayKind::Refraction) {
+            legend.push((note(), "θ: angle of incidence".to_string()));
+            legend.push((note(), format!("weight < {MIN_DRAWN_WEIGHT}: not drawn")));
         }
     }
     let entries: Vec<(Swatch, &str)> = legend
@@ -418,21 +338,6 @@ pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Pixmap {
         .map(|(s, t)| (s.clone(), t.as_str()))
         .collect();
     canvas.legend(Vec2::new(878.0, 56.0), &entries);
-    canvas.into_pixmap()
-}
-
-/// How far along `dir` from `o` the ray leaves the box `min..max` (slab method).
-fn exit_distance(o: Vec2, dir: Vec2, min: Vec2, max: Vec2) -> f32 {
-    let exit = |o: f32, d: f32, lo: f32, hi: f32| {
-        if d > 0.0 {
-            (hi - o) / d
-        } else if d < 0.0 {
-            (lo - o) / d
-        } else {
-            f32::INFINITY
-        }
-    };
-    exit(o.x, dir.x, min.x, max.x).min(exit(o.y, dir.y, min.y, max.y))
 }
 
 /// Thirteen pixels for a refraction bundle: along the probe's row across the sphere the

@@ -17,9 +17,12 @@
 //! - [`heatmap`]: chapter 7, a per-pixel count (depth reached, rays traced) as a heat map.
 
 pub mod camera_fan;
+pub mod canvas;
 pub mod cross_section;
 pub mod heatmap;
+mod hit_labels;
 pub mod kit;
+pub mod labels;
 pub mod shadow_rays;
 pub mod text;
 pub mod tree;
@@ -35,6 +38,7 @@ use crate::ray::Ray;
 use crate::raylog::{PixelLog, RayNode};
 use crate::scene::Scene;
 
+pub use canvas::Canvas;
 pub use kit::*;
 
 /// A pixel `(x, y)` of the image.

@@ -10,7 +10,7 @@ use tiny_skia::{Color, Pixmap};
 
 use super::{Anchor, Area, Canvas, LABEL_SIZE, Pen, Swatch, palette};
 use crate::ray::RayKind;
-use crate::raylog::{PixelLog, Pruned};
+use crate::raylog::{PixelLog, Pruned, RayLog};
 
 const PLOT: Area = (30.0, 84.0, 1170.0, 650.0);
 
@@ -39,6 +39,11 @@ enum Item {
     Pruned(usize),
 }
 
+/// A laid-out item: what it is, the slot of its parent in the layout, its depth, and its
+/// column (in leaves from the left).
+type Placed = (Item, Option<usize>, u32, f32);
+
+/// Draws the probe pixel's ray tree (sample 0), with `title`.
 pub fn draw(probes: &[PixelLog], title: &str) -> Pixmap {
     let mut canvas = Canvas::new();
     canvas.title(title);
@@ -46,7 +51,48 @@ pub fn draw(probes: &[PixelLog], title: &str) -> Pixmap {
         return canvas.into_pixmap();
     };
     let log = &probe.log;
-    // Sample 0's tree, without shadow rays (they end every branch).
+    let Some(root) = log
+        .nodes
+        .iter()
+        .position(|n| n.parent.is_none() && n.sample == 0)
+    else {
+        return canvas.into_pixmap();
+    };
+    let (place, leaves) = lay_out(log, root);
+    let depth = place.iter().map(|p| p.2).max().unwrap_or(0).max(1);
+    let (x_step, y_step) = ((PLOT.2 - PLOT.0) / leaves, (PLOT.3 - PLOT.1) / depth as f32);
+    let at = |x: f32, d: u32| Vec2::new(PLOT.0 + (x + 0.5) * x_step, PLOT.1 + d as f32 * y_step);
+    let label_all = place.len() <= 48 || x_step >= 44.0;
+    for &(item, parent, d, x) in &place {
+        if let Some(slot) = parent {
+            let q = at(place[slot].3, place[slot].2);
+            let pen = match item {
+                Item::Ray(i) => Pen::solid(color_of(log.nodes[i].kind), 2.0),
+                Item::Pruned(i) => Pen::dashed(color_of(log.pruned[i].kind), 1.5),
+            };
+            canvas.polyline_px(&[q, at(x, d)], pen, false);
+        }
+    }
+    let mut counts = Counts::default();
+    for &(item, _, d, x) in &place {
+        draw_node(
+            &mut canvas,
+            log,
+            item,
+            at(x, d),
+            label_all || d <= 2,
+            label_all,
+            &mut counts,
+        );
+    }
+    draw_key(&mut canvas, probe, counts);
+    canvas.into_pixmap()
+}
+
+/// The tree laid out: leaves left to right in depth-first order, a parent over its
+/// children; and the number of leaves. Sample 0's tree, without shadow rays (they end every
+/// branch).
+fn lay_out(log: &RayLog, root: usize) -> (Vec<Placed>, f32) {
     let children = |parent: usize| -> Vec<Item> {
         let rays = log
             .nodes
@@ -62,22 +108,12 @@ pub fn draw(probes: &[PixelLog], title: &str) -> Pixmap {
             .map(|(i, _)| Item::Pruned(i));
         rays.chain(pruned).collect()
     };
-    let Some(root) = log
-        .nodes
-        .iter()
-        .position(|n| n.parent.is_none() && n.sample == 0)
-    else {
-        return canvas.into_pixmap();
-    };
-    // Lay out: leaves left to right in depth-first order, a parent over its children.
-    let mut place: Vec<(Item, Option<usize>, u32, f32)> = Vec::new(); // item, parent slot, depth, x
-    let mut next_leaf = 0.0f32;
     fn layout(
         item: Item,
         parent_slot: Option<usize>,
         depth: u32,
         children: &dyn Fn(usize) -> Vec<Item>,
-        place: &mut Vec<(Item, Option<usize>, u32, f32)>,
+        place: &mut Vec<Placed>,
         next_leaf: &mut f32,
     ) -> f32 {
         let slot = place.len();
@@ -99,86 +135,75 @@ pub fn draw(probes: &[PixelLog], title: &str) -> Pixmap {
         place[slot].3 = x;
         x
     }
-    layout(
-        Item::Ray(root),
-        None,
-        0,
-        &children,
-        &mut place,
-        &mut next_leaf,
-    );
-    let leaves = next_leaf.max(1.0);
-    let depth = place.iter().map(|p| p.2).max().unwrap_or(0).max(1);
-    let (x_step, y_step) = ((PLOT.2 - PLOT.0) / leaves, (PLOT.3 - PLOT.1) / depth as f32);
-    let at = |x: f32, d: u32| Vec2::new(PLOT.0 + (x + 0.5) * x_step, PLOT.1 + d as f32 * y_step);
-    let label_all = place.len() <= 48 || x_step >= 44.0;
+    let (mut place, mut next_leaf) = (Vec::new(), 0.0f32);
+    let root = Item::Ray(root);
+    layout(root, None, 0, &children, &mut place, &mut next_leaf);
+    (place, next_leaf.max(1.0))
+}
 
-    let (mut traced, mut by_weight, mut by_depth) = (0, 0, 0);
-    for &(item, parent, d, x) in &place {
-        let p = at(x, d);
-        if let Some(slot) = parent {
-            let q = at(place[slot].3, place[slot].2);
-            let pen = match item {
-                Item::Ray(i) => Pen::solid(color_of(log.nodes[i].kind), 2.0),
-                Item::Pruned(i) => Pen::dashed(color_of(log.pruned[i].kind), 1.5),
-            };
-            canvas.polyline_px(&[q, p], pen, false);
+/// How many rays were traced, and how many each rule cut.
+#[derive(Clone, Copy, Default)]
+struct Counts {
+    traced: u32,
+    by_weight: u32,
+    by_depth: u32,
+}
+
+/// One node at `p`: a traced ray's dot with its weight (when `label`), or a pruned ray's
+/// mark — a red cross for the weight rule, a grey bar for the depth limit — with the weight
+/// it would have had (when `label_pruned`).
+fn draw_node(
+    canvas: &mut Canvas,
+    log: &RayLog,
+    item: Item,
+    p: Vec2,
+    label: bool,
+    label_pruned: bool,
+    counts: &mut Counts,
+) {
+    match item {
+        Item::Ray(i) => {
+            counts.traced += 1;
+            let n = &log.nodes[i];
+            canvas.dot_px(p, 5.0, color_of(n.kind), false);
+            if label {
+                let text = weight_label(n.weight.max_element());
+                let at = p + Vec2::new(9.0, 0.0);
+                canvas.text_px(&text, 13.0, at, Anchor::Left, palette::BLACK);
+            }
         }
-    }
-    for &(item, _, d, x) in &place {
-        let p = at(x, d);
-        match item {
-            Item::Ray(i) => {
-                traced += 1;
-                let n = &log.nodes[i];
-                canvas.dot_px(p, 5.0, color_of(n.kind), false);
-                if label_all || d <= 2 {
-                    canvas.text_px(
-                        &weight_label(n.weight.max_element()),
-                        13.0,
-                        p + Vec2::new(9.0, 0.0),
-                        Anchor::Left,
-                        palette::BLACK,
-                    );
+        Item::Pruned(i) => {
+            let pr = &log.pruned[i];
+            let k = 5.0;
+            match pr.reason {
+                Pruned::Weight => {
+                    counts.by_weight += 1;
+                    let pen = Pen::solid(palette::VERMILION, 2.5);
+                    canvas.polyline_px(&[p - Vec2::splat(k), p + Vec2::splat(k)], pen, false);
+                    canvas.polyline_px(&[p + Vec2::new(-k, k), p + Vec2::new(k, -k)], pen, false);
+                }
+                Pruned::Depth => {
+                    counts.by_depth += 1;
+                    let bar = [p - Vec2::new(k + 2.0, 0.0), p + Vec2::new(k + 2.0, 0.0)];
+                    canvas.polyline_px(&bar, Pen::solid(palette::GREY, 3.0), false);
                 }
             }
-            Item::Pruned(i) => {
-                let pr = &log.pruned[i];
-                let k = 5.0;
-                match pr.reason {
-                    Pruned::Weight => {
-                        by_weight += 1;
-                        let pen = Pen::solid(palette::VERMILION, 2.5);
-                        canvas.polyline_px(&[p - Vec2::splat(k), p + Vec2::splat(k)], pen, false);
-                        canvas.polyline_px(
-                            &[p + Vec2::new(-k, k), p + Vec2::new(k, -k)],
-                            pen,
-                            false,
-                        );
-                    }
-                    Pruned::Depth => {
-                        by_depth += 1;
-                        canvas.polyline_px(
-                            &[p - Vec2::new(k + 2.0, 0.0), p + Vec2::new(k + 2.0, 0.0)],
-                            Pen::solid(palette::GREY, 3.0),
-                            false,
-                        );
-                    }
-                }
-                if label_all {
-                    canvas.text_px(
-                        &weight_label(pr.weight.max_element()),
-                        12.0,
-                        p + Vec2::new(9.0, 0.0),
-                        Anchor::Left,
-                        palette::GREY,
-                    );
-                }
+            if label_pruned {
+                let text = weight_label(pr.weight.max_element());
+                let at = p + Vec2::new(9.0, 0.0);
+                canvas.text_px(&text, 12.0, at, Anchor::Left, palette::GREY);
             }
         }
     }
+}
+
+/// The counts above the tree, and the key below it.
+fn draw_key(canvas: &mut Canvas, probe: &PixelLog, c: Counts) {
     canvas.text_px(
-        &format!("pixel ({}, {}): {traced} rays traced (shadow rays not shown); {by_weight} cut by the weight rule, {by_depth} by the depth limit", probe.x, probe.y),
+        &format!(
+            "pixel ({}, {}): {} rays traced (shadow rays not shown); {} cut by the weight rule, {} by the depth limit",
+            probe.x, probe.y, c.traced, c.by_weight, c.by_depth
+        ),
         LABEL_SIZE,
         Vec2::new(30.0, 58.0),
         Anchor::Left,
@@ -216,5 +241,4 @@ pub fn draw(probes: &[PixelLog], title: &str) -> Pixmap {
             ),
         ],
     );
-    canvas.into_pixmap()
 }

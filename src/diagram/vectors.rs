@@ -10,8 +10,8 @@ use tiny_skia::{Color, Pixmap};
 
 use super::{Anchor, Area, Canvas, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
 use crate::intersection::Shape;
-use crate::raylog::{PixelLog, vec3};
-use crate::scene::Scene;
+use crate::raylog::{LightNote, PixelLog, vec3};
+use crate::scene::{Object, Scene};
 
 const PLOT: Area = (24.0, 56.0, 720.0, 780.0);
 
@@ -48,6 +48,7 @@ fn angle_mark(
     canvas.label(text, at, &offsets(side), pen.color);
 }
 
+/// Draws N, L, V and R at the probe's hit, with the numbers of each term beside them.
 pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
     let mut canvas = Canvas::new();
     let title = |p: &PixelLog| {
@@ -74,140 +75,143 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
         y: n,
     };
     canvas.set_view(Vec2::new(-1.55, -0.7), Vec2::new(1.55, 1.45), PLOT);
-
-    // The surface: the object cut by the plane, and the tangent line.
     let object = &scene.objects[hit.object];
-    let fill = Some(tint(object.material.color, 0.65));
+    draw_surface(&mut canvas, object, &section);
+    // Directions from the hit point, as drawn in the plane of N and V.
+    let p = |w: Vec3| section.project(hit.point + w);
+    draw_n_and_v(&mut canvas, p(n), p(v));
+    for (k, note) in notes.iter().enumerate() {
+        draw_light(&mut canvas, k, note, (p(n), p(v)), &p);
+    }
+    canvas.dot(Vec2::ZERO, 6.0, palette::BLACK);
+    canvas.frame(PLOT);
+    let lines = numbers(scene, object, hit.t, &notes, probe.color);
+    draw_numbers(&mut canvas, &lines);
+    canvas.into_pixmap()
+}
+
+/// The surface: the object cut by the plane (or the half-plane below a plane), the tangent
+/// line, and the object's name.
+fn draw_surface(canvas: &mut Canvas, object: &Object, section: &Section) {
+    let color = object.material.color;
     match object.shape {
         Shape::Sphere(s) => {
             if let Some((c, r)) = section.cut_sphere(s.center, s.radius) {
-                canvas.circle(
-                    c,
-                    r,
-                    fill,
-                    Some(Pen::solid(tint(object.material.color, 0.0), 2.0)),
-                );
+                let outline = Pen::solid(tint(color, 0.0), 2.0);
+                canvas.circle(c, r, Some(tint(color, 0.65)), Some(outline));
             }
         }
         Shape::Plane(_) => {
-            // The half-plane below the surface.
-            canvas.polygon(
-                &[
-                    Vec2::new(-3.0, 0.0),
-                    Vec2::new(3.0, 0.0),
-                    Vec2::new(3.0, -3.0),
-                    Vec2::new(-3.0, -3.0),
-                ],
-                tint(object.material.color, 0.65),
-            );
+            let below = [
+                Vec2::new(-3.0, 0.0),
+                Vec2::new(3.0, 0.0),
+                Vec2::new(3.0, -3.0),
+                Vec2::new(-3.0, -3.0),
+            ];
+            canvas.polygon(&below, tint(color, 0.65));
         }
     }
-    canvas.line(
-        Vec2::new(-3.0, 0.0),
-        Vec2::new(3.0, 0.0),
-        Pen::dashed(palette::GREY, 1.5),
-    );
+    let tangent = Pen::dashed(palette::GREY, 1.5);
+    canvas.line(Vec2::new(-3.0, 0.0), Vec2::new(3.0, 0.0), tangent);
     canvas.label(
         &format!("{} (surface)", object.name),
         Vec2::new(1.5, 0.0),
         &[(Vec2::new(-8.0, 18.0), Anchor::Right)],
         palette::BLACK,
     );
+}
 
-    // N and V.
-    let p = |w: Vec3| section.project(hit.point + w);
-    canvas.arrow(Vec2::ZERO, p(n), Pen::solid(palette::GREEN, 3.0));
-    canvas.label(
-        "N",
-        p(n),
-        &[(Vec2::new(0.0, -16.0), Anchor::Center)],
-        palette::GREEN,
-    );
-    canvas.arrow(Vec2::ZERO, p(v), Pen::solid(palette::BLACK, 3.0));
-    canvas.label(
-        "V (to the eye)",
-        p(v),
-        &[
-            (Vec2::new(10.0, -14.0), Anchor::Left),
-            (Vec2::new(-10.0, -14.0), Anchor::Right),
-        ],
-        palette::BLACK,
-    );
+/// The normal `n` and the direction to the eye `v`, as drawn.
+fn draw_n_and_v(canvas: &mut Canvas, n: Vec2, v: Vec2) {
+    canvas.arrow(Vec2::ZERO, n, Pen::solid(palette::GREEN, 3.0));
+    let above = [(Vec2::new(0.0, -16.0), Anchor::Center)];
+    canvas.label("N", n, &above, palette::GREEN);
+    canvas.arrow(Vec2::ZERO, v, Pen::solid(palette::BLACK, 3.0));
+    let beside = [
+        (Vec2::new(10.0, -14.0), Anchor::Left),
+        (Vec2::new(-10.0, -14.0), Anchor::Right),
+    ];
+    canvas.label("V (to the eye)", v, &beside, palette::BLACK);
+}
 
-    // Each light's L and R, with the angles that matter.
-    for (k, note) in notes.iter().enumerate() {
-        let color = light_color(note.light);
-        let lit = note.n_dot_l > 0.0;
-        let pen = if lit {
-            Pen::solid(color, 2.5)
-        } else {
-            Pen::dashed(palette::GREY, 2.0)
-        };
-        let l = p(note.to_light);
-        canvas.arrow(Vec2::ZERO, l, pen);
-        let name = if lit {
-            format!("L{}", note.light)
-        } else {
-            format!("L{} (behind)", note.light)
-        };
-        canvas.label(
-            &name,
-            l,
-            &[
-                (Vec2::new(0.0, -16.0), Anchor::Center),
-                (Vec2::new(14.0, 0.0), Anchor::Left),
-                (Vec2::new(-14.0, 0.0), Anchor::Right),
-            ],
-            pen.color,
-        );
-        if !lit {
-            continue;
-        }
-        let r = p(crate::shading::reflect(note.to_light, n));
-        canvas.arrow(Vec2::ZERO, r, Pen::dashed(color, 2.0));
-        canvas.label(
-            &format!("R{}", note.light),
-            r,
-            &[
-                (Vec2::new(0.0, -16.0), Anchor::Center),
-                (Vec2::new(14.0, 0.0), Anchor::Left),
-            ],
-            color,
-        );
-        // θ between N and L; α between R and V (true 3-D angles).
-        let theta = note.n_dot_l.clamp(-1.0, 1.0).acos().to_degrees();
-        let alpha = note.r_dot_v.clamp(-1.0, 1.0).acos().to_degrees();
-        angle_mark(
-            &mut canvas,
-            (p(n), l),
-            70.0 + 34.0 * k as f32,
-            Pen::solid(color, 1.5),
-            &format!("θ{} {theta:.1}°", note.light),
-            |side| vec![(Vec2::ZERO, side), (Vec2::new(0.0, -18.0), Anchor::Center)],
-        );
-        angle_mark(
-            &mut canvas,
-            (r, p(v)),
-            150.0 + 34.0 * k as f32,
-            Pen::dashed(color, 1.5),
-            &format!("α{} {alpha:.1}°", note.light),
-            |side| {
-                vec![
-                    (Vec2::ZERO, side),
-                    (Vec2::new(0.0, 18.0), side),
-                    (Vec2::new(0.0, -18.0), side),
-                    (Vec2::new(0.0, 36.0), side),
-                ]
-            },
-        );
+/// The `k`th light's L and, when it is in front, R, with the angles θ (N to L) and α (R to
+/// V) that its terms depend on (true 3-D angles). `(n, v)` are N and V as drawn; `p` draws
+/// a direction.
+fn draw_light(
+    canvas: &mut Canvas,
+    k: usize,
+    note: &LightNote,
+    (n, v): (Vec2, Vec2),
+    p: &impl Fn(Vec3) -> Vec2,
+) {
+    let color = light_color(note.light);
+    let lit = note.n_dot_l > 0.0;
+    let pen = if lit {
+        Pen::solid(color, 2.5)
+    } else {
+        Pen::dashed(palette::GREY, 2.0)
+    };
+    let l = p(note.to_light);
+    canvas.arrow(Vec2::ZERO, l, pen);
+    let name = if lit {
+        format!("L{}", note.light)
+    } else {
+        format!("L{} (behind)", note.light)
+    };
+    let around = [
+        (Vec2::new(0.0, -16.0), Anchor::Center),
+        (Vec2::new(14.0, 0.0), Anchor::Left),
+        (Vec2::new(-14.0, 0.0), Anchor::Right),
+    ];
+    canvas.label(&name, l, &around, pen.color);
+    if !lit {
+        return;
     }
-    canvas.dot(Vec2::ZERO, 6.0, palette::BLACK);
-    canvas.frame(PLOT);
+    let r = p(crate::shading::reflect(note.to_light, note.normal));
+    canvas.arrow(Vec2::ZERO, r, Pen::dashed(color, 2.0));
+    let around_r = [
+        (Vec2::new(0.0, -16.0), Anchor::Center),
+        (Vec2::new(14.0, 0.0), Anchor::Left),
+    ];
+    canvas.label(&format!("R{}", note.light), r, &around_r, color);
+    let theta = note.n_dot_l.clamp(-1.0, 1.0).acos().to_degrees();
+    let alpha = note.r_dot_v.clamp(-1.0, 1.0).acos().to_degrees();
+    angle_mark(
+        canvas,
+        (n, l),
+        70.0 + 34.0 * k as f32,
+        Pen::solid(color, 1.5),
+        &format!("θ{} {theta:.1}°", note.light),
+        |side| vec![(Vec2::ZERO, side), (Vec2::new(0.0, -18.0), Anchor::Center)],
+    );
+    angle_mark(
+        canvas,
+        (r, v),
+        150.0 + 34.0 * k as f32,
+        Pen::dashed(color, 1.5),
+        &format!("α{} {alpha:.1}°", note.light),
+        |side| {
+            vec![
+                (Vec2::ZERO, side),
+                (Vec2::new(0.0, 18.0), side),
+                (Vec2::new(0.0, -18.0), side),
+                (Vec2::new(0.0, 36.0), side),
+            ]
+        },
+    );
+}
 
-    // The numbers, term by term.
+/// The numbers, term by term, as `direct_illumination` computed them.
+fn numbers(
+    scene: &Scene,
+    object: &Object,
+    t: f32,
+    notes: &[&LightNote],
+    pixel: Vec3,
+) -> Vec<(String, Color)> {
     let m = &object.material;
     let mut lines: Vec<(String, Color)> = vec![
-        (format!("{}, t = {:.3}", object.name, hit.t), palette::BLACK),
+        (format!("{}, t = {t:.3}", object.name), palette::BLACK),
         (
             format!(
                 "k_a {} k_d {} k_s {} shininess {}",
@@ -220,45 +224,41 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
             palette::BLACK,
         ),
     ];
-    for note in &notes {
+    for note in notes {
         let color = light_color(note.light);
-        lines.push((
-            format!("light {}: n·l = {:.4}", note.light, note.n_dot_l),
-            color,
-        ));
+        let n_dot_l = format!("light {}: n·l = {:.4}", note.light, note.n_dot_l);
+        lines.push((n_dot_l, color));
         if note.n_dot_l <= 0.0 {
             lines.push(("  behind the surface: adds 0".into(), palette::GREY));
             continue;
         }
         lines.push((format!("  diffuse  {}", vec3(note.diffuse)), color));
-        lines.push((
-            format!(
-                "  r·v = {:.4}, (r·v)^{} = {:.4}",
-                note.r_dot_v,
-                m.shininess,
-                note.r_dot_v.max(0.0).powf(m.shininess)
-            ),
-            color,
-        ));
+        let power = note.r_dot_v.max(0.0).powf(m.shininess);
+        let r_dot_v = format!(
+            "  r·v = {:.4}, (r·v)^{} = {power:.4}",
+            note.r_dot_v, m.shininess
+        );
+        lines.push((r_dot_v, color));
         lines.push((format!("  specular {}", vec3(note.specular)), color));
     }
-    lines.push((format!("pixel    {}", vec3(probe.color)), palette::BLACK));
+    lines.push((format!("pixel    {}", vec3(pixel)), palette::BLACK));
+    lines
+}
+
+/// The numbers in a column right of the figure, then the legend and a note on projection.
+fn draw_numbers(canvas: &mut Canvas, lines: &[(String, Color)]) {
     let x0 = PLOT.2 + 24.0;
+    let heading = "what direct_illumination computed";
     canvas.text_px(
-        "what direct_illumination computed",
+        heading,
         LABEL_SIZE,
         Vec2::new(x0, 72.0),
         Anchor::Left,
         palette::BLACK,
     );
     for (i, (text, color)) in lines.iter().enumerate() {
-        canvas.text_px(
-            text,
-            15.0,
-            Vec2::new(x0, 104.0 + 24.0 * i as f32),
-            Anchor::Left,
-            *color,
-        );
+        let at = Vec2::new(x0, 104.0 + 24.0 * i as f32);
+        canvas.text_px(text, 15.0, at, Anchor::Left, *color);
     }
     let legend_y = 104.0 + 24.0 * lines.len() as f32 + 20.0;
     canvas.legend(
@@ -286,19 +286,10 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
             ),
         ],
     );
-    canvas.text_px(
-        "L and R are projected onto the plane",
-        14.0,
-        Vec2::new(x0, 760.0),
-        Anchor::Left,
-        palette::GREY,
-    );
-    canvas.text_px(
-        "of N and V; the angles are true 3-D ones.",
-        14.0,
-        Vec2::new(x0, 780.0),
-        Anchor::Left,
-        palette::GREY,
-    );
-    canvas.into_pixmap()
+    for (text, y) in [
+        ("L and R are projected onto the plane", 760.0),
+        ("of N and V; the angles are true 3-D ones.", 780.0),
+    ] {
+        canvas.text_px(text, 14.0, Vec2::new(x0, y), Anchor::Left, palette::GREY);
+    }
 }

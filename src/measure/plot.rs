@@ -92,13 +92,8 @@ fn nice_ticks(lo: f64, hi: f64, log: bool) -> Vec<f64> {
 /// Draws the plot as a 900×480 figure.
 pub fn draw(plot: &Plot) -> Pixmap {
     let mut canvas = Canvas::with_size(980, 480);
-    canvas.text_px(
-        &plot.title,
-        20.0,
-        Vec2::new(20.0, 22.0),
-        Anchor::Left,
-        palette::BLACK,
-    );
+    let title_at = Vec2::new(20.0, 22.0);
+    canvas.text_px(&plot.title, 20.0, title_at, Anchor::Left, palette::BLACK);
     let pts: Vec<(f64, f64)> = plot
         .series
         .iter()
@@ -108,75 +103,121 @@ pub fn draw(plot: &Plot) -> Pixmap {
     if pts.is_empty() {
         return canvas.into_pixmap();
     }
-    let scale = |v: f64, log: bool| if log { v.max(1e-12).log10() } else { v };
-    let range = |vals: Vec<f64>, log: bool| {
-        let (mut lo, mut hi) = vals
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-                (a.min(v), b.max(v))
-            });
-        if log {
-            lo = lo.max(1e-12);
-            hi = hi.max(lo * 1.5);
-            (lo / 1.3, hi * 1.3)
-        } else {
-            let pad = ((hi - lo) * 0.08).max(1e-9);
-            (lo - pad, hi + pad)
-        }
+    let axes = Axes {
+        x: range(pts.iter().map(|p| p.0), plot.x_log),
+        y: range(pts.iter().map(|p| p.1), plot.y_log),
+        x_log: plot.x_log,
+        y_log: plot.y_log,
     };
-    let (x0, x1) = range(pts.iter().map(|p| p.0).collect(), plot.x_log);
-    let (y0, y1) = range(pts.iter().map(|p| p.1).collect(), plot.y_log);
-    let (sx0, sx1, sy0, sy1) = (
-        scale(x0, plot.x_log),
-        scale(x1, plot.x_log),
-        scale(y0, plot.y_log),
-        scale(y1, plot.y_log),
-    );
-    let to_px = |x: f64, y: f64| {
-        let u = (scale(x, plot.x_log) - sx0) / (sx1 - sx0);
-        let v = (scale(y, plot.y_log) - sy0) / (sy1 - sy0);
+    draw_axes(&mut canvas, &axes, plot);
+    for s in &plot.series {
+        let line: Vec<Vec2> = s.points.iter().map(|&(x, y)| axes.px(x, y)).collect();
+        canvas.polyline_px(&line, Pen::solid(s.color, 2.0), false);
+        for &p in &line {
+            canvas.dot_px(p, 4.0, s.color, false);
+        }
+    }
+    let mut entries: Vec<(Swatch, String)> = plot
+        .series
+        .iter()
+        .map(|s| (Swatch::Line(Pen::solid(s.color, 2.0)), s.name.clone()))
+        .collect();
+    if plot.pareto {
+        draw_pareto(&mut canvas, &axes, plot);
+        entries.push((
+            Swatch::Line(Pen::dashed(palette::BLACK, 1.5)),
+            "Pareto front (boxed)".into(),
+        ));
+    }
+    let entries: Vec<(Swatch, &str)> = entries
+        .iter()
+        .map(|(s, t)| (s.clone(), t.as_str()))
+        .collect();
+    canvas.legend(Vec2::new(660.0, 70.0), &entries);
+    canvas.into_pixmap()
+}
+
+/// A value on an axis: its log when the axis is logarithmic.
+fn scale(v: f64, log: bool) -> f64 {
+    if log { v.max(1e-12).log10() } else { v }
+}
+
+/// The range an axis shows for `vals`: a factor 1.3 beyond them on a log axis, 8 % on a
+/// linear one.
+fn range(vals: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
+    let (mut lo, mut hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    if log {
+        lo = lo.max(1e-12);
+        hi = hi.max(lo * 1.5);
+        (lo / 1.3, hi * 1.3)
+    } else {
+        let pad = ((hi - lo) * 0.08).max(1e-9);
+        (lo - pad, hi + pad)
+    }
+}
+
+/// The two axes: the ranges they show and whether each is logarithmic.
+struct Axes {
+    x: (f64, f64),
+    y: (f64, f64),
+    x_log: bool,
+    y_log: bool,
+}
+
+impl Axes {
+    /// Where the point `(x, y)` lands on the canvas.
+    fn px(&self, x: f64, y: f64) -> Vec2 {
+        let (sx0, sx1) = (scale(self.x.0, self.x_log), scale(self.x.1, self.x_log));
+        let (sy0, sy1) = (scale(self.y.0, self.y_log), scale(self.y.1, self.y_log));
+        let u = (scale(x, self.x_log) - sx0) / (sx1 - sx0);
+        let v = (scale(y, self.y_log) - sy0) / (sy1 - sy0);
         Vec2::new(
             AREA.0 + (AREA.2 - AREA.0) * u as f32,
             AREA.3 - (AREA.3 - AREA.1) * v as f32,
         )
-    };
-    // Axes, ticks and grid.
+    }
+}
+
+/// Axes, ticks, grid and the axes' labels.
+fn draw_axes(canvas: &mut Canvas, axes: &Axes, plot: &Plot) {
     let axis = Pen::solid(palette::BLACK, 1.5);
-    canvas.polyline_px(
-        &[
-            Vec2::new(AREA.0, AREA.1),
-            Vec2::new(AREA.0, AREA.3),
-            Vec2::new(AREA.2, AREA.3),
-        ],
-        axis,
-        false,
-    );
-    for t in nice_ticks(x0, x1, plot.x_log) {
-        let p = to_px(t, y0);
+    let corner = [
+        Vec2::new(AREA.0, AREA.1),
+        Vec2::new(AREA.0, AREA.3),
+        Vec2::new(AREA.2, AREA.3),
+    ];
+    canvas.polyline_px(&corner, axis, false);
+    let grid = Pen::solid(palette::LIGHT_GREY, 0.8);
+    for t in nice_ticks(axes.x.0, axes.x.1, plot.x_log) {
+        let p = axes.px(t, axes.y.0);
         canvas.polyline_px(
             &[Vec2::new(p.x, AREA.1), Vec2::new(p.x, AREA.3)],
-            Pen::solid(palette::LIGHT_GREY, 0.8),
+            grid,
             false,
         );
+        let at = Vec2::new(p.x, AREA.3 + 16.0);
         canvas.text_px(
             &trim_number(t as f32),
             14.0,
-            Vec2::new(p.x, AREA.3 + 16.0),
+            at,
             Anchor::Center,
             palette::BLACK,
         );
     }
-    for t in nice_ticks(y0, y1, plot.y_log) {
-        let p = to_px(x0, t);
+    for t in nice_ticks(axes.y.0, axes.y.1, plot.y_log) {
+        let p = axes.px(axes.x.0, t);
         canvas.polyline_px(
             &[Vec2::new(AREA.0, p.y), Vec2::new(AREA.2, p.y)],
-            Pen::solid(palette::LIGHT_GREY, 0.8),
+            grid,
             false,
         );
+        let at = Vec2::new(AREA.0 - 8.0, p.y);
         canvas.text_px(
             &trim_number(t as f32),
             14.0,
-            Vec2::new(AREA.0 - 8.0, p.y),
+            at,
             Anchor::Right,
             palette::BLACK,
         );
@@ -196,53 +237,28 @@ pub fn draw(plot: &Plot) -> Pixmap {
         Anchor::Left,
         palette::BLACK,
     );
-    // Series.
-    for s in &plot.series {
-        let line: Vec<Vec2> = s.points.iter().map(|&(x, y)| to_px(x, y)).collect();
-        canvas.polyline_px(&line, Pen::solid(s.color, 2.0), false);
-        for &p in &line {
-            canvas.dot_px(p, 4.0, s.color, false);
-        }
-    }
-    // The Pareto front.
-    let mut entries: Vec<(Swatch, String)> = plot
-        .series
-        .iter()
-        .map(|s| (Swatch::Line(Pen::solid(s.color, 2.0)), s.name.clone()))
+}
+
+/// The Pareto front: a dashed line through it, each point boxed.
+fn draw_pareto(canvas: &mut Canvas, axes: &Axes, plot: &Plot) {
+    let front: Vec<Vec2> = pareto_front(&plot.series)
+        .into_iter()
+        .map(|(s, i)| {
+            let (x, y) = plot.series[s].points[i];
+            axes.px(x, y)
+        })
         .collect();
-    if plot.pareto {
-        let front: Vec<Vec2> = pareto_front(&plot.series)
-            .into_iter()
-            .map(|(s, i)| {
-                let (x, y) = plot.series[s].points[i];
-                to_px(x, y)
-            })
-            .collect();
-        canvas.polyline_px(&front, Pen::dashed(palette::BLACK, 1.5), false);
-        for &p in &front {
-            canvas.polyline_px(
-                &[
-                    p + Vec2::new(-7.0, -7.0),
-                    p + Vec2::new(7.0, -7.0),
-                    p + Vec2::new(7.0, 7.0),
-                    p + Vec2::new(-7.0, 7.0),
-                    p + Vec2::new(-7.0, -7.0),
-                ],
-                Pen::solid(palette::BLACK, 1.5),
-                false,
-            );
-        }
-        entries.push((
-            Swatch::Line(Pen::dashed(palette::BLACK, 1.5)),
-            "Pareto front (boxed)".into(),
-        ));
+    canvas.polyline_px(&front, Pen::dashed(palette::BLACK, 1.5), false);
+    for &p in &front {
+        let square = [
+            p + Vec2::new(-7.0, -7.0),
+            p + Vec2::new(7.0, -7.0),
+            p + Vec2::new(7.0, 7.0),
+            p + Vec2::new(-7.0, 7.0),
+            p + Vec2::new(-7.0, -7.0),
+        ];
+        canvas.polyline_px(&square, Pen::solid(palette::BLACK, 1.5), false);
     }
-    let entries: Vec<(Swatch, &str)> = entries
-        .iter()
-        .map(|(s, t)| (s.clone(), t.as_str()))
-        .collect();
-    canvas.legend(Vec2::new(660.0, 70.0), &entries);
-    canvas.into_pixmap()
 }
 
 #[cfg(test)]

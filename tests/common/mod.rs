@@ -56,14 +56,14 @@ pub fn scratch_dir(test: &str) -> PathBuf {
 
 /// How far an image may drift from its reference before the test fails, and why.
 ///
-/// Default: each channel within 2 of 255 everywhere, except at most 0.1 % of pixels.
+/// Default (docs/numerics.md, "Comparing images with a tolerance"): each channel within 2
+/// of 255 everywhere, except at most 0.1 % of pixels.
 /// - ±2 levels: a one-ulp difference in `powf`, `tan`, `asin` between platforms' maths
 ///   libraries, or an f32 constant folded at compile time, moves a colour by far less than
-///   one 8-bit level, but can round it to the neighbouring level (ECOSYSTEM.md measured
-///   1–14 % of inputs differing by one ulp between glibc and the libm crate).
+///   one 8-bit level, but can round it to the neighbouring level.
 /// - 0.1 % outliers: a ray that grazes a silhouette can flip from hit to miss under the same
-///   one-ulp change and change a pixel completely; ECOSYSTEM.md saw 24 of 307 200 pixels
-///   (0.008 %) do that between a debug and a release build.
+///   one-ulp change and change a pixel completely; a few such pixels in an image are
+///   expected, not thousands (docs/numerics.md, "Comparing images with a tolerance").
 ///
 /// A real change to the tracer — a different formula, a moved object, a wrong normal —
 /// changes thousands of pixels by far more, and fails.

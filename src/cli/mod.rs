@@ -8,6 +8,10 @@
 use std::ffi::OsString;
 use std::path::PathBuf;
 
+mod later;
+
+pub use later::{LATER, Later, Opt};
+
 use crate::offset::{FIXED_T_MIN, OffsetPolicy};
 use crate::refraction::Fresnel;
 use crate::tracer::TraceSettings;
@@ -22,87 +26,6 @@ pub const MAX_SPP: u32 = 4096;
 pub const MAX_THREADS: usize = 256;
 /// The deepest recursion accepted for `--max-depth`.
 pub const MAX_DEPTH: u32 = 1000;
-
-/// An option that arrives in a later chapter. A chapter lists those it accepts; the
-/// others are refused with a message that says where they arrive ([`LATER`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Opt {
-    Offset,
-    MaxDepth,
-    Fresnel,
-    MinWeight,
-    MaterialStop,
-}
-
-/// What the help and the error messages say about a later option.
-pub struct Later {
-    pub opt: Opt,
-    /// The flag, with the placeholder of its value, as `--help` shows it.
-    pub flag: &'static str,
-    pub value: &'static str,
-    /// One line for `--help`; the default is added from the chapter's settings.
-    pub help: &'static str,
-    /// The chapter it arrives in, and the idea that brings it.
-    pub arrives: &'static str,
-    pub idea: &'static str,
-}
-
-/// Every option that arrives after chapter 1, in the order `--help` lists them.
-pub const LATER: [Later; 5] = [
-    Later {
-        opt: Opt::Offset,
-        flag: "--offset",
-        value: "POLICY",
-        help: "where rays spawned from a surface start: bound (error bound), fixed (t_min 1e-4), none",
-        arrives: "ch04_shadows",
-        idea: "spawned rays",
-    },
-    Later {
-        opt: Opt::MaxDepth,
-        flag: "--max-depth",
-        value: "N",
-        help: "deepest recursion (reflections and refractions)",
-        arrives: "ch05_reflection",
-        idea: "recursion",
-    },
-    Later {
-        opt: Opt::Fresnel,
-        flag: "--fresnel",
-        value: "F",
-        help: "how glass splits reflection and refraction: exact, schlick",
-        arrives: "ch06_refraction",
-        idea: "refraction",
-    },
-    Later {
-        opt: Opt::MinWeight,
-        flag: "--min-weight",
-        value: "W",
-        help: "stop a branch when its weight falls below W (0 = never)",
-        arrives: "ch07_termination",
-        idea: "the stopping rules",
-    },
-    Later {
-        opt: Opt::MaterialStop,
-        flag: "--material-stop",
-        value: "S",
-        help: "on: no ray a material gives no weight; off, to compare",
-        arrives: "ch07_termination",
-        idea: "the stopping rules",
-    },
-];
-
-impl Later {
-    /// This option's default under `settings`, as `--help` shows it.
-    fn default_in(&self, settings: &TraceSettings) -> String {
-        match self.opt {
-            Opt::Offset => settings.offset.name().to_string(),
-            Opt::MaxDepth => settings.max_depth.to_string(),
-            Opt::Fresnel => settings.fresnel.name().to_string(),
-            Opt::MinWeight => settings.min_weight.to_string(),
-            Opt::MaterialStop => if settings.material_stop { "on" } else { "off" }.to_string(),
-        }
-    }
-}
 
 /// What the parser needs to know of a chapter: its name, the later options it accepts,
 /// its scenes (the first is the default) and its settings (for the defaults `--help` shows).
@@ -432,72 +355,4 @@ fn finish(mut o: Options, explain: Option<String>, seen: &[String]) -> Result<Co
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn run(args: &[&str]) -> Result<Command, String> {
-        let chapter = ChapterCli {
-            name: "ch02_intersection",
-            title: "",
-            accepts: &[],
-            scenes: &["three_spheres"],
-            settings: &TraceSettings::DEFAULT,
-        };
-        parse(&chapter, args.iter().map(OsString::from))
-    }
-
-    #[test]
-    fn defaults_are_the_documented_ones() {
-        let Ok(Command::Run(o)) = run(&[]) else {
-            panic!("no arguments must parse")
-        };
-        assert_eq!((o.width, o.height, o.spp, o.threads), (640, 480, 1, 0));
-        assert_eq!(o.out, PathBuf::from("out/ch02_intersection.png"));
-        assert_eq!(
-            o.diagram,
-            PathBuf::from("out/ch02_intersection-diagram.png")
-        );
-    }
-
-    #[test]
-    fn both_value_forms_parse() {
-        let Ok(Command::Run(o)) = run(&["--width=320", "--height", "200", "--explain", "3,4"])
-        else {
-            panic!()
-        };
-        assert_eq!((o.width, o.height, o.explain), (320, 200, Some((3, 4))));
-    }
-
-    #[test]
-    fn explain_is_checked_against_the_final_size_whatever_the_order() {
-        assert!(run(&["--explain", "100,10", "--width", "100"]).is_err());
-        assert!(run(&["--explain", "99,10", "--width", "100"]).is_ok());
-    }
-
-    #[test]
-    fn every_error_is_one_line() {
-        for args in [
-            &["--width", "0"][..],
-            &["--width", "-3"],
-            &["--width", "abc"],
-            &["--width", "99999999999999999999999"],
-            &["--spp", "0"],
-            &["--max-depth", "3"],
-            &["--min-weight", "0.1"],
-            &["--offset", "none"],
-            &["--fresnel", "exact"],
-            &["--scene", "other"],
-            &["--bogus"],
-            &["--json=1"],
-            &["--out", "x.jpg"],
-            &["--out", "a.png", "--diagram", "a.png"],
-            &["--width", "16384", "--height", "16384"],
-            &["--width"],
-            &["--spp", "2", "--spp", "3"],
-            &["stray"],
-        ] {
-            let e = run(args).expect_err(&format!("{args:?} must be rejected"));
-            assert!(!e.contains('\n'), "{args:?}: {e}");
-        }
-    }
-}
+mod tests;

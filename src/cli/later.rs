@@ -1,0 +1,85 @@
+//! The options that arrive after chapter 1, in one table: what `--help` says of each, its
+//! default, and the chapter that brings it (for the "arrives in" message).
+
+use crate::tracer::TraceSettings;
+
+/// An option that arrives in a later chapter. A chapter lists those it accepts; the
+/// others are refused with a message that says where they arrive ([`LATER`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Opt {
+    Offset,
+    MaxDepth,
+    Fresnel,
+    MinWeight,
+    MaterialStop,
+}
+
+/// What the help and the error messages say about a later option.
+pub struct Later {
+    pub opt: Opt,
+    /// The flag, with the placeholder of its value, as `--help` shows it.
+    pub flag: &'static str,
+    pub value: &'static str,
+    /// One line for `--help`; the default is added from the chapter's settings.
+    pub help: &'static str,
+    /// The chapter it arrives in, and the idea that brings it.
+    pub arrives: &'static str,
+    pub idea: &'static str,
+}
+
+/// Every option that arrives after chapter 1, in the order `--help` lists them.
+pub const LATER: [Later; 5] = [
+    Later {
+        opt: Opt::Offset,
+        flag: "--offset",
+        value: "POLICY",
+        help: "where rays spawned from a surface start: bound (error bound), fixed (t_min 1e-4), none",
+        arrives: "ch04_shadows",
+        idea: "spawned rays",
+    },
+    Later {
+        opt: Opt::MaxDepth,
+        flag: "--max-depth",
+        value: "N",
+        help: "deepest recursion (reflections and refractions)",
+        arrives: "ch05_reflection",
+        idea: "recursion",
+    },
+    Later {
+        opt: Opt::Fresnel,
+        flag: "--fresnel",
+        value: "F",
+        help: "how glass splits reflection and refraction: exact, schlick",
+        arrives: "ch06_refraction",
+        idea: "refraction",
+    },
+    Later {
+        opt: Opt::MinWeight,
+        flag: "--min-weight",
+        value: "W",
+        help: "stop a branch when its weight falls below W (0 = never)",
+        arrives: "ch07_termination",
+        idea: "the stopping rules",
+    },
+    Later {
+        opt: Opt::MaterialStop,
+        flag: "--material-stop",
+        value: "S",
+        help: "on: no ray a material gives no weight; off, to compare",
+        arrives: "ch07_termination",
+        idea: "the stopping rules",
+    },
+];
+
+impl Later {
+    /// This option's default under `settings`, as `--help` shows it.
+    pub(super) fn default_in(&self, settings: &TraceSettings) -> String {
+        match self.opt {
+            Opt::Offset => settings.offset.name().to_string(),
+            Opt::MaxDepth => settings.max_depth.to_string(),
+            Opt::Fresnel => settings.fresnel.name().to_string(),
+            Opt::MinWeight => settings.min_weight.to_string(),
+            Opt::MaterialStop => if settings.material_stop { "on" } else { "off" }.to_string(),
+        }
+    }
+}
