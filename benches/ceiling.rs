@@ -503,18 +503,56 @@ impl<const STEP: u8> Lean<'_, STEP> {
     }
 }
 
-/// One render of `scene` at step `STEP`, in packets of 2×2 pixels: the image, the rays
-/// traced, and the seconds it took.
-fn render_packets<const STEP: u8>(
+/// One render of `scene` at step `STEP`, in packets of 2×2 pixels when `packets`: the
+/// image, the rays traced, and the seconds it took.
+fn render_step<const STEP: u8>(
     scene: &Scene,
     settings: TraceSettings,
     size: (u32, u32),
+    packets: bool,
 ) -> (Rgb8, u64, f64) {
     let camera = Camera::new(&scene.camera, size.0, size.1).expect("a valid camera");
     let lean = Lean::<STEP>::new(scene, settings);
+    let start = Instant::now();
+    let (pixels, rays) = if packets {
+        in_packets(&lean, &camera, size)
+    } else if STEP == 4 {
+        let mut tracer = Tracer::new(scene, settings);
+        let pixels = pixel_by_pixel(&camera, size, |ray| tracer.trace_primary(ray));
+        (pixels, tracer.log.counts.total())
+    } else {
+        let mut rays = 0;
+        let trace = |ray: &Ray| lean.trace(ray, TRange::FORWARD, 0, &mut rays);
+        (pixel_by_pixel(&camera, size, trace), rays)
+    };
+    let seconds = start.elapsed().as_secs_f64();
+    (to_srgb8(size.0, size.1, &pixels), rays, seconds)
+}
+
+/// Every pixel's primary ray through `trace`, row by row.
+fn pixel_by_pixel(
+    camera: &Camera,
+    size: (u32, u32),
+    mut trace: impl FnMut(&Ray) -> Vec3,
+) -> Vec<Vec3> {
+    let mut pixels = Vec::with_capacity((size.0 * size.1) as usize);
+    for y in 0..size.1 {
+        for x in 0..size.0 {
+            pixels.push(trace(&camera.primary_ray(x, y, 0)));
+        }
+    }
+    pixels
+}
+
+/// Every pixel through `lean`'s packet tracer, 2×2 pixels at a time: the pixels and the
+/// rays traced.
+fn in_packets<const STEP: u8>(
+    lean: &Lean<STEP>,
+    camera: &Camera,
+    size: (u32, u32),
+) -> (Vec<Vec3>, u64) {
     let mut pixels = vec![Vec3::ZERO; (size.0 * size.1) as usize];
     let mut rays = 0;
-    let start = Instant::now();
     for y in (0..size.1).step_by(2) {
         for x in (0..size.0).step_by(2) {
             let block = [(x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1)];
@@ -533,37 +571,7 @@ fn render_packets<const STEP: u8>(
             }
         }
     }
-    let seconds = start.elapsed().as_secs_f64();
-    (to_srgb8(size.0, size.1, &pixels), rays, seconds)
-}
-
-/// One render of `scene` at step `STEP`: the image, the rays traced, and the seconds it took.
-fn render_step<const STEP: u8>(
-    scene: &Scene,
-    settings: TraceSettings,
-    size: (u32, u32),
-) -> (Rgb8, u64, f64) {
-    let camera = Camera::new(&scene.camera, size.0, size.1).expect("a valid camera");
-    let lean = Lean::<STEP>::new(scene, settings);
-    let mut pixels = Vec::with_capacity((size.0 * size.1) as usize);
-    let mut tracer = Tracer::new(scene, settings);
-    let mut rays = 0;
-    let start = Instant::now();
-    for y in 0..size.1 {
-        for x in 0..size.0 {
-            let ray = camera.primary_ray(x, y, 0);
-            pixels.push(if STEP == 4 {
-                tracer.trace_primary(&ray)
-            } else {
-                lean.trace(&ray, TRange::FORWARD, 0, &mut rays)
-            });
-        }
-    }
-    let seconds = start.elapsed().as_secs_f64();
-    if STEP == 4 {
-        rays = tracer.log.counts.total();
-    }
-    (to_srgb8(size.0, size.1, &pixels), rays, seconds)
+    (pixels, rays)
 }
 
 fn render(
@@ -573,13 +581,13 @@ fn render(
     size: (u32, u32),
 ) -> (Rgb8, u64, f64) {
     match step {
-        0 => render_step::<0>(scene, settings, size),
-        1 => render_step::<1>(scene, settings, size),
-        2 => render_step::<2>(scene, settings, size),
-        3 => render_step::<3>(scene, settings, size),
-        4 => render_step::<4>(scene, settings, size),
-        5 => render_packets::<0>(scene, settings, size),
-        _ => render_packets::<3>(scene, settings, size),
+        0 => render_step::<0>(scene, settings, size, false),
+        1 => render_step::<1>(scene, settings, size, false),
+        2 => render_step::<2>(scene, settings, size, false),
+        3 => render_step::<3>(scene, settings, size, false),
+        4 => render_step::<4>(scene, settings, size, false),
+        5 => render_step::<0>(scene, settings, size, true),
+        _ => render_step::<3>(scene, settings, size, true),
     }
 }
 

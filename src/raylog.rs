@@ -1,6 +1,6 @@
 //! The rays the tracer really traced.
 //!
-//! Every ray the tracer follows passes through [`TraceContext::record`], which counts it by
+//! Every ray the tracer follows passes through [`TraceLog::ray`], which counts it by
 //! kind for the summary and, for the few *probe* pixels a diagram or `--explain` asks about,
 //! keeps a copy in a [`RayLog`]. The diagrams draw only from these logs, never from rays
 //! recomputed in the drawing code, so a diagram shows what the tracer did, bugs included.
@@ -163,6 +163,7 @@ impl TraceLog {
     /// Notes that `ray` was traced at recursion `depth` (0 for a primary ray) and what it
     /// hit: counts it and, when logging, keeps it under its parent, the ray one level up.
     /// `weight` is what it can add to the pixel.
+    #[inline]
     pub fn ray(
         &mut self,
         kind: RayKind,
@@ -206,6 +207,7 @@ impl TraceLog {
     /// Notes a shadow ray and what blocked it (`blocker`: the object and its `t`); it hangs
     /// under the ray whose hit it leaves. `hit_on` builds the blocker's full hit, and is
     /// called only when logging.
+    #[inline]
     pub fn shadow_ray(
         &mut self,
         ray: &Ray,
@@ -227,6 +229,7 @@ impl TraceLog {
 
     /// Notes a ray that the stopping rules cut off, spawned at the hit of the ray at
     /// `depth` (when logging).
+    #[inline]
     pub fn pruned(&mut self, depth: u32, kind: RayKind, weight: Vec3, reason: Pruned) {
         let parent = self.at_depth(depth);
         if let Some(log) = self.rays.as_mut() {
@@ -241,6 +244,7 @@ impl TraceLog {
 
     /// Keeps what a light did at the hit being worked on, when logging; `note` is not even
     /// built otherwise.
+    #[inline]
     pub fn light(&mut self, note: impl FnOnce() -> LightNote) {
         let ray = self.path.last().copied();
         if let Some(log) = self.rays.as_mut() {
@@ -249,6 +253,7 @@ impl TraceLog {
     }
 
     /// Adds what another log counted (not its rays).
+    #[inline]
     pub fn add_counts(&mut self, other: &TraceLog) {
         self.counts.add(&other.counts);
         self.self_occluded += other.self_occluded;

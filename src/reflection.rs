@@ -9,7 +9,7 @@
 //! colour = local + k_r · trace(reflected ray) + k_t · trace(refracted ray)
 //! ```
 //!
-//! `local` is [`direct_illumination`] at the hit, `k_r` the material's mirror colour (plus
+//! `local` is [`direct_illumination`](Tracer::direct_illumination) at the hit, `k_r` the material's mirror colour (plus
 //! the Fresnel reflectance for glass), `k_t` its transmission times `1 − R`. Each ray also
 //! carries its *weight*, the product of the `k`s along its path from the eye: how much it
 //! can still add to the pixel (chapter 7 stops when that is too little).
@@ -98,6 +98,7 @@ impl Tracer<'_> {
     /// says the ray is not worth tracing: the material gives it nothing, it would be too
     /// deep, or it could change the pixel too little. `parent` is the branch of the ray
     /// that found `hit`.
+    #[inline]
     fn trace_secondary(
         &mut self,
         hit: &Hit,

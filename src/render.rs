@@ -86,7 +86,7 @@ pub struct PixelStats {
 // ANCHOR: compute_image
 /// The course's `computeImage()`: for every pixel, `spp` primary rays from the camera, each
 /// followed by the chapter's `trace`, and the mean of their colours. Rows are rendered in
-/// parallel, each with tracers of its own.
+/// parallel, each with a tracer of its own.
 pub fn compute_image(
     camera: &Camera,
     tracer: &Tracer,
@@ -97,19 +97,17 @@ pub fn compute_image(
     let spp = options.spp.max(1);
     let mut image = Image::new(camera.width, camera.height, options.pixel_stats);
     let rows = in_parallel(options.threads, image.rows(), |y, mut row| {
-        let mut tally = RowTally::default();
+        let mut tally = RowTally::new(tracer, &options.probes, y);
         for x in 0..camera.width {
-            // A tracer for this pixel: it counts the pixel's rays, and logs them for a probe.
-            let probe = options.probes.iter().position(|&p| p == (x, y));
-            let mut pixel = tracer.fresh(probe.is_some());
+            // The row's tracer, or for a probe pixel one that logs every ray.
+            let pixel = tally.start_pixel(x);
             let mut sum = Vec3::ZERO;
             for sample in 0..spp {
                 pixel.log.sample = sample;
-                sum += trace(&mut pixel, &camera.primary_ray(x, y, sample));
+                sum += trace(pixel, &camera.primary_ray(x, y, sample));
             }
             let color = sum / spp as f32;
-            row.set(x, color, &pixel.log);
-            tally.add(pixel.log, probe, (x, y, spp, color));
+            row.set(x, color, tally.end_pixel((x, y, spp), color));
         }
         if let Some(done) = options.progress {
             done.fetch_add(1, Ordering::Relaxed);
@@ -136,11 +134,10 @@ struct Row<'a> {
 
 impl Row<'_> {
     /// Writes pixel `x` and, when statistics are kept, what its rays cost.
-    fn set(&mut self, x: u32, color: Vec3, log: &TraceLog) {
+    fn set(&mut self, x: u32, color: Vec3, stats: PixelStats) {
         self.pixels[x as usize] = color;
-        if let Some(stats) = self.stats.get_mut(x as usize) {
-            stats.rays = log.counts.total() as u32;
-            stats.depth = log.max_depth_reached;
+        if let Some(s) = self.stats.get_mut(x as usize) {
+            *s = stats;
         }
     }
 }
@@ -172,23 +169,23 @@ impl Image {
     /// The finished render: the rows' tallies summed in row order.
     fn finish(self, rows: (Vec<RowTally>, usize), spp: u32, seconds: f64) -> Render {
         let (tallies, threads) = rows;
-        let mut total = RowTally::default();
+        let (mut log, mut acne_pixels, mut probes) = (TraceLog::counting(), 0, Vec::new());
         for tally in tallies {
-            total.log.add_counts(&tally.log);
-            total.acne_pixels += tally.acne_pixels;
-            total.probes.extend(tally.probes);
+            log.add_counts(&tally.tracer.log);
+            acne_pixels += tally.acne_pixels;
+            probes.extend(tally.logs);
         }
-        total.probes.sort_by_key(|(index, _)| *index);
+        probes.sort_by_key(|(index, _)| *index);
         Render {
             width: self.width,
             height: self.height,
             spp,
             pixels: self.pixels,
-            counts: total.log.counts,
-            max_depth_reached: total.log.max_depth_reached,
-            self_occluded_rays: total.log.self_occluded,
-            acne_pixels: total.acne_pixels,
-            probes: total.probes.into_iter().map(|(_, log)| log).collect(),
+            counts: log.counts,
+            max_depth_reached: log.max_depth_reached,
+            self_occluded_rays: log.self_occluded,
+            acne_pixels,
+            probes: probes.into_iter().map(|(_, log)| log).collect(),
             pixel_stats: self.stats,
             seconds,
             threads,
@@ -196,39 +193,81 @@ impl Image {
     }
 }
 
-/// What a row's pixels add up to: their ray counts, the pixels shadow acne spoils, and the
-/// logs of its probe pixels (with their place in `RenderOptions::probes`).
-#[derive(Default)]
-struct RowTally {
-    log: TraceLog,
+/// A row's tracer and what its pixels add up to: their ray counts, the pixels shadow acne
+/// spoils, and the logs of its probe pixels (with their place in `RenderOptions::probes`).
+///
+/// One tracer counts the whole row; a pixel's own figures (for the heat maps and the acne
+/// count) are what the counts grew by while it was traced. A probe pixel gets a logging
+/// tracer of its own, whose counts join the row's when the pixel is done.
+struct RowTally<'s> {
+    tracer: Tracer<'s>,
+    /// The row's probe pixels: column and place in `RenderOptions::probes`.
+    probes: Vec<(u32, usize)>,
+    /// The probe pixel being traced, with its place and its tracer.
+    probe: Option<(usize, Tracer<'s>)>,
+    /// The row's rays, acne rays and deepest ray before the pixel being traced.
+    before: (u64, u64, u32),
     acne_pixels: u64,
-    probes: Vec<(usize, PixelLog)>,
+    logs: Vec<(usize, PixelLog)>,
 }
 
-impl RowTally {
-    /// Adds one finished pixel: its log, whether it is a probe (and which), and, for a
-    /// probe, its place and colour.
-    fn add(
-        &mut self,
-        log: TraceLog,
-        probe: Option<usize>,
-        (x, y, spp, color): (u32, u32, u32, Vec3),
-    ) {
-        self.acne_pixels += u64::from(log.self_occluded > 0);
-        self.log.add_counts(&log);
-        if let Some(index) = probe {
-            let log = log.rays.unwrap_or_default();
-            self.probes.push((
-                index,
-                PixelLog {
-                    x,
-                    y,
-                    samples: spp,
-                    color,
-                    log,
-                },
-            ));
+impl<'s> RowTally<'s> {
+    fn new(tracer: &Tracer<'s>, probes: &[(u32, u32)], y: u32) -> RowTally<'s> {
+        RowTally {
+            tracer: tracer.fresh(false),
+            probes: (probes.iter().enumerate())
+                .filter(|(_, p)| p.1 == y)
+                .map(|(i, p)| (p.0, i))
+                .collect(),
+            probe: None,
+            before: (0, 0, 0),
+            acne_pixels: 0,
+            logs: Vec::new(),
         }
+    }
+
+    /// The tracer for pixel `x` of the row.
+    fn start_pixel(&mut self, x: u32) -> &mut Tracer<'s> {
+        if let Some(&(_, index)) = self.probes.iter().find(|(px, _)| *px == x) {
+            let probe = self.probe.insert((index, self.tracer.fresh(true)));
+            return &mut probe.1;
+        }
+        let log = &mut self.tracer.log;
+        self.before = (log.counts.total(), log.self_occluded, log.max_depth_reached);
+        log.max_depth_reached = 0;
+        &mut self.tracer
+    }
+
+    /// What pixel `(x, y)` (of `spp` samples, `color`) cost, once it is traced; a probe
+    /// pixel's log is kept.
+    fn end_pixel(&mut self, (x, y, spp): (u32, u32, u32), color: Vec3) -> PixelStats {
+        let Some((index, probe)) = self.probe.take() else {
+            let log = &mut self.tracer.log;
+            let (rays, acne, depth) = self.before;
+            let stats = PixelStats {
+                rays: (log.counts.total() - rays) as u32,
+                depth: log.max_depth_reached,
+            };
+            self.acne_pixels += u64::from(log.self_occluded > acne);
+            log.max_depth_reached = log.max_depth_reached.max(depth);
+            return stats;
+        };
+        let log = probe.log;
+        self.acne_pixels += u64::from(log.self_occluded > 0);
+        self.tracer.log.add_counts(&log);
+        let stats = PixelStats {
+            rays: log.counts.total() as u32,
+            depth: log.max_depth_reached,
+        };
+        let pixel = PixelLog {
+            x,
+            y,
+            samples: spp,
+            color,
+            log: log.rays.unwrap_or_default(),
+        };
+        self.logs.push((index, pixel));
+        stats
     }
 }
 

@@ -21,7 +21,7 @@
 use glam::Vec3;
 
 use crate::intersection::Hit;
-use crate::ray::{Ray, RayKind, TRange};
+use crate::ray::Ray;
 use crate::raylog::LightNote;
 use crate::scene::Material;
 use crate::tracer::Tracer;
@@ -112,20 +112,10 @@ impl Tracer<'_> {
     // ANCHOR_END: direct_illumination
 
     // ANCHOR: trace_local
-    /// Chapters 3 and 4's `trace()`: the first hit, lit by
-    /// [`direct_illumination`](Tracer::direct_illumination); the sky for a miss. No
-    /// reflected or refracted rays yet.
+    /// Chapters 3 and 4's `trace()`: the first hit, lit by `direct_illumination`; the sky
+    /// for a miss. No reflected or refracted rays yet.
     pub fn trace_local(&mut self, ray: &Ray) -> Vec3 {
-        let hit = self.scene.closest_hit(ray, TRange::FORWARD);
-        self.log.ray(
-            RayKind::Primary,
-            0,
-            Vec3::ONE,
-            ray,
-            TRange::FORWARD,
-            hit.as_ref(),
-        );
-        match hit {
+        match self.primary_hit(ray) {
             Some(hit) => self.direct_illumination(&hit, -ray.dir),
             None => self.scene.sky.color(ray.dir),
         }

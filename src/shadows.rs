@@ -39,6 +39,7 @@ impl Tracer<'_> {
     /// meets a plane only once, and a ray leaving the *outside* of a sphere (a front-face
     /// hit) cannot meet the sphere again. From the inside of a sphere (a back-face hit,
     /// inside glass) the far wall really can be in the way, so that is not counted.
+    #[inline]
     fn note_shadow_ray(
         &mut self,
         hit: &Hit,

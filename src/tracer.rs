@@ -20,6 +20,7 @@
 
 use glam::Vec3;
 
+use crate::intersection::Hit;
 use crate::offset::OffsetPolicy;
 use crate::ray::{Ray, RayKind, TRange};
 use crate::raylog::{Pruned, TraceLog};
@@ -87,22 +88,23 @@ impl<'s> Tracer<'s> {
     }
     // ANCHOR_END: trace_direction
 
+    /// The first hit of a primary ray (`t > 0`), counted and, for a probe, logged: where
+    /// chapters 2 to 4's `trace()` starts.
+    pub fn primary_hit(&mut self, ray: &Ray) -> Option<Hit> {
+        let hit = self.scene.closest_hit(ray, TRange::FORWARD);
+        let (kind, depth, weight) = (RayKind::Primary, 0, Vec3::ONE);
+        let range = TRange::FORWARD;
+        self.log.ray(kind, depth, weight, ray, range, hit.as_ref());
+        hit
+    }
+
     // ANCHOR: trace_first_hit
     /// Chapter 2's `trace()`: follow a primary ray to its first hit and show *which object*
     /// it hit and *how the surface faces the eye*: the object's colour, darkened by the
     /// cosine between the normal and the ray (`|n·d|`, 1 where the surface faces the eye, 0
     /// at the silhouette). A ray that hits nothing gets the sky.
     pub fn trace_first_hit(&mut self, ray: &Ray) -> Vec3 {
-        let hit = self.scene.closest_hit(ray, TRange::FORWARD);
-        self.log.ray(
-            RayKind::Primary,
-            0,
-            Vec3::ONE,
-            ray,
-            TRange::FORWARD,
-            hit.as_ref(),
-        );
-        match hit {
+        match self.primary_hit(ray) {
             Some(hit) => {
                 let facing = ray.dir.dot(hit.normal).abs();
                 self.scene.objects[hit.object].material.color * (0.25 + 0.75 * facing)

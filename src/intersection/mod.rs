@@ -1,9 +1,11 @@
-//! Chapter 2 — ray–object intersection and the closest hit.
+//! Chapter 2 — ray–object intersection: the shapes.
 //!
 //! `trace()` in the course starts by finding the first thing a ray hits: every object is
 //! asked for its nearest hit with `t` in the open interval `(t_min, t_max)`, and the smallest
-//! wins. Each time a hit is found, `t_max` shrinks to it, so later objects only need to beat
-//! the best so far.
+//! wins ([`Scene::closest_hit`](crate::scene::Scene::closest_hit)). Each time a hit is found,
+//! `t_max` shrinks to it, so later objects only need to beat the best so far. This module is
+//! the shapes' side of it: each answers with `t` alone ([`Shape::hit_t`]), and only the
+//! winner is asked for its point, normal and error bound ([`Shape::surface_at`]).
 //!
 //! - [`sphere`]: the quadratic `|o + t·d − c|² = r²`, in the numerically stable form of
 //!   Haines, Günther and Akenine-Möller (*Ray Tracing Gems*, ch. 7), with the textbook form
