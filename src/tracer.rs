@@ -16,7 +16,7 @@
 //! | [`Tracer::trace`] | [`crate::reflection`] | ch05–ch07 |
 //!
 //! A tracer is cheap to make (a reference and a few numbers): the render loop makes one for
-//! each pixel, so that each pixel's rays are counted on their own.
+//! each row, and one that logs every ray for each probe pixel.
 
 use glam::Vec3;
 

@@ -66,3 +66,46 @@ fn every_error_is_one_line() {
         assert!(!e.contains('\n'), "{args:?}: {e}");
     }
 }
+
+#[test]
+fn an_option_followed_by_another_option_is_missing_its_value() {
+    // `--width --quiet` used to take "--quiet" as the width and say it is not a number; the
+    // student forgot the number, and the message should say so.
+    let e = run(&["--width", "--quiet"]).expect_err("--width without a number");
+    assert!(
+        e.contains("--width needs a value"),
+        "the message should name the option that lacks its value: {e}"
+    );
+}
+
+#[test]
+fn help_shows_each_later_option_with_the_chapters_default() {
+    // The defaults come from the chapter's settings, so a chapter that changes its depth
+    // shows its own depth, not a global one.
+    let settings = TraceSettings {
+        max_depth: 6,
+        ..TraceSettings::DEFAULT
+    };
+    let chapter = ChapterCli {
+        name: "ch06_refraction",
+        title: "refraction",
+        accepts: &[Opt::MaxDepth, Opt::Fresnel],
+        scenes: &["glass", "underwater"],
+        settings: &settings,
+    };
+    let text = help(&chapter);
+    for line in [
+        "--max-depth N      deepest recursion (reflections and refractions) (default 6)",
+        "--fresnel F        how glass splits reflection and refraction: exact, schlick (default exact)",
+        "--scene NAME       glass, underwater (default glass)",
+    ] {
+        assert!(
+            text.contains(line),
+            "--help should have the line {line:?}:\n{text}"
+        );
+    }
+    assert!(
+        !text.contains("--offset"),
+        "--help must not list an option the chapter does not accept:\n{text}"
+    );
+}
