@@ -102,7 +102,7 @@ struct Lean<'a, const STEP: u8> {
 
 /// The smaller root of the sphere in `range`, or infinity. The stable form, in `f32`.
 fn lean_sphere(s: &LeanSphere, ray: &Ray, range: TRange) -> f32 {
-    let f = ray.origin - s.shape.center;
+    let f = ray.origin - s.shape.center();
     let b = f.dot(ray.dir);
     let c = f.length_squared() - s.r2;
     if c > 0.0 && b > 0.0 && range.min >= 0.0 {
@@ -125,7 +125,7 @@ fn lean_sphere(s: &LeanSphere, ray: &Ray, range: TRange) -> f32 {
 }
 
 fn lean_plane(p: &LeanPlane, ray: &Ray, range: TRange) -> f32 {
-    let t = (p.d - p.shape.normal.dot(ray.origin)) / p.shape.normal.dot(ray.dir);
+    let t = (p.d - p.shape.normal().dot(ray.origin)) / p.shape.normal().dot(ray.dir);
     if range.surrounds(t) { t } else { f32::INFINITY }
 }
 
@@ -136,12 +136,12 @@ impl<const STEP: u8> Lean<'_, STEP> {
             match o.shape {
                 Shape::Sphere(shape) => spheres.push(LeanSphere {
                     shape,
-                    r2: shape.radius * shape.radius,
+                    r2: shape.radius() * shape.radius(),
                     object,
                 }),
                 Shape::Plane(shape) => planes.push(LeanPlane {
                     shape,
-                    d: shape.normal.dot(shape.point),
+                    d: shape.normal().dot(shape.point()),
                     object,
                 }),
             }
@@ -238,8 +238,8 @@ impl<const STEP: u8> Lean<'_, STEP> {
         }
         let point = ray.at(t);
         let normal = match self.scene.objects[object].shape {
-            Shape::Sphere(s) => (point - s.center) / s.radius,
-            Shape::Plane(p) => p.normal,
+            Shape::Sphere(s) => (point - s.center()) / s.radius(),
+            Shape::Plane(p) => p.normal(),
         };
         Hit {
             t,
@@ -373,7 +373,7 @@ impl Rays4 {
 }
 
 fn plane4(p: &LeanPlane, r: &Rays4, t_max: Vec4) -> (BVec4A, Vec4) {
-    let n = p.shape.normal;
+    let n = p.shape.normal();
     let n_dot_o = r.ox * n.x + r.oy * n.y + r.oz * n.z;
     let t = (Vec4::splat(p.d) - n_dot_o) / (r.dx * n.x + r.dy * n.y + r.dz * n.z);
     (r.in_range(t, t_max), t)
@@ -381,7 +381,7 @@ fn plane4(p: &LeanPlane, r: &Rays4, t_max: Vec4) -> (BVec4A, Vec4) {
 
 /// The lean sphere test on four lanes: the first root in range, where there is one.
 fn sphere4(s: &LeanSphere, r: &Rays4, t_max: Vec4) -> (BVec4A, Vec4) {
-    let c = s.shape.center;
+    let c = s.shape.center();
     let (fx, fy, fz) = (r.ox - c.x, r.oy - c.y, r.oz - c.z);
     let b = fx * r.dx + fy * r.dy + fz * r.dz;
     let (lx, ly, lz) = (fx - b * r.dx, fy - b * r.dy, fz - b * r.dz);

@@ -53,10 +53,11 @@ fn main() {
                 Vec3::new(0.0, 1.0, 6.0),
                 Vec3::new(0.0, 1.0, 0.0) + 2.5 * rng.dir() - Vec3::new(0.0, 1.0, 6.0),
             )
+            .unwrap()
         })
         .collect();
-    let sphere = Sphere::new(Vec3::new(0.0, 1.0, 0.0), 1.0);
-    let plane = Plane::new(Vec3::ZERO, Vec3::Y);
+    let sphere = Sphere::new(Vec3::new(0.0, 1.0, 0.0), 1.0).unwrap();
+    let plane = Plane::new(Vec3::ZERO, Vec3::Y).unwrap();
     let scene = scenes::lit_spheres();
     let normals: Vec<Vec3> = (0..N).map(|_| rng.dir()).collect();
     let dirs: Vec<Vec3> = (0..N)

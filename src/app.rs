@@ -95,6 +95,10 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(
         eprintln!("{}: the chapter declares no scene", chapter.name);
         return ExitCode::FAILURE;
     };
+    if let Err(reason) = scene.check() {
+        eprintln!("{}: the scene is unusable: {reason}", chapter.name);
+        return ExitCode::FAILURE;
+    }
     let camera = match Camera::new(&scene.camera, options.width, options.height) {
         Ok(c) => c,
         Err(e) => {

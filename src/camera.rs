@@ -34,7 +34,7 @@
 
 use glam::{DVec2, Vec3};
 
-use crate::ray::Ray;
+use crate::ray::{Ray, unit};
 
 /// Where the camera is and where it looks. Image size comes separately (it is a command-line
 /// option, the rest belongs to the scene).
@@ -65,6 +65,8 @@ impl CameraSettings {
 /// Why a camera could not be built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CameraError {
+    /// The eye's position is not finite.
+    BadPosition,
     /// The view direction is zero or not finite.
     BadDirection,
     /// `up` is zero, not finite, or parallel to the view direction: there is no "right".
@@ -78,6 +80,7 @@ pub enum CameraError {
 impl std::fmt::Display for CameraError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {
+            CameraError::BadPosition => "the camera's position is not finite",
             CameraError::BadDirection => "the view direction is zero or not finite",
             CameraError::UpParallelToDirection => {
                 "the up vector is zero or parallel to the view direction, so the camera has no right-hand side"
@@ -123,18 +126,15 @@ impl Camera {
         if !(fov > 0.0 && fov < 180.0) {
             return Err(CameraError::BadFieldOfView);
         }
-        let d = settings.direction;
-        if !d.is_finite() || d.length_squared() == 0.0 {
-            return Err(CameraError::BadDirection);
-        }
-        let up = settings.up;
-        if !up.is_finite() || up.length_squared() == 0.0 {
-            return Err(CameraError::UpParallelToDirection);
+        if !settings.position.is_finite() {
+            return Err(CameraError::BadPosition);
         }
         // ANCHOR: basis
-        // Forward, right and true up, from the view direction and the up hint.
-        let w = d.normalize();
-        let right = w.cross(up.normalize());
+        // Forward, right and true up, from the view direction and the up hint (each made
+        // unit length, or refused when it has no direction).
+        let w = unit(settings.direction).ok_or(CameraError::BadDirection)?;
+        let up = unit(settings.up).ok_or(CameraError::UpParallelToDirection)?;
+        let right = w.cross(up);
         if !(right.length() > PARALLEL_TOLERANCE) {
             return Err(CameraError::UpParallelToDirection);
         }
@@ -167,7 +167,12 @@ impl Camera {
         let s = (2.0 * x / self.width as f32 - 1.0) * self.half_width;
         let t = (1.0 - 2.0 * y / self.height as f32) * self.half_height;
         // From the eye through that point.
-        Ray::new(self.position, self.w + s * self.u + t * self.v)
+        // w + s·u + t·v is never shorter than 1 (u, v ⟂ w) and is finite for a valid camera,
+        // so it normalises directly.
+        Ray {
+            origin: self.position,
+            dir: (self.w + s * self.u + t * self.v).normalize(),
+        }
     }
     // ANCHOR_END: ray_at
 

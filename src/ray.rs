@@ -5,8 +5,10 @@ use glam::Vec3;
 /// A ray `r(t) = origin + t·dir`.
 ///
 /// `dir` must have unit length: the intersection routines rely on it (the stable sphere
-/// test sets `a = d·d = 1`). Build rays with [`Ray::new`], which normalises, when the
-/// direction is not already unit length.
+/// test sets `a = d·d = 1`). Build rays with [`Ray::new`], which checks and normalises.
+/// The fields are public so that the tracer can spawn rays whose direction it already
+/// knows to be unit length (a reflection, a refraction); a ray built by hand with a
+/// direction that is not is outside every routine's contract.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ray {
     pub origin: Vec3,
@@ -14,14 +16,77 @@ pub struct Ray {
     pub dir: Vec3,
 }
 
-impl Ray {
-    /// A ray from `origin` along `direction`, normalised here. A zero or non-finite direction
-    /// gives a non-finite `dir`, which every intersection routine reports as a miss.
-    pub fn new(origin: Vec3, direction: Vec3) -> Ray {
-        Ray {
-            origin,
-            dir: direction.normalize(),
+/// Why a ray or a shape could not be built.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum GeometryError {
+    /// A point (a ray's origin, a sphere's centre, a point on a plane) is not finite.
+    PointNotFinite,
+    /// A direction (a ray's, a plane's normal) is zero, too small to normalise accurately
+    /// (below `f32::MIN_POSITIVE` in every component), or not finite.
+    BadDirection,
+    /// A sphere's radius is not a positive finite number, or its square over- or underflows.
+    BadRadius(f32),
+    /// A sphere's radius is below the spacing of `f32` numbers at its centre, so that its
+    /// surface cannot be told from its centre.
+    RadiusBelowSpacing { radius: f32, spacing: f32 },
+}
+
+impl std::fmt::Display for GeometryError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            GeometryError::PointNotFinite => write!(f, "a point is not finite"),
+            GeometryError::BadDirection => write!(
+                f,
+                "a direction is zero, too small to normalise, or not finite"
+            ),
+            GeometryError::BadRadius(r) => write!(
+                f,
+                "the radius {r} is not a positive number whose square f32 can hold (1.1e-19 to 1.8e19)"
+            ),
+            GeometryError::RadiusBelowSpacing { radius, spacing } => write!(
+                f,
+                "the radius {radius} is below the spacing of f32 numbers at the centre ({spacing}): \
+                 move the sphere nearer the origin or make it larger"
+            ),
         }
+    }
+}
+
+impl std::error::Error for GeometryError {}
+
+/// `v` scaled to unit length, or `None` when it has no direction: zero, every component
+/// below `f32::MIN_POSITIVE` (too few bits left to normalise accurately), or not finite.
+///
+/// Where `|v|²` would overflow (a finite `v` longer than about 1.8e19) or underflow (shorter
+/// than about 1e-19), `v` is first divided by its largest component: unscaled, both give a
+/// zero or NaN direction, or one that is not of unit length.
+pub fn unit(v: Vec3) -> Option<Vec3> {
+    if !v.is_finite() {
+        return None;
+    }
+    // The usual case, |v|² a normal f32: plain normalisation (so that ordinary directions
+    // come out bit for bit as `normalize` gives them).
+    let length_squared = v.length_squared();
+    if (f32::MIN_POSITIVE..f32::INFINITY).contains(&length_squared) {
+        return Some(v.normalize());
+    }
+    let largest = v.abs().max_element();
+    if !(largest >= f32::MIN_POSITIVE && largest.is_finite()) {
+        return None;
+    }
+    let scaled = v / largest;
+    Some(scaled / scaled.length())
+}
+
+impl Ray {
+    /// A ray from `origin` along `direction`, normalised here ([`unit`]); refused when the
+    /// origin is not finite or the direction has none.
+    pub fn new(origin: Vec3, direction: Vec3) -> Result<Ray, GeometryError> {
+        if !origin.is_finite() {
+            return Err(GeometryError::PointNotFinite);
+        }
+        let dir = unit(direction).ok_or(GeometryError::BadDirection)?;
+        Ok(Ray { origin, dir })
     }
 
     /// The point `o + t·d`.
@@ -95,8 +160,48 @@ mod tests {
 
     #[test]
     fn ray_new_normalises_the_direction() {
-        let r = Ray::new(Vec3::ZERO, Vec3::new(0.0, 3.0, 4.0));
+        let r = Ray::new(Vec3::ZERO, Vec3::new(0.0, 3.0, 4.0)).unwrap();
         assert!((r.dir.length() - 1.0).abs() < 1e-7);
         assert_eq!(r.at(5.0), Vec3::new(0.0, 3.0, 4.0));
+    }
+
+    #[test]
+    fn directions_of_any_finite_length_normalise_to_unit_length() {
+        // Unscaled, |d|² overflows to ∞ above about 1.8e19 (and normalize gives a zero
+        // vector), and underflows below about 1e-19 (giving a length off by 2.6e-6 at 1e-20,
+        // and NaN at 1e-23). Scaled by the largest component first, every length from
+        // f32::MIN_POSITIVE to f32::MAX gives a unit vector: within 2 ulps of 1 (the few
+        // roundings of the scaled length and the division).
+        for exponent in -37..=38 {
+            let d = Vec3::new(0.0, -0.6, -0.8) * 10f32.powi(exponent);
+            let r = Ray::new(Vec3::new(0.1, 0.2, 0.3), d)
+                .unwrap_or_else(|e| panic!("length 1e{exponent} is a direction: {e}"));
+            assert!(
+                (r.dir.length() - 1.0).abs() <= 2.0 * f32::EPSILON,
+                "length 1e{exponent}: |dir| = {}",
+                r.dir.length()
+            );
+            assert!((r.dir - Vec3::new(0.0, -0.6, -0.8)).abs().max_element() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn rays_without_a_direction_or_origin_are_refused() {
+        for d in [
+            Vec3::ZERO,
+            Vec3::splat(1e-40),
+            Vec3::new(f32::NAN, 0.0, 1.0),
+            Vec3::new(f32::INFINITY, 0.0, 0.0),
+        ] {
+            assert_eq!(
+                Ray::new(Vec3::ZERO, d),
+                Err(GeometryError::BadDirection),
+                "direction {d} has no usable direction"
+            );
+        }
+        assert_eq!(
+            Ray::new(Vec3::new(f32::NAN, 0.0, 0.0), Vec3::X),
+            Err(GeometryError::PointNotFinite)
+        );
     }
 }

@@ -66,7 +66,8 @@ pub mod index {
 // ANCHOR: refract
 /// The refracted direction of the unit direction `i` at a surface with unit normal `n`
 /// facing the incoming ray (`n·i ≤ 0`), with `eta = η₁/η₂`; `None` on total internal
-/// reflection.
+/// reflection, and for an `eta` outside its domain (a positive finite number), where no
+/// refracted ray exists.
 pub fn refract(i: Vec3, n: Vec3, eta: f32) -> Option<Vec3> {
     // c₁ = cos θ₁ = −n·i.
     let c1 = -n.dot(i);
@@ -100,9 +101,12 @@ pub fn interface(
 /// `1 − c₁²` is never formed: for a grazing ray `c₁²` is tiny, rounding `1 − c₁²` drops its
 /// low bits, and subtracting from 1 then leaves little but rounding error. At η = 1 the
 /// rearranged form is `c₁²` itself. `None` when the radicand is negative (total internal
-/// reflection) or NaN. (The TIR radicand lives here only: `refract`, `fresnel_exact` and
-/// `schlick` all call this.)
+/// reflection) or NaN, and when `eta` is not a positive finite number. (The TIR radicand
+/// lives here only: `refract`, `fresnel_exact` and `schlick` all call this.)
 pub fn cos_transmitted(cos_i: f32, eta: f32) -> Option<f32> {
+    if !(eta > 0.0 && eta < f32::INFINITY) {
+        return None; // no medium has a zero, negative or infinite index
+    }
     let k = (1.0 - eta) * (1.0 + eta) + (eta * cos_i) * (eta * cos_i);
     if !(k >= 0.0) {
         return None; // total internal reflection (or NaN input)
@@ -121,7 +125,18 @@ pub fn cos_transmitted(cos_i: f32, eta: f32) -> Option<f32> {
 /// ```
 ///
 /// (divided through by η₂). 1 on total internal reflection. `T = 1 − R`.
+///
+/// Defined everywhere, never NaN: at η = 1 there is no interface and `R = 0` at every angle
+/// (the formula is 0/0 at grazing incidence, and `(η·c₁)²` underflows below `c₁ ≈ 1e-22`);
+/// `cos_i` is clamped to `[0, 1]`; and outside the domain — `cos_i` NaN, `eta` not a positive
+/// finite number — `R = 1`: all of the light is reflected, as [`schlick`] says too.
 pub fn fresnel_exact(cos_i: f32, eta: f32) -> f32 {
+    let Some(cos_i) = fresnel_cosine(cos_i, eta) else {
+        return 1.0;
+    };
+    if eta == 1.0 {
+        return 0.0;
+    }
     let Some(cos_t) = cos_transmitted(cos_i, eta) else {
         return 1.0;
     };
@@ -135,7 +150,17 @@ pub fn fresnel_exact(cos_i: f32, eta: f32) -> f32 {
 /// Schlick's approximation of [`fresnel_exact`]: `R₀ + (1 − R₀)(1 − cos θ)⁵` with
 /// `R₀ = ((1 − η)/(1 + η))²`. θ is the angle on the side of the *lower* index (the
 /// refracted angle when leaving a denser medium); 1 on total internal reflection.
+///
+/// Its domain and its answers outside it are [`fresnel_exact`]'s: 0 at η = 1 (where
+/// Schlick's formula would still give `(1 − cos θ)⁵`), `cos_i` clamped to `[0, 1]`, and 1
+/// for a NaN cosine or an `eta` that is not a positive finite number.
 pub fn schlick(cos_i: f32, eta: f32) -> f32 {
+    let Some(cos_i) = fresnel_cosine(cos_i, eta) else {
+        return 1.0;
+    };
+    if eta == 1.0 {
+        return 0.0;
+    }
     let r0 = ((1.0 - eta) / (1.0 + eta)).powi(2);
     let cos = if eta > 1.0 {
         // Leaving the denser medium: use the angle outside, or TIR.
@@ -149,6 +174,16 @@ pub fn schlick(cos_i: f32, eta: f32) -> f32 {
     r0 + (1.0 - r0) * (1.0 - cos).powi(5)
 }
 // ANCHOR_END: schlick
+
+/// The cosine both Fresnel formulas work with: `cos_i` clamped to `[0, 1]` (rounding can
+/// take `−n·d` a hair past 1; a negative cosine is a ray on the wrong side, taken as
+/// grazing); `None` outside the domain (a NaN cosine, `eta` not a positive finite number).
+fn fresnel_cosine(cos_i: f32, eta: f32) -> Option<f32> {
+    if cos_i.is_nan() || !(eta > 0.0 && eta < f32::INFINITY) {
+        return None;
+    }
+    Some(cos_i.clamp(0.0, 1.0))
+}
 
 /// Which Fresnel formula the tracer uses.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

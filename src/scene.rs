@@ -4,7 +4,7 @@ use glam::Vec3;
 
 use crate::camera::CameraSettings;
 use crate::intersection::{Hit, Shape, SphereFormula};
-use crate::ray::{Ray, TRange};
+use crate::ray::{GeometryError, Ray, TRange};
 use crate::refraction::{Fresnel, Split, index, interface, split};
 
 /// What an object looks like: its colour, the weights of the Phong terms (chapter 3), how
@@ -124,6 +124,46 @@ impl Material {
         }
     }
 
+    /// Refuses, with the reason, what the tracer cannot shade: a colour, weight or exponent
+    /// that is negative or not finite, or an index of refraction that is not a positive
+    /// finite number.
+    pub fn check(&self) -> Result<(), String> {
+        let colours = [
+            ("colour", self.color),
+            ("reflectance", self.reflectance),
+            ("transmission", self.transmission),
+        ];
+        let checker = self.checker.map(|c| ("checker colour", c.other));
+        for (what, c) in colours.into_iter().chain(checker) {
+            if !(c.is_finite() && c.min_element() >= 0.0) {
+                return Err(format!("the {what} {c} is not finite and non-negative"));
+            }
+        }
+        let size = self.checker.map(|c| ("checker size", c.size));
+        let numbers = [
+            ("ambient weight", self.ambient),
+            ("diffuse weight", self.diffuse),
+            ("specular weight", self.specular),
+            ("shininess", self.shininess),
+        ];
+        for (what, x) in numbers.into_iter().chain(size) {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(format!("the {what} {x} is not finite and non-negative"));
+            }
+        }
+        if self.checker.is_some_and(|c| !(c.size > 0.0)) {
+            return Err("the checker size must be positive".to_string());
+        }
+        for (what, n) in [("index", self.ior), ("outside index", self.outside_ior)] {
+            if !(n > 0.0 && n.is_finite()) {
+                return Err(format!(
+                    "the {what} of refraction {n} is not a positive number"
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// How light splits where a ray of unit direction `d` meets this material at `hit`
     /// (chapter 6): an opaque material keeps its mirror colour and spawns no refracted ray;
     /// one that lets light through is split by Fresnel, on the side the ray crosses from.
@@ -197,6 +237,19 @@ impl Sky {
     }
 }
 
+/// Refuses a light the tracer cannot use: a position that is not finite, a colour that is
+/// not finite and non-negative.
+fn check_light(light: &Light) -> Result<(), String> {
+    let (p, c) = (light.position(), light.color());
+    if !p.is_finite() {
+        return Err(format!("the position {p} is not finite"));
+    }
+    if !(c.is_finite() && c.min_element() >= 0.0) {
+        return Err(format!("the colour {c} is not finite and non-negative"));
+    }
+    Ok(())
+}
+
 /// One thing in the scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Object {
@@ -222,6 +275,9 @@ pub struct Scene {
     /// Which pixel line the scene's diagram cuts along: the probe's row (default) or its
     /// column (for a scene whose story is vertical, like looking up through water).
     pub diagram_cut: DiagramCut,
+    /// What [`Scene::with`] and [`Scene::with_light`] refused, with the reasons; the runner
+    /// will not render a scene that refused anything ([`Scene::check`]).
+    pub refused: Vec<String>,
 }
 
 /// See [`Scene::diagram_cut`].
@@ -243,17 +299,61 @@ impl Scene {
             sky: Sky::Uniform(sky),
             sphere_formula: SphereFormula::default(),
             diagram_cut: DiagramCut::default(),
+            refused: Vec::new(),
         }
     }
 
-    /// Adds an object; returns `self` so scenes read as a list.
-    pub fn with(mut self, name: &str, shape: Shape, material: Material) -> Scene {
-        self.objects.push(Object {
-            name: name.to_string(),
-            shape,
-            material,
-        });
+    /// Adds an object; returns `self` so scenes read as a list. A shape its constructor
+    /// refused (`Shape::sphere`, `Shape::plane`), or a material [`Material::check`] refuses,
+    /// is left out and the reason kept in [`Scene::refused`].
+    pub fn with(
+        mut self,
+        name: &str,
+        shape: impl Into<Result<Shape, GeometryError>>,
+        material: Material,
+    ) -> Scene {
+        match (shape.into(), material.check()) {
+            (Ok(shape), Ok(())) => self.objects.push(Object {
+                name: name.to_string(),
+                shape,
+                material,
+            }),
+            (Err(e), _) => self.refused.push(format!("object \"{name}\": {e}")),
+            (_, Err(e)) => self.refused.push(format!("object \"{name}\": {e}")),
+        }
         self
+    }
+
+    /// Whether the scene can be traced: nothing was refused while it was built, and every
+    /// material and light (whose fields are public, and may have changed since) is still
+    /// one the tracer can shade. The reasons, one line, when not.
+    pub fn check(&self) -> Result<(), String> {
+        let mut reasons = self.refused.clone();
+        for o in &self.objects {
+            if let Err(e) = o.material.check() {
+                reasons.push(format!("object \"{}\": {e}", o.name));
+            }
+        }
+        for (i, light) in self.lights.iter().enumerate() {
+            if let Err(e) = check_light(light) {
+                reasons.push(format!("light {i}: {e}"));
+            }
+        }
+        if !(self.ambient.is_finite() && self.ambient.min_element() >= 0.0) {
+            reasons.push(format!(
+                "the ambient light {} is not finite and non-negative",
+                self.ambient
+            ));
+        }
+        let Sky::Uniform(sky) = self.sky;
+        if !(sky.is_finite() && sky.min_element() >= 0.0) {
+            reasons.push(format!("the sky {sky} is not finite and non-negative"));
+        }
+        if reasons.is_empty() {
+            Ok(())
+        } else {
+            Err(reasons.join("; "))
+        }
     }
 
     /// The same scene `scale` times larger and moved by `offset`: every shape, light and the
@@ -261,17 +361,13 @@ impl Scene {
     /// numbers grow (for testing the ray offsets at other scales).
     pub fn scaled_and_moved(mut self, scale: f32, offset: Vec3) -> Scene {
         let map = |p: Vec3| p * scale + offset;
-        for object in &mut self.objects {
-            match &mut object.shape {
-                Shape::Sphere(s) => {
-                    s.center = map(s.center);
-                    s.radius *= scale;
-                }
-                Shape::Plane(p) => p.point = map(p.point),
-            }
+        let objects = std::mem::take(&mut self.objects);
+        for mut object in objects {
             if let Some(c) = &mut object.material.checker {
                 c.size *= scale;
             }
+            let shape = object.shape.scaled_and_moved(scale, offset);
+            self = self.with(&object.name, shape, object.material);
         }
         for light in &mut self.lights {
             match light {

@@ -4,7 +4,7 @@
 use glam::Vec3;
 
 use crate::camera::CameraSettings;
-use crate::intersection::{Plane, Shape, Sphere};
+use crate::intersection::Shape;
 use crate::scene::{Material, Scene};
 
 /// Three spheres on a floor, seen from a level camera 6 units back.
@@ -17,22 +17,22 @@ pub fn three_spheres() -> Scene {
     Scene::new(camera, Vec3::new(0.62, 0.74, 0.92))
         .with(
             "floor",
-            Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+            Shape::plane(Vec3::ZERO, Vec3::Y),
             Material::matte(Vec3::splat(0.55)),
         )
         .with(
             "red sphere",
-            Shape::Sphere(Sphere::new(Vec3::new(-2.0, 1.0, 0.0), 1.0)),
+            Shape::sphere(Vec3::new(-2.0, 1.0, 0.0), 1.0),
             Material::matte(Vec3::new(0.80, 0.18, 0.12)),
         )
         .with(
             "green sphere",
-            Shape::Sphere(Sphere::new(Vec3::new(0.4, 1.0, -2.5), 1.0)),
+            Shape::sphere(Vec3::new(0.4, 1.0, -2.5), 1.0),
             Material::matte(Vec3::new(0.15, 0.62, 0.25)),
         )
         .with(
             "blue sphere",
-            Shape::Sphere(Sphere::new(Vec3::new(2.0, 0.7, 1.5), 0.7)),
+            Shape::sphere(Vec3::new(2.0, 0.7, 1.5), 0.7),
             Material::matte(Vec3::new(0.15, 0.35, 0.85)),
         )
 }
@@ -61,38 +61,38 @@ pub fn mirrors() -> Scene {
     Scene::new(camera, Vec3::new(0.62, 0.74, 0.92))
         .with(
             "floor",
-            Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+            Shape::plane(Vec3::ZERO, Vec3::Y),
             Material::matte(Vec3::splat(0.75)).checkered(Vec3::splat(0.18), 1.0),
         )
         // A wall across the far end, so that the corridor between the mirrors ends.
         .with(
             "back wall",
-            Shape::Plane(Plane::new(Vec3::new(0.0, 0.0, -12.0), Vec3::Z)),
+            Shape::plane(Vec3::new(0.0, 0.0, -12.0), Vec3::Z),
             Material::matte(Vec3::new(0.75, 0.72, 0.62)),
         )
         .with(
             "left mirror",
-            Shape::Plane(Plane::new(Vec3::new(-3.5, 0.0, 0.0), Vec3::X)),
+            Shape::plane(Vec3::new(-3.5, 0.0, 0.0), Vec3::X),
             Material::mirror(Vec3::splat(0.85)),
         )
         .with(
             "right mirror",
-            Shape::Plane(Plane::new(Vec3::new(3.5, 0.0, 0.0), -Vec3::X)),
+            Shape::plane(Vec3::new(3.5, 0.0, 0.0), -Vec3::X),
             Material::mirror(Vec3::splat(0.85)),
         )
         .with(
             "chrome sphere",
-            Shape::Sphere(Sphere::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+            Shape::sphere(Vec3::new(0.0, 1.0, 0.0), 1.0),
             Material::mirror(Vec3::splat(0.8)),
         )
         .with(
             "red sphere",
-            Shape::Sphere(Sphere::new(Vec3::new(-1.9, 1.0, -1.5), 0.75)),
+            Shape::sphere(Vec3::new(-1.9, 1.0, -1.5), 0.75),
             Material::plastic(Vec3::new(0.80, 0.18, 0.12)).with_shininess(60.0),
         )
         .with(
             "blue sphere",
-            Shape::Sphere(Sphere::new(Vec3::new(1.8, 1.0, 1.6), 0.6)),
+            Shape::sphere(Vec3::new(1.8, 1.0, 1.6), 0.6),
             Material::plastic(Vec3::new(0.15, 0.35, 0.85)).with_shininess(60.0),
         )
         .with_light(Vec3::new(-1.5, 6.0, 5.0), Vec3::new(0.9, 0.85, 0.75))
@@ -108,27 +108,27 @@ pub fn glass() -> Scene {
     Scene::new(camera, Vec3::new(0.62, 0.74, 0.92))
         .with(
             "floor",
-            Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+            Shape::plane(Vec3::ZERO, Vec3::Y),
             Material::matte(Vec3::splat(0.8)).checkered(Vec3::new(0.55, 0.12, 0.10), 0.75),
         )
         .with(
             "water sphere",
-            Shape::Sphere(Sphere::new(Vec3::new(-2.4, 1.0, -0.5), 1.0)),
+            Shape::sphere(Vec3::new(-2.4, 1.0, -0.5), 1.0),
             Material::dielectric(index::WATER),
         )
         .with(
             "glass sphere",
-            Shape::Sphere(Sphere::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+            Shape::sphere(Vec3::new(0.0, 1.0, 0.0), 1.0),
             Material::dielectric(index::GLASS),
         )
         .with(
             "diamond sphere",
-            Shape::Sphere(Sphere::new(Vec3::new(2.4, 1.0, -0.5), 1.0)),
+            Shape::sphere(Vec3::new(2.4, 1.0, -0.5), 1.0),
             Material::dielectric(index::DIAMOND),
         )
         .with(
             "green sphere",
-            Shape::Sphere(Sphere::new(Vec3::new(0.6, 0.6, -4.0), 0.6)),
+            Shape::sphere(Vec3::new(0.6, 0.6, -4.0), 0.6),
             Material::plastic(Vec3::new(0.15, 0.62, 0.25)).with_shininess(60.0),
         )
         .with_light(Vec3::new(-4.0, 7.0, 6.0), Vec3::splat(0.9))
@@ -147,18 +147,18 @@ pub fn underwater() -> Scene {
     let mut scene = Scene::new(camera, Vec3::new(0.55, 0.72, 0.95))
         .with(
             "water surface",
-            Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+            Shape::plane(Vec3::ZERO, Vec3::Y),
             Material::dielectric(index::WATER),
         )
         .with(
             "pool floor",
-            Shape::Plane(Plane::new(Vec3::new(0.0, -4.0, 0.0), Vec3::Y)),
+            Shape::plane(Vec3::new(0.0, -4.0, 0.0), Vec3::Y),
             Material::matte(Vec3::new(0.85, 0.85, 0.75))
                 .checkered(Vec3::new(0.10, 0.35, 0.45), 1.0),
         )
         .with(
             "red ball above",
-            Shape::Sphere(Sphere::new(Vec3::new(0.0, 2.5, -1.5), 0.8)),
+            Shape::sphere(Vec3::new(0.0, 2.5, -1.5), 0.8),
             Material::plastic(Vec3::new(0.80, 0.18, 0.12)).with_shininess(60.0),
         )
         // A lamp under water lights the pool; the sun above lights the ball. (Shadow rays
@@ -190,17 +190,17 @@ pub fn mirrored_sphere() -> Scene {
     Scene::new(camera, Vec3::ZERO)
         .with(
             "mirrored sphere",
-            Shape::Sphere(Sphere::new(Vec3::ZERO, 6.0)),
+            Shape::sphere(Vec3::ZERO, 6.0),
             Material::mirror(Vec3::splat(0.9)),
         )
         .with(
             "red ball",
-            Shape::Sphere(Sphere::new(Vec3::new(-1.5, -0.5, 0.0), 1.0)),
+            Shape::sphere(Vec3::new(-1.5, -0.5, 0.0), 1.0),
             Material::plastic(Vec3::new(0.8, 0.18, 0.12)).with_shininess(60.0),
         )
         .with(
             "blue ball",
-            Shape::Sphere(Sphere::new(Vec3::new(1.6, 0.4, -1.0), 0.8)),
+            Shape::sphere(Vec3::new(1.6, 0.4, -1.0), 0.8),
             Material::plastic(Vec3::new(0.15, 0.35, 0.85)).with_shininess(60.0),
         )
         .with_light(Vec3::new(0.0, 3.0, 2.0), Vec3::splat(0.9))
@@ -214,7 +214,7 @@ pub fn nested_glass() -> Scene {
     let camera = CameraSettings::look_at(Vec3::new(0.0, 1.6, 6.0), Vec3::new(0.0, 1.6, 0.0), 40.0);
     let mut scene = Scene::new(camera, Vec3::new(0.62, 0.74, 0.92)).with(
         "floor",
-        Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+        Shape::plane(Vec3::ZERO, Vec3::Y),
         Material::matte(Vec3::splat(0.8)).checkered(Vec3::new(0.55, 0.12, 0.10), 0.5),
     );
     for (name, r) in [
@@ -224,7 +224,7 @@ pub fn nested_glass() -> Scene {
     ] {
         scene = scene.with(
             name,
-            Shape::Sphere(Sphere::new(Vec3::new(0.0, 1.6, 0.0), r)),
+            Shape::sphere(Vec3::new(0.0, 1.6, 0.0), r),
             Material::dielectric(index::GLASS),
         );
     }

@@ -18,7 +18,7 @@ const EXE: &str = env!("CARGO_BIN_EXE_ch02_intersection");
 const BOTH: [SphereFormula; 2] = [SphereFormula::Stable, SphereFormula::Textbook];
 
 fn ray(o: [f32; 3], d: [f32; 3]) -> Ray {
-    Ray::new(Vec3::from(o), Vec3::from(d))
+    Ray::new(Vec3::from(o), Vec3::from(d)).unwrap()
 }
 
 /// A hit as these tests look at it: where, and the outward normal there.
@@ -37,7 +37,7 @@ trait Intersect {
 impl Intersect for Sphere {
     fn intersect(&self, r: &Ray, range: TRange, formula: SphereFormula) -> Option<ShapeHit> {
         let t = self.hit_t(r, range, formula)?;
-        let normal = self.surface_at(r.at(t)).normal;
+        let normal = self.surface_at(r.at(t), r.dir).normal;
         Some(ShapeHit { t, normal })
     }
 }
@@ -51,7 +51,7 @@ impl Intersect for Plane {
 }
 
 fn unit_sphere_at(z: f32) -> Sphere {
-    Sphere::new(Vec3::new(0.0, 0.0, z), 1.0)
+    Sphere::new(Vec3::new(0.0, 0.0, z), 1.0).unwrap()
 }
 
 #[test]
@@ -153,7 +153,7 @@ fn a_sphere_behind_the_ray_is_not_hit() {
 
 #[test]
 fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
-    let floor = Plane::new(Vec3::ZERO, Vec3::Y);
+    let floor = Plane::new(Vec3::ZERO, Vec3::Y).unwrap();
     // From height 2 at 30° below the horizon: t = 2 / sin 30° = 4. Tolerance 1e-6.
     let (s, c) = (30f32.to_radians().sin(), 30f32.to_radians().cos());
     let hit = floor
@@ -224,9 +224,13 @@ fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
 
 #[test]
 fn non_finite_rays_never_hit() {
+    // Ray::new refuses these directions; a ray built by hand with one (outside every
+    // routine's contract) must still hit nothing rather than report a NaN hit.
     let scene = whitted::scenes::three_spheres();
     for dir in [Vec3::NAN, Vec3::ZERO, Vec3::new(f32::INFINITY, 0.0, 0.0)] {
-        let r = Ray::new(Vec3::new(0.0, 1.0, 6.0), dir);
+        let origin = Vec3::new(0.0, 1.0, 6.0);
+        assert!(Ray::new(origin, dir).is_err(), "Ray::new must refuse {dir}");
+        let r = Ray { origin, dir };
         assert_eq!(
             scene.closest_hit(&r, TRange::FORWARD),
             None,
@@ -252,7 +256,7 @@ fn the_closest_hit_wins_whatever_the_order_of_the_objects() {
         for k in 0..3 {
             let s = spheres[(k + rotation) % 3];
             scene = scene.with(
-                &format!("z{}", s.center.z),
+                &format!("z{}", s.center().z),
                 Shape::Sphere(s),
                 Material::matte(Vec3::ONE),
             );
@@ -275,8 +279,8 @@ fn oracle(s: &Sphere, r: &Ray) -> Option<f64> {
     let (o, d, c, rad) = (
         r.origin.as_dvec3(),
         r.dir.as_dvec3(),
-        s.center.as_dvec3(),
-        f64::from(s.radius),
+        s.center().as_dvec3(),
+        f64::from(s.radius()),
     );
     let f = o - c;
     let (a, b) = (d.dot(d), f.dot(d));
@@ -294,7 +298,7 @@ fn oracle(s: &Sphere, r: &Ray) -> Option<f64> {
 /// impact parameters uniform in [0, 1.3) (so about 3 in 4 hit), around a random axis.
 fn rays_at_a_far_sphere(distance: f64, n: usize, seed: u64) -> (Sphere, Vec<Ray>) {
     let center = DVec3::new(0.3, -0.2, -1.0).normalize() * distance;
-    let sphere = Sphere::new(center.as_vec3(), 1.0);
+    let sphere = Sphere::new(center.as_vec3(), 1.0).unwrap();
     let mut rng = Rng(seed);
     let axis = center.normalize();
     let side = axis.cross(DVec3::Y).normalize();
@@ -303,7 +307,7 @@ fn rays_at_a_far_sphere(distance: f64, n: usize, seed: u64) -> (Sphere, Vec<Ray>
         .map(|_| {
             let (b, phi) = (rng.range(0.0, 1.3), rng.range(0.0, std::f64::consts::TAU));
             let target = center + (side * phi.cos() + up * phi.sin()) * b;
-            Ray::new(Vec3::ZERO, target.as_vec3())
+            Ray::new(Vec3::ZERO, target.as_vec3()).unwrap()
         })
         .collect();
     (sphere, rays)
@@ -314,9 +318,12 @@ fn rays_at_a_far_sphere(distance: f64, n: usize, seed: u64) -> (Sphere, Vec<Ray>
 /// known only to a few ε·|f|: a ray whose true closest approach is within 8ε·|f| of r is in
 /// that band, whatever the formula.
 fn undecidable_in_f32(s: &Sphere, r: &Ray) -> bool {
-    let (f, d) = (r.origin.as_dvec3() - s.center.as_dvec3(), r.dir.as_dvec3());
+    let (f, d) = (
+        r.origin.as_dvec3() - s.center().as_dvec3(),
+        r.dir.as_dvec3(),
+    );
     let closest = f.cross(d).length() / d.length();
-    (closest - f64::from(s.radius)).abs() < 8.0 * f64::from(f32::EPSILON) * f.length()
+    (closest - f64::from(s.radius())).abs() < 8.0 * f64::from(f32::EPSILON) * f.length()
 }
 
 /// For one formula: how many rays (outside the undecidable band) get hit-or-miss wrong
@@ -389,14 +396,14 @@ fn grazing_rays_just_outside_the_sphere_miss() {
     // Hard case (docs/numerics.md): rays that pass a unit sphere at 1 + 1e-6 from its centre, starting 10
     // away. They miss; the oracle confirms it for the rounded f32 inputs. The stable form
     // computes the closest approach directly and must report no hit at all.
-    let sphere = Sphere::new(Vec3::ZERO, 1.0);
+    let sphere = Sphere::new(Vec3::ZERO, 1.0).unwrap();
     let mut rng = Rng(7);
     let (mut n, mut stable_hits, mut textbook_hits) = (0, 0, 0);
     for _ in 0..10_000 {
         let toward = rng.unit_vector();
         let side = toward.any_orthonormal_vector();
         let start = -toward * 10.0 + side * (1.0 + 1e-6);
-        let r = Ray::new(start.as_vec3(), toward.as_vec3());
+        let r = Ray::new(start.as_vec3(), toward.as_vec3()).unwrap();
         if oracle(&sphere, &r).is_some() {
             continue; // rounding to f32 moved this one inside; not a grazing miss any more
         }
@@ -439,14 +446,15 @@ fn a_camera_just_above_a_huge_sphere_gets_t_right() {
     // stable form computes c in f64. Looking 2° to 85° below the horizon, the relative
     // error in t must stay below 1e-4: near the horizon the f32 discriminant
     // r² − |f − (f·d)d|² still loses a few digits (ulp 1024 out of Δ ≈ 3e6 at 2°).
-    let sphere = Sphere::new(Vec3::new(0.0, -1e5, 0.0), 1e5);
+    let sphere = Sphere::new(Vec3::new(0.0, -1e5, 0.0), 1e5).unwrap();
     let (mut worst, mut worst_textbook) = (0.0f64, 0.0f64);
     for k in 0..=83 {
         let below = (2.0 + f64::from(k)).to_radians();
         let r = Ray::new(
             Vec3::new(0.0, 1.0, 0.0),
             DVec3::new(below.cos(), -below.sin(), 0.0).as_vec3(),
-        );
+        )
+        .unwrap();
         let t = oracle(&sphere, &r).expect("looking down at the sphere must hit it");
         let got = sphere
             .intersect(&r, TRange::FORWARD, SphereFormula::Stable)
@@ -480,17 +488,17 @@ fn sphere_hit_points_lie_on_the_sphere() {
         let center = rng.unit_vector() * 10f64.powf(rng.range(0.0, 4.0));
         let origin = center + rng.unit_vector() * radius * rng.range(1.01, 50.0);
         let aim = center + rng.unit_vector() * radius * rng.range(0.0, 0.99);
-        let sphere = Sphere::new(center.as_vec3(), radius as f32);
-        let r = Ray::new(origin.as_vec3(), (aim - origin).as_vec3());
+        let sphere = Sphere::new(center.as_vec3(), radius as f32).unwrap();
+        let r = Ray::new(origin.as_vec3(), (aim - origin).as_vec3()).unwrap();
         let Some(h) = sphere.intersect(&r, TRange::FORWARD, SphereFormula::Stable) else {
             continue;
         };
         checked += 1;
         let p = r.at(h.t).as_dvec3();
-        let c = sphere.center.as_dvec3();
-        let residual = ((p - c).length() - f64::from(sphere.radius)).abs();
+        let c = sphere.center().as_dvec3();
+        let residual = ((p - c).length() - f64::from(sphere.radius())).abs();
         let eps = f64::from(f32::EPSILON);
-        let bound = 8.0 * eps * ((r.origin.as_dvec3() - c).length() + f64::from(sphere.radius))
+        let bound = 8.0 * eps * ((r.origin.as_dvec3() - c).length() + f64::from(sphere.radius()))
             + eps * p.length();
         assert!(
             residual <= bound,
@@ -526,4 +534,88 @@ fn image_and_diagram_match_the_references() {
     let (out, diagram, _) = render_chapter(EXE, "ch02_images", &[]);
     assert_matches_reference(&out, "ch02_intersection", IMAGE_TOLERANCE);
     assert_matches_reference(&diagram, "ch02_intersection-diagram", IMAGE_TOLERANCE);
+}
+
+/// Both roots, in `f64`, of the line the `f32` ray really is (its `d` is unit length only to
+/// about 6e-8, so `a = d·d` is kept): the closest-approach form with `|f × d|²`. In `f64` it cancels
+/// too, but only by `1e-16·r²/Δ`: for the chords below `Δ` is never under about `1e-7·r²`
+/// (the `f32` origin sits up to half an ulp off the sphere, and that alone makes
+/// `|f·f − r²|` about `1e-7·r²`), so the oracle is good to about 1e-9 relative, far inside
+/// the 2-ulp tolerance it checks.
+fn oracle_roots(s: &Sphere, r: &Ray) -> Option<(f64, f64)> {
+    let (f, d) = (
+        r.origin.as_dvec3() - s.center().as_dvec3(),
+        r.dir.as_dvec3(),
+    );
+    let (rad, a) = (f64::from(s.radius()), d.dot(d));
+    let disc = a * rad * rad - f.cross(d).length_squared();
+    if disc < 0.0 {
+        return None;
+    }
+    let b = f.dot(d);
+    let q = -(b + disc.sqrt().copysign(b));
+    let (t0, t1) = ((f.length_squared() - rad * rad) / q, q / a);
+    Some((t0.min(t1), t0.max(t1)))
+}
+
+#[test]
+fn chords_from_the_surface_keep_their_digits() {
+    // Hard case (docs/numerics.md, "Ray–sphere: chords from the surface"). A refracted or
+    // internally reflected ray starts on the sphere. From a random point of a random sphere
+    // (radius 1e-3 to 1e3, centre up to 1e4 away, as f32: c + r·n), a ray goes into the
+    // sphere at angle θ to the tangent plane; its far root is the chord, about 2r·sin θ.
+    // The closest-approach form cancels there (Δ = r² sin² θ from two numbers near r²);
+    // the tracer's form from the surface must stay within 2 ulps (2ε relative: the f64
+    // work is exact to about 1e-9, then one rounding to f32) of the f64 oracle, down to
+    // θ = 1e-6. The table keeps the worst relative error of each form at each angle.
+    let mut rng = Rng(23);
+    let mut table = String::from(
+        "theta    closest approach   from the surface   (worst relative error of t1)\n",
+    );
+    for exponent in 1..=6 {
+        let theta = 10f64.powi(-exponent);
+        let (mut worst_closest, mut worst_surface, mut checked) = (0.0f64, 0.0f64, 0);
+        for _ in 0..2000 {
+            let radius = 10f64.powf(rng.range(-3.0, 3.0));
+            let center = rng.unit_vector() * 10f64.powf(rng.range(0.0, 4.0));
+            let Ok(sphere) = Sphere::new(center.as_vec3(), radius as f32) else {
+                continue; // smaller than the f32 spacing at its centre: refused
+            };
+            let n = rng.unit_vector();
+            let tangent = n.any_orthonormal_vector();
+            let origin = sphere.center() + (n * radius).as_vec3();
+            let dir = (tangent * theta.cos() - n * theta.sin()).as_vec3();
+            let r = Ray::new(origin, dir).unwrap();
+            let Some((_, far)) = oracle_roots(&sphere, &r) else {
+                continue; // the rounded origin is outside and the line misses
+            };
+            if far <= 0.0 {
+                continue;
+            }
+            checked += 1;
+            let error =
+                |t: Option<(f32, f32)>| t.map_or(1.0, |(_, t1)| (f64::from(t1) - far).abs() / far);
+            worst_closest = worst_closest.max(error(sphere.roots_closest_approach(&r)));
+            let surface = error(sphere.roots_from_surface(&r));
+            assert!(
+                surface <= 2.0 * f64::from(f32::EPSILON),
+                "θ = {theta:e}, radius {radius:e}, centre {center}: the chord from the surface \
+                 is off by {surface:e} relative (oracle t = {far:e}); a spawned ray inside glass \
+                 would come out in the wrong place"
+            );
+            worst_surface = worst_surface.max(surface);
+            // And roots_stable must pick the surface form for such a ray.
+            assert_eq!(sphere.roots_stable(&r), sphere.roots_from_surface(&r));
+        }
+        // Some rounded origins sit outside the sphere by more than the chord dips in, and
+        // their lines miss: fewer chords are left at small angles, never none.
+        assert!(
+            checked >= 500,
+            "θ = {theta:e}: only {checked} chords checked"
+        );
+        table.push_str(&format!(
+            "{theta:>7.0e}  {worst_closest:>16.1e}   {worst_surface:>16.1e}   ({checked} chords)\n"
+        ));
+    }
+    insta::assert_snapshot!("chords_from_the_surface", table);
 }

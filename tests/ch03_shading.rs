@@ -10,7 +10,7 @@ mod common;
 use common::{IMAGE_TOLERANCE, assert_matches_reference, render_chapter};
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
-use whitted::intersection::{Hit, Shape, Sphere};
+use whitted::intersection::{Hit, Shape};
 use whitted::scene::{Material, Scene};
 use whitted::shading::reflect;
 use whitted::tracer::{TraceSettings, Tracer};
@@ -26,7 +26,7 @@ fn scene(material: Material, lights: &[Vec3]) -> Scene {
     )
     .with(
         "surface",
-        Shape::Sphere(Sphere::new(Vec3::new(0.0, 0.0, 1.0), 1.0)),
+        Shape::sphere(Vec3::new(0.0, 0.0, 1.0), 1.0),
         material,
     );
     for &p in lights {

@@ -12,7 +12,7 @@ use common::{
 use glam::DVec3;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
-use whitted::intersection::{Hit, Plane, Shape, Sphere, SphereFormula};
+use whitted::intersection::{Hit, Shape, Sphere, SphereFormula};
 use whitted::offset::{FIXED_T_MIN, OffsetPolicy, offset_ray_origin, spawn_ray};
 use whitted::ray::{Ray, TRange};
 use whitted::scene::{Material, Scene};
@@ -36,15 +36,11 @@ fn empty_scene() -> Scene {
 fn floor_scene(blocker: Option<Vec3>) -> Scene {
     let mut s = empty_scene().with(
         "floor",
-        Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
+        Shape::plane(Vec3::ZERO, Vec3::Y),
         Material::matte(Vec3::ONE),
     );
     if let Some(c) = blocker {
-        s = s.with(
-            "ball",
-            Shape::Sphere(Sphere::new(c, 1.0)),
-            Material::matte(Vec3::ONE),
-        );
+        s = s.with("ball", Shape::sphere(c, 1.0), Material::matte(Vec3::ONE));
     }
     s
 }
@@ -52,7 +48,7 @@ fn floor_scene(blocker: Option<Vec3>) -> Scene {
 /// Where a ray skimming in low from the side, from (x + 3, 1, z), meets the floor at
 /// (x, 0, z): it stays below height 1, so it passes under the balls these tests put above.
 fn floor_hit(scene: &Scene, x: f32, z: f32) -> Hit {
-    let ray = Ray::new(Vec3::new(x + 3.0, 1.0, z), Vec3::new(-3.0, -1.0, 0.0));
+    let ray = Ray::new(Vec3::new(x + 3.0, 1.0, z), Vec3::new(-3.0, -1.0, 0.0)).unwrap();
     let hit = scene
         .closest_hit(&ray, TRange::FORWARD)
         .expect("the floor is ahead");
@@ -151,7 +147,7 @@ fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
         false_shadows += usize::from(shadowed(&s, &hit, light));
         // The same shadow ray with t_max = the whole distance.
         let origin = offset_ray_origin(&hit, light - hit.point);
-        let ray = Ray::new(origin, light - origin);
+        let ray = Ray::new(origin, light - origin).unwrap();
         strict_false_shadows += usize::from(
             s.any_hit(&ray, TRange::new(0.0, (light - origin).length()))
                 .is_some(),
@@ -179,7 +175,7 @@ fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
     for k in 0..500 {
         let a = (k as f32 / 500.0) * std::f32::consts::PI;
         let toward = Vec3::new(a.cos(), 0.6, 0.3 * a.sin()).normalize();
-        let ray = Ray::new(ball + 5.0 * toward, -toward);
+        let ray = Ray::new(ball + 5.0 * toward, -toward).unwrap();
         let hit = s
             .closest_hit(&ray, TRange::FORWARD)
             .expect("aimed at the ball");
@@ -214,13 +210,14 @@ struct Outcome {
 fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed: u64) -> Outcome {
     let mut rng = Rng(seed);
     let center = (DVec3::new(0.48, 0.6, -0.64) * f64::from(distance)).as_vec3();
-    let outer = Sphere::new(center, radius);
+    let outer = Sphere::new(center, radius).unwrap();
     // The shell is as thin as the error of the numbers allows: 2e-5 of the scale, where
     // f32 coordinates are good to 6e-8 of it. A tiny sphere far away (radius 1e-3 at 1e4,
     // whose own position is only good to 6e-4) cannot have such a shell at all.
     let gap = 2e-5 * (radius + distance);
     let shell = gap < 0.5 * radius;
-    let inner = Sphere::new(center, radius - gap);
+    // (Without a shell the inner wall is not used; the outer sphere stands in for it.)
+    let inner = Sphere::new(center, if shell { radius - gap } else { radius }).unwrap();
     let one = |s: Sphere| Scene {
         objects: vec![whitted::scene::Object {
             name: "s".into(),
@@ -240,7 +237,7 @@ fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed:
         let toward = rng.unit_vector();
         let start = center.as_dvec3() + toward * f64::from(radius) * 3.0;
         let aim = center.as_dvec3() + rng.unit_vector() * f64::from(radius) * 0.7;
-        let ray = Ray::new(start.as_vec3(), (aim - start).as_vec3());
+        let ray = Ray::new(start.as_vec3(), (aim - start).as_vec3()).unwrap();
         let Some(hit) = outer_scene.closest_hit(&ray, TRange::FORWARD) else {
             continue;
         };
@@ -260,7 +257,7 @@ fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed:
         let (r, range) = spawn_ray(&hit, ray.dir, policy);
         let to_inner = inner
             .hit_t(&r, range, SphereFormula::Stable)
-            .map(|t| (t, r.dir.dot(inner.surface_at(r.at(t)).normal) < 0.0));
+            .map(|t| (t, r.dir.dot(inner.surface_at(r.at(t), r.dir).normal) < 0.0));
         let to_outer = outer.hit_t(&r, range, SphereFormula::Stable);
         match (to_inner, to_outer) {
             (Some((a, _)), Some(b)) if b < a => out.re_hits += 1,

@@ -11,7 +11,7 @@ use common::{
 };
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
-use whitted::intersection::{Plane, Shape, Sphere};
+use whitted::intersection::Shape;
 use whitted::ray::Ray;
 use whitted::reflection::reflect;
 use whitted::scene::{Material, Scene};
@@ -55,7 +55,7 @@ fn facing_mirrors_match_the_closed_form_at_every_depth() {
     // and exactly N reflected rays are traced. Tolerance 1e-6: eleven f32 terms below 0.1.
     let (a, rho) = (0.1f32, 0.9f32);
     let scene = facing_mirrors(a, rho);
-    let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z);
+    let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z).unwrap();
     for depth in 0..=10u32 {
         let settings = TraceSettings {
             max_depth: depth,
@@ -80,7 +80,7 @@ fn facing_mirrors_match_the_closed_form_at_every_depth() {
 fn depth_0_traces_no_reflected_ray_and_matte_surfaces_spawn_none() {
     // At depth 0 only the primary ray is traced, even at a mirror.
     let scene = facing_mirrors(0.1, 0.9);
-    let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z);
+    let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z).unwrap();
     let (_, ctx) = common::trace_ray(
         &scene,
         &ray,
@@ -131,17 +131,13 @@ fn a_mirror_shows_what_lies_in_the_mirror_direction() {
         CameraSettings::look_at(Vec3::ZERO, Vec3::X, 45.0),
         Vec3::ZERO,
     )
-    .with(
-        "floor",
-        Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y)),
-        mirror,
-    )
+    .with("floor", Shape::plane(Vec3::ZERO, Vec3::Y), mirror)
     .with(
         "ball",
-        Shape::Sphere(Sphere::new(Vec3::new(3.0, 2.0, 0.0), 0.5)),
+        Shape::sphere(Vec3::new(3.0, 2.0, 0.0), 0.5),
         Material::matte(Vec3::X),
     );
-    let ray = Ray::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(1.0, -1.0, 0.0));
+    let ray = Ray::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(1.0, -1.0, 0.0)).unwrap();
     let color = common::trace_ray(&scene, &ray, TraceSettings::DEFAULT, false).0;
     assert!(
         (color - Vec3::new(0.1, 0.0, 0.0)).abs().max_element() < 1e-6,

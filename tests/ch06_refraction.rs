@@ -10,7 +10,7 @@ use common::{IMAGE_TOLERANCE, Rng, assert_matches_reference, render_chapter};
 use glam::DVec3;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
-use whitted::intersection::{Shape, Sphere};
+use whitted::intersection::Shape;
 use whitted::ray::{Ray, RayKind};
 use whitted::refraction::{fresnel_exact, index, interface, refract, schlick};
 use whitted::scene::{Material, Scene};
@@ -289,17 +289,9 @@ fn a_bubble_in_glass_bends_light_as_its_four_interfaces_say() {
         CameraSettings::look_at(Vec3::new(0.0, 0.5, 10.0), Vec3::ZERO, 45.0),
         Vec3::ZERO,
     )
-    .with(
-        "glass ball",
-        Shape::Sphere(Sphere::new(Vec3::ZERO, 2.0)),
-        glass,
-    )
-    .with(
-        "bubble",
-        Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0)),
-        bubble,
-    );
-    let ray = Ray::new(Vec3::new(0.0, 0.5, 10.0), -Vec3::Z);
+    .with("glass ball", Shape::sphere(Vec3::ZERO, 2.0), glass)
+    .with("bubble", Shape::sphere(Vec3::ZERO, 1.0), bubble);
+    let ray = Ray::new(Vec3::new(0.0, 0.5, 10.0), -Vec3::Z).unwrap();
     let (_, ctx) = common::trace_ray(
         &scene,
         &ray,

@@ -13,7 +13,7 @@ use common::{
 use whitted::Vec3;
 use whitted::app::beside;
 use whitted::camera::CameraSettings;
-use whitted::intersection::{Plane, Shape, Sphere};
+use whitted::intersection::Shape;
 use whitted::ray::Ray;
 use whitted::raylog::TraceLog;
 use whitted::scene::{Material, Scene};
@@ -25,7 +25,7 @@ const EXE: &str = env!("CARGO_BIN_EXE_ch07_termination");
 fn between_the_mirrors(scene: &Scene, settings: TraceSettings) -> (Vec3, TraceLog) {
     common::trace_ray(
         scene,
-        &Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z),
+        &Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z).unwrap(),
         settings,
         false,
     )
@@ -159,11 +159,11 @@ fn a_closed_model_terminates_under_every_rule_with_the_predicted_count() {
     )
     .with(
         "mirror ball",
-        Shape::Sphere(Sphere::new(Vec3::ZERO, 6.0)),
+        Shape::sphere(Vec3::ZERO, 6.0),
         Material::mirror(Vec3::splat(0.9)),
     )
     .with_light(Vec3::new(0.0, 3.0, 2.0), Vec3::ONE);
-    let ray = Ray::new(Vec3::new(0.3, -0.2, 1.0), Vec3::new(0.2, 0.1, -1.0));
+    let ray = Ray::new(Vec3::new(0.3, -0.2, 1.0), Vec3::new(0.2, 0.1, -1.0)).unwrap();
     for (settings, n) in [
         (
             TraceSettings {
@@ -207,10 +207,10 @@ fn material_stopping_spawns_nothing_from_a_matte_surface() {
     // but cost (with no weight rule to cut them).
     let scene = matte_ball().with(
         "floor",
-        Shape::Plane(Plane::new(Vec3::new(0.0, -1.0, 0.0), Vec3::Y)),
+        Shape::plane(Vec3::new(0.0, -1.0, 0.0), Vec3::Y),
         Material::matte(Vec3::ONE),
     );
-    let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z);
+    let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z).unwrap();
     let run = |material_stop, min_weight| {
         let settings = TraceSettings {
             max_depth: 6,
@@ -243,7 +243,7 @@ fn nested_glass_grows_exponentially_without_the_weight_rule() {
     // the tree at depth 10 traces far more rays than at depth 5, and the weight rule cuts it
     // back to a small fraction.
     let scene = scenes::nested_glass();
-    let ray = Ray::new(scene.camera.position, Vec3::new(0.01, 0.0, -1.0));
+    let ray = Ray::new(scene.camera.position, Vec3::new(0.01, 0.0, -1.0)).unwrap();
     let count = |max_depth, min_weight| {
         let (_, ctx) = common::trace_ray(
             &scene,

@@ -137,7 +137,7 @@ fn sphere_cuts(scene: &Scene, section: &Section) -> Vec<(usize, Vec2, f32)> {
     for (index, object) in scene.objects.iter().enumerate() {
         match object.shape {
             Shape::Sphere(s) => {
-                if let Some((c, r)) = section.cut_sphere(s.center, s.radius) {
+                if let Some((c, r)) = section.cut_sphere(s.center(), s.radius()) {
                     cuts.push((index, c, r));
                 }
             }
@@ -213,7 +213,7 @@ fn draw_objects(
     for (index, object) in scene.objects.iter().enumerate() {
         match object.shape {
             Shape::Plane(p) => {
-                if let Some((foot, dir)) = section.cut_plane(p.point, p.normal) {
+                if let Some((foot, dir)) = section.cut_plane(p.point(), p.normal()) {
                     draw_plane(canvas, &object.name, foot, dir, look(scene, index).1);
                 }
             }
@@ -365,7 +365,7 @@ pub fn bundle(scene: &Scene, camera: &Camera, probe: (u32, u32)) -> Vec<(u32, u3
     // The sphere's silhouette along the row: where its leftmost and rightmost points land.
     let side = |sign: f32| {
         camera
-            .pixel_of(s.center + sign * s.radius * camera.u - camera.position)
+            .pixel_of(s.center() + sign * s.radius() * camera.u - camera.position)
             .map(|p| p.0)
     };
     let (Some(x0), Some(x1)) = (side(-1.0), side(1.0)) else {

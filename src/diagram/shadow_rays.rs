@@ -98,7 +98,7 @@ fn draw_object(canvas: &mut Canvas, object: &Object, section: &Section) {
     let (view_min, view_max) = canvas.view_bounds();
     match object.shape {
         Shape::Sphere(s) => {
-            if let Some((c, r)) = section.cut_sphere(s.center, s.radius) {
+            if let Some((c, r)) = section.cut_sphere(s.center(), s.radius()) {
                 let outline = Pen::solid(tint(color, 0.0), 2.0);
                 canvas.circle(c, r, Some(tint(color, 0.6)), Some(outline));
                 let around = [
@@ -109,7 +109,7 @@ fn draw_object(canvas: &mut Canvas, object: &Object, section: &Section) {
             }
         }
         Shape::Plane(p) => {
-            if let Some((foot, dir)) = section.cut_plane(p.point, p.normal) {
+            if let Some((foot, dir)) = section.cut_plane(p.point(), p.normal()) {
                 let reach = (view_max - view_min).length() * 2.0;
                 let pen = Pen::solid(tint(color, 0.0), 4.0);
                 canvas.line(foot - dir * reach, foot + dir * reach, pen);

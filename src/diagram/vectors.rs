@@ -96,7 +96,7 @@ fn draw_surface(canvas: &mut Canvas, object: &Object, section: &Section) {
     let color = object.material.color;
     match object.shape {
         Shape::Sphere(s) => {
-            if let Some((c, r)) = section.cut_sphere(s.center, s.radius) {
+            if let Some((c, r)) = section.cut_sphere(s.center(), s.radius()) {
                 let outline = Pen::solid(tint(color, 0.0), 2.0);
                 canvas.circle(c, r, Some(tint(color, 0.65)), Some(outline));
             }

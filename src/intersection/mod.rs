@@ -21,7 +21,7 @@ pub mod sphere;
 
 use glam::Vec3;
 
-use crate::ray::{Ray, TRange};
+use crate::ray::{GeometryError, Ray, TRange};
 
 pub use plane::Plane;
 pub use sphere::{Sphere, SphereFormula};
@@ -55,6 +55,24 @@ pub fn gamma(n: u32) -> f32 {
 }
 
 impl Shape {
+    /// A sphere ([`Sphere::new`]), refused with the reason when it cannot be traced.
+    pub fn sphere(center: Vec3, radius: f32) -> Result<Shape, GeometryError> {
+        Sphere::new(center, radius).map(Shape::Sphere)
+    }
+
+    /// A plane ([`Plane::new`]), refused with the reason when it cannot be traced.
+    pub fn plane(point: Vec3, normal: Vec3) -> Result<Shape, GeometryError> {
+        Plane::new(point, normal).map(Shape::Plane)
+    }
+
+    /// The same shape `scale` times larger about the origin and moved by `offset`.
+    pub fn scaled_and_moved(&self, scale: f32, offset: Vec3) -> Result<Shape, GeometryError> {
+        match self {
+            Shape::Sphere(s) => s.scaled_and_moved(scale, offset).map(Shape::Sphere),
+            Shape::Plane(p) => p.scaled_and_moved(scale, offset).map(Shape::Plane),
+        }
+    }
+
     /// Only the `t` of the nearest hit in `range` (no normal): the searches' inner loop.
     pub fn hit_t(&self, ray: &Ray, range: TRange, formula: SphereFormula) -> Option<f32> {
         match self {
@@ -67,9 +85,17 @@ impl Shape {
     /// its error bound (see [`Sphere::surface_at`], [`Plane::surface_at`]).
     pub fn surface_at(&self, ray: &Ray, t: f32) -> SurfacePoint {
         match self {
-            Shape::Sphere(s) => s.surface_at(ray.at(t)),
+            Shape::Sphere(s) => s.surface_at(ray.at(t), ray.dir),
             Shape::Plane(p) => p.surface_at(ray.at(t)),
         }
+    }
+}
+
+/// A shape already built is a shape that was not refused: so that `Scene::with` takes a
+/// `Shape` as well as what `Shape::sphere` and `Shape::plane` return.
+impl From<Shape> for Result<Shape, GeometryError> {
+    fn from(shape: Shape) -> Self {
+        Ok(shape)
     }
 }
 

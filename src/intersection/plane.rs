@@ -15,23 +15,48 @@
 use glam::Vec3;
 
 use super::{SurfacePoint, gamma};
-use crate::ray::{Ray, TRange};
+use crate::ray::{GeometryError, Ray, TRange, unit};
 
-/// An infinite plane through `point` with unit `normal` (the "outward" side).
+/// An infinite plane through `point` with unit `normal` (the "outward" side). Build it with
+/// [`Plane::new`], which refuses what cannot be traced.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plane {
-    pub point: Vec3,
-    /// Unit normal.
-    pub normal: Vec3,
+    point: Vec3,
+    normal: Vec3,
 }
 
 impl Plane {
-    /// A plane through `point` with normal `normal` (normalised here).
-    pub fn new(point: Vec3, normal: Vec3) -> Plane {
-        Plane {
-            point,
-            normal: normal.normalize(),
+    /// A plane through `point` with normal `normal` (made unit length here), refused when the
+    /// point is not finite or the normal has no direction (zero or not finite).
+    pub fn new(point: Vec3, normal: Vec3) -> Result<Plane, GeometryError> {
+        if !point.is_finite() {
+            return Err(GeometryError::PointNotFinite);
         }
+        let normal = unit(normal).ok_or(GeometryError::BadDirection)?;
+        Ok(Plane { point, normal })
+    }
+
+    /// A point on the plane.
+    pub fn point(&self) -> Vec3 {
+        self.point
+    }
+
+    /// The unit normal.
+    pub fn normal(&self) -> Vec3 {
+        self.normal
+    }
+
+    /// The same plane with its point scaled about the origin and moved by `offset`.
+    pub fn scaled_and_moved(&self, scale: f32, offset: Vec3) -> Result<Plane, GeometryError> {
+        let point = self.point * scale + offset;
+        if !point.is_finite() {
+            return Err(GeometryError::PointNotFinite);
+        }
+        // The normal is unit length already: kept as it is, not normalised again.
+        Ok(Plane {
+            point,
+            normal: self.normal,
+        })
     }
 
     /// The point near `p` that is on the plane (`p` moved along `n` by its signed distance),

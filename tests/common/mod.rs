@@ -196,7 +196,7 @@ impl Rng {
 /// the closed-form scene of chapters 5 and 7.
 pub fn facing_mirrors(a: f32, rho: f32) -> whitted::scene::Scene {
     use whitted::Vec3;
-    use whitted::intersection::{Plane, Shape};
+    use whitted::intersection::Shape;
     use whitted::scene::{Material, Scene};
     let m = Material {
         ambient: a,
@@ -209,19 +209,15 @@ pub fn facing_mirrors(a: f32, rho: f32) -> whitted::scene::Scene {
         whitted::camera::CameraSettings::look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 45.0),
         Vec3::ZERO,
     )
-    .with("near", Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Z)), m)
-    .with(
-        "far",
-        Shape::Plane(Plane::new(Vec3::new(0.0, 0.0, 10.0), -Vec3::Z)),
-        m,
-    )
+    .with("near", Shape::plane(Vec3::ZERO, Vec3::Z), m)
+    .with("far", Shape::plane(Vec3::new(0.0, 0.0, 10.0), -Vec3::Z), m)
 }
 
 /// A matte unit ball at the origin (k_r = k_t = 0), seen from z = 5: the surface that gives
 /// a reflected or refracted ray nothing (chapters 5 and 7).
 pub fn matte_ball() -> whitted::scene::Scene {
     use whitted::Vec3;
-    use whitted::intersection::{Shape, Sphere};
+    use whitted::intersection::Shape;
     use whitted::scene::{Material, Scene};
     Scene::new(
         whitted::camera::CameraSettings::look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 45.0),
@@ -229,7 +225,7 @@ pub fn matte_ball() -> whitted::scene::Scene {
     )
     .with(
         "ball",
-        Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0)),
+        Shape::sphere(Vec3::ZERO, 1.0),
         Material::matte(Vec3::ONE),
     )
 }
