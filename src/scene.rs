@@ -378,10 +378,14 @@ impl Scene {
         self
     }
 
-    /// Adds a point light.
+    /// Adds a point light; one with a position that is not finite, or a colour that is not
+    /// finite and non-negative, is left out and the reason kept in [`Scene::refused`].
     pub fn with_light(mut self, position: Vec3, color: Vec3) -> Scene {
-        self.lights
-            .push(Light::Point(PointLight { position, color }));
+        let light = Light::Point(PointLight { position, color });
+        match check_light(&light) {
+            Ok(()) => self.lights.push(light),
+            Err(e) => self.refused.push(format!("light at {position}: {e}")),
+        }
         self
     }
 }

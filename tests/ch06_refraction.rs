@@ -214,37 +214,88 @@ fn fresnel_golden_values() {
     assert!((f64::from(fresnel_exact(b.cos() as f32, 1.0 / 1.5)) - rs / 2.0).abs() < 1e-6);
 }
 
+/// Exact Fresnel reflectance in f64, for the oracle: `cos_i` and `eta = η₁/η₂`.
+fn fresnel_f64(cos_i: f64, eta: f64) -> f64 {
+    let k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
+    if k < 0.0 {
+        return 1.0;
+    }
+    let ct = k.sqrt();
+    let rs = (eta * cos_i - ct) / (eta * cos_i + ct);
+    let rp = (eta * ct - cos_i) / (eta * ct + cos_i);
+    0.5 * (rs * rs + rp * rp)
+}
+
+/// T on its own, in f64, from the amplitude transmission coefficients:
+/// `t_s = 2η₁c₁/(η₁c₁ + η₂c₂)`, `t_p = 2η₁c₁/(η₂c₁ + η₁c₂)`,
+/// `T = (η₂c₂)/(η₁c₁)·(t_s² + t_p²)/2`; 0 past the critical angle.
+fn transmitted_f64(c1: f64, eta: f64) -> f64 {
+    let (e1, e2) = (eta, 1.0);
+    let s2 = e1 * e1 * (1.0 - c1 * c1);
+    if s2 >= 1.0 {
+        return 0.0;
+    }
+    let c2 = (1.0 - s2).sqrt();
+    let ts = 2.0 * e1 * c1 / (e1 * c1 + e2 * c2);
+    let tp = 2.0 * e1 * c1 / (e2 * c1 + e1 * c2);
+    (e2 * c2) / (e1 * c1) * (ts * ts + tp * tp) / 2.0
+}
+
 #[test]
 fn fresnel_reflected_and_transmitted_energy_add_to_one() {
-    // T computed on its own, from the amplitude transmission coefficients (f64):
-    //   t_s = 2η₁c₁/(η₁c₁ + η₂c₂), t_p = 2η₁c₁/(η₂c₁ + η₁c₂), T = (η₂c₂)/(η₁c₁)·(t_s² + t_p²)/2,
-    // and R from the tracer: R + T = 1 within 1e-6, for both directions across glass. T is
-    // worked from the same f32 cosine the tracer gets (near the critical angle R changes so
-    // fast that rounding the input alone moves it by 4e-6).
-    for eta in [1.0 / 1.5, 1.5, 1.0 / 2.42] {
-        for k in 0..=1000 {
-            let c1 = f64::from((f64::from(k) / 1000.0) as f32);
-            let (e1, e2) = (f64::from(eta), 1.0);
-            let s2 = e1 * e1 * (1.0 - c1 * c1);
-            if s2 >= 1.0 || c1 == 0.0 {
-                continue;
+    // R from the tracer (f32) plus T worked on its own (f64, above) must be 1. How close
+    // depends on the angle, and the bound comes from the problem's conditioning, not from a
+    // constant: near the critical angle R(cos θ) is steep (dR/dc grows like 1/cos θ₂, which
+    // goes to infinity), so even the exact R of a cosine a few ulps away is far off. The f32
+    // work is exact for an input within a few ulps of the one given — rounding (η·c)² and
+    // the radicand's sum amounts to moving cos θ by about 2 ulps — so R_f32(c) + T(c) must
+    // be within the spread of R over c·(1 ± 4ε), plus 1e-6 for the divisions and squares
+    // that follow. Checked at 1001 cosines from 0 to 1 for four interfaces, and at every
+    // ulp within ±3000 ulps of the critical cosine for glass 1.5 → 1 and diamond 2.42 → 1.
+    let eps = f64::from(f32::EPSILON);
+    for eta in [1.0 / 1.5, 1.5, 1.0 / 2.42, 2.42] {
+        let e = f64::from(eta as f32);
+        let mut cosines: Vec<f32> = (0..=1000).map(|k| k as f32 / 1000.0).collect();
+        if e > 1.0 {
+            let critical = (1.0 - 1.0 / (e * e)).sqrt() as f32;
+            let mut c = critical;
+            for _ in 0..3000 {
+                c = c.next_down();
             }
-            let c2 = (1.0 - s2).sqrt();
-            let ts = 2.0 * e1 * c1 / (e1 * c1 + e2 * c2);
-            let tp = 2.0 * e1 * c1 / (e2 * c1 + e1 * c2);
-            let t = (e2 * c2) / (e1 * c1) * (ts * ts + tp * tp) / 2.0;
-            let r = f64::from(fresnel_exact(c1 as f32, eta));
-            // Within 0.01 of the critical angle's cosine the f32 value under the root,
-            // (1 − η)(1 + η) + (η·c₁)², is a difference of numbers near η² that leaves
-            // ~1e-3: its square root keeps only ~4 digits and R is good to ~3e-6 there.
-            let near_critical = eta > 1.0 && (c1 - (1.0 - 1.0 / e1.powi(2)).sqrt()).abs() < 0.01;
-            let tolerance = if near_critical { 1e-5 } else { 1e-6 };
+            for _ in 0..6000 {
+                cosines.push(c);
+                c = c.next_up();
+            }
+        }
+        let (mut worst, mut worst_bound) = (0.0f64, 0.0f64);
+        for c in cosines.into_iter().filter(|&c| c > 0.0) {
+            let c1 = f64::from(c);
+            let (r, t) = (
+                f64::from(fresnel_exact(c, eta as f32)),
+                transmitted_f64(c1, e),
+            );
+            // The oracle agrees with itself: R + T = 1 in f64 to 1e-12.
             assert!(
-                (r + t - 1.0).abs() < tolerance,
-                "η {eta}, cos θ {c1}: R {r} + T {t} = {}",
+                (fresnel_f64(c1, e) + t - 1.0).abs() < 1e-12,
+                "oracle at η {e}, cos {c1}"
+            );
+            let spread = [c1 * (1.0 - 4.0 * eps), (c1 * (1.0 + 4.0 * eps)).min(1.0)]
+                .into_iter()
+                .map(|c| (fresnel_f64(c, e) - fresnel_f64(c1, e)).abs())
+                .fold(0.0, f64::max);
+            let error = (r + t - 1.0).abs();
+            assert!(
+                error <= spread + 1e-6,
+                "η {e}, cos θ {c1}: R {r} + T {t} = {}, off by {error:e}; the conditioning \
+                 allows {spread:e} here",
                 r + t
             );
+            worst = worst.max(error);
+            worst_bound = worst_bound.max(spread);
         }
+        println!(
+            "η {e:.4}: |R + T − 1| up to {worst:.1e} (conditioning allows up to {worst_bound:.1e})"
+        );
     }
 }
 
