@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use crate::camera::Camera;
-use crate::cli::{self, ChapterCli, Command, Opt, Options};
+use crate::cli::{self, ChapterCli, Command, Opt, Options, beside};
 use crate::diagram::{self, Diagram, Drawing};
 use crate::output::{self, PngColor};
 use crate::raylog;
@@ -253,14 +253,6 @@ fn report(chapter: &Chapter, w: &Written, options: &Options, scene: &Scene) {
 fn write_failed(chapter: &Chapter, path: &Path, e: std::io::Error) -> ExitCode {
     eprintln!("{}: could not write {}: {e}", chapter.name, path.display());
     ExitCode::FAILURE
-}
-
-/// `dir/name-SUFFIX.png` for `dir/name.png`: where a chapter's extra images go.
-pub fn beside(image: &Path, suffix: &str) -> std::path::PathBuf {
-    let stem = image
-        .file_stem()
-        .map_or("image".into(), |s| s.to_string_lossy());
-    image.with_file_name(format!("{stem}-{suffix}.png"))
 }
 
 /// Runs `render`, showing (when `show`) a progress line from the count of `rows_done` of

@@ -79,7 +79,7 @@ pub fn unit(v: Vec3) -> Option<Vec3> {
 }
 
 impl Ray {
-    /// A ray from `origin` along `direction`, normalised here ([`unit`]); refused when the
+    /// A ray from `origin` along `direction`, normalised here ([`unit()`]); refused when the
     /// origin is not finite or the direction has none.
     pub fn new(origin: Vec3, direction: Vec3) -> Result<Ray, GeometryError> {
         if !origin.is_finite() {

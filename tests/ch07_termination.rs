@@ -11,8 +11,8 @@ use common::{
     IMAGE_TOLERANCE, assert_matches_reference, facing_mirrors, matte_ball, render_chapter,
 };
 use whitted::Vec3;
-use whitted::app::beside;
 use whitted::camera::CameraSettings;
+use whitted::cli::beside;
 use whitted::intersection::Shape;
 use whitted::ray::Ray;
 use whitted::raylog::TraceLog;

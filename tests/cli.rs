@@ -393,3 +393,49 @@ fn output_bytes_do_not_depend_on_the_number_of_threads() {
         );
     }
 }
+
+#[test]
+fn default_names_carry_the_scene_and_the_settings_and_the_diagram_follows_the_image() {
+    // Two runs with other settings must not write over each other's pictures: the default
+    // name carries the scene (when not the first) and every setting the command line
+    // changed, and the diagram goes beside the image unless --diagram names it.
+    let dir = scratch_dir("default_names");
+    let run = |exe: &str, args: &[&str]| {
+        let out = std::process::Command::new(exe)
+            .args(["--width", "8", "--height", "6", "--quiet"])
+            .args(args)
+            .current_dir(&dir)
+            .output()
+            .expect("run the chapter");
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    run(CHAPTERS[5], &[]);
+    run(CHAPTERS[5], &["--scene", "underwater"]);
+    run(CHAPTERS[3], &["--offset", "none", "--spp", "2"]);
+    run(CHAPTERS[4], &["--max-depth", "3"]); // the chapter's own default: no suffix
+    assert_eq!(
+        files_in(&dir.join("out")),
+        [
+            "ch04_shadows-offset-none-spp-2-diagram.png",
+            "ch04_shadows-offset-none-spp-2.png",
+            "ch05_reflection-diagram.png",
+            "ch05_reflection.png",
+            "ch06_refraction-diagram.png",
+            "ch06_refraction-underwater-diagram.png",
+            "ch06_refraction-underwater.png",
+            "ch06_refraction.png",
+        ],
+        "the default names should follow the scene and the settings"
+    );
+    std::fs::create_dir_all(dir.join("mine")).unwrap();
+    run(CHAPTERS[1], &["--out", "mine/picture.png"]);
+    assert_eq!(
+        files_in(&dir.join("mine")),
+        ["picture-diagram.png", "picture.png"],
+        "without --diagram, the diagram goes beside --out"
+    );
+}

@@ -78,8 +78,9 @@ pub fn help(chapter: &ChapterCli) -> String {
          --width N          image width in pixels (default 640, 1..={MAX_SIDE})\n  \
          --height N         image height in pixels (default 480, 1..={MAX_SIDE})\n  \
          --spp N            rays per pixel (default 1, 1..={MAX_SPP})\n  \
-         --out PATH         image, PNG (default out/{name}.png)\n  \
-         --diagram PATH     ray diagram, PNG (default out/{name}-diagram.png)\n  \
+         --out PATH         image, PNG (default out/{name}.png, plus the scene and any\n                     \
+         setting changed: out/{name}-spp-4.png)\n  \
+         --diagram PATH     ray diagram, PNG (default beside the image: …-diagram.png)\n  \
          --explain X,Y      print the ray tree of pixel (X,Y) and draw it in the diagram\n",
         chapter.title
     );
@@ -273,7 +274,7 @@ where
         height: 480,
         spp: 1,
         out: PathBuf::from(format!("out/{name}.png")),
-        diagram: PathBuf::from(format!("out/{name}-diagram.png")),
+        diagram: PathBuf::new(),
         default_paths: true,
         explain: None,
         settings: *chapter.settings,
@@ -331,12 +332,53 @@ where
         };
         apply(&mut o, &mut explain, chapter, &flag, value)?;
     }
-    finish(o, explain, &seen)
+    finish(o, explain, &seen, chapter)
+}
+
+/// What a run's default file names carry after the chapter's name: the scene, when it is
+/// not the first, and every setting the command line changed (`-underwater`,
+/// `-offset-none`, `-depth-10`, `-spp-4`), so that no run with other settings silently
+/// overwrites another's pictures.
+fn name_suffix(o: &Options, chapter: &ChapterCli) -> String {
+    let (now, was) = (&o.settings, chapter.settings);
+    let mut parts: Vec<String> = Vec::new();
+    if let Some(scene) = o
+        .scene
+        .as_deref()
+        .filter(|s| Some(s) != chapter.scenes.first())
+    {
+        parts.push(scene.to_string());
+    }
+    if now.offset != was.offset {
+        parts.push(format!("offset-{}", now.offset.name()));
+    }
+    if now.max_depth != was.max_depth {
+        parts.push(format!("depth-{}", now.max_depth));
+    }
+    if now.fresnel != was.fresnel {
+        parts.push(now.fresnel.name().to_string());
+    }
+    if now.min_weight != was.min_weight {
+        parts.push(format!("min-weight-{}", now.min_weight));
+    }
+    if now.material_stop != was.material_stop {
+        parts.push("material-stop-off".to_string());
+    }
+    if o.spp != 1 {
+        parts.push(format!("spp-{}", o.spp));
+    }
+    parts.iter().map(|p| format!("-{p}")).collect()
 }
 
 /// The checks that need every option: the image size, `--explain` within it, the two
-/// output files apart.
-fn finish(mut o: Options, explain: Option<String>, seen: &[String]) -> Result<Command, String> {
+/// output files apart; and the default file names, which follow the settings (the image
+/// under `out/`, the diagram beside the image unless `--diagram` names it).
+fn finish(
+    mut o: Options,
+    explain: Option<String>,
+    seen: &[String],
+    chapter: &ChapterCli,
+) -> Result<Command, String> {
     let pixels = u64::from(o.width) * u64::from(o.height);
     if pixels > MAX_PIXELS {
         return Err(format!(
@@ -347,11 +389,30 @@ fn finish(mut o: Options, explain: Option<String>, seen: &[String]) -> Result<Co
     o.explain = explain
         .map(|t| explain_pixel(&t, o.width, o.height))
         .transpose()?;
-    o.default_paths = !seen.iter().any(|f| f == "--out" || f == "--diagram");
+    let given = |flag: &str| seen.iter().any(|f| f == flag);
+    o.default_paths = !given("--out");
+    if !given("--out") {
+        o.out = PathBuf::from(format!(
+            "out/{}{}.png",
+            chapter.name,
+            name_suffix(&o, chapter)
+        ));
+    }
+    if !given("--diagram") {
+        o.diagram = beside(&o.out, "diagram");
+    }
     if o.out == o.diagram {
         return Err(format!("--out and --diagram are both {}", o.out.display()));
     }
     Ok(Command::Run(o))
+}
+
+/// `dir/name-SUFFIX.png` for `dir/name.png`: where a chapter's other pictures go.
+pub fn beside(image: &std::path::Path, suffix: &str) -> PathBuf {
+    let stem = image
+        .file_stem()
+        .map_or("image".into(), |s| s.to_string_lossy());
+    image.with_file_name(format!("{stem}-{suffix}.png"))
 }
 
 #[cfg(test)]
