@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, assert_matches_reference, render_chapter};
+use common::{IMAGE_TOLERANCE, References, render_chapter};
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
 use whitted::intersection::{Hit, Shape};
@@ -240,6 +240,8 @@ fn probe_pixel_terms_are_as_reviewed() {
 #[test]
 fn image_and_diagram_match_the_references() {
     let (out, diagram, _) = render_chapter(EXE, "ch03_images", &[]);
-    assert_matches_reference(&out, "ch03_shading", IMAGE_TOLERANCE);
-    assert_matches_reference(&diagram, "ch03_shading-diagram", IMAGE_TOLERANCE);
+    let mut refs = References::default();
+    refs.check(&out, "ch03_shading", IMAGE_TOLERANCE);
+    refs.check(&diagram, "ch03_shading-diagram", IMAGE_TOLERANCE);
+    refs.finish();
 }

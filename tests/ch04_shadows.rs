@@ -6,9 +6,7 @@
 
 mod common;
 
-use common::{
-    IMAGE_TOLERANCE, Rng, assert_matches_reference, render_chapter, run_into, scratch_dir,
-};
+use common::{IMAGE_TOLERANCE, References, Rng, render_chapter, run_into, scratch_dir};
 use glam::DVec3;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
@@ -357,10 +355,12 @@ fn probe_pixel_shadow_rays_are_as_reviewed() {
 #[test]
 fn images_and_diagram_match_the_references() {
     let (out, diagram, _) = render_chapter(EXE, "ch04_images", &[]);
-    assert_matches_reference(&out, "ch04_shadows", IMAGE_TOLERANCE);
-    assert_matches_reference(&diagram, "ch04_shadows-diagram", IMAGE_TOLERANCE);
+    let mut refs = References::default();
+    refs.check(&out, "ch04_shadows", IMAGE_TOLERANCE);
+    refs.check(&diagram, "ch04_shadows-diagram", IMAGE_TOLERANCE);
     let (naive, _, _) = render_chapter(EXE, "ch04_images_naive", &["--offset", "none"]);
-    assert_matches_reference(&naive, "ch04_shadows-naive", IMAGE_TOLERANCE);
+    refs.check(&naive, "ch04_shadows-naive", IMAGE_TOLERANCE);
+    refs.finish();
 }
 
 #[test]

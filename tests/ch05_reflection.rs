@@ -6,9 +6,7 @@
 
 mod common;
 
-use common::{
-    IMAGE_TOLERANCE, Rng, assert_matches_reference, facing_mirrors, matte_ball, render_chapter,
-};
+use common::{IMAGE_TOLERANCE, References, Rng, facing_mirrors, matte_ball, render_chapter};
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
 use whitted::intersection::Shape;
@@ -158,6 +156,8 @@ fn probe_pixel_ray_tree_is_as_reviewed() {
 #[test]
 fn image_and_diagram_match_the_references() {
     let (out, diagram, _) = render_chapter(EXE, "ch05_images", &[]);
-    assert_matches_reference(&out, "ch05_reflection", IMAGE_TOLERANCE);
-    assert_matches_reference(&diagram, "ch05_reflection-diagram", IMAGE_TOLERANCE);
+    let mut refs = References::default();
+    refs.check(&out, "ch05_reflection", IMAGE_TOLERANCE);
+    refs.check(&diagram, "ch05_reflection-diagram", IMAGE_TOLERANCE);
+    refs.finish();
 }

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, Rng, assert_matches_reference, render_chapter};
+use common::{IMAGE_TOLERANCE, References, Rng, render_chapter};
 use glam::DVec3;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
@@ -466,14 +466,16 @@ fn probe_pixel_ray_tree_is_as_reviewed() {
 #[test]
 fn images_and_diagrams_match_the_references() {
     let (out, diagram, _) = render_chapter(EXE, "ch06_images", &[]);
-    assert_matches_reference(&out, "ch06_refraction", IMAGE_TOLERANCE);
-    assert_matches_reference(&diagram, "ch06_refraction-diagram", IMAGE_TOLERANCE);
+    let mut refs = References::default();
+    refs.check(&out, "ch06_refraction", IMAGE_TOLERANCE);
+    refs.check(&diagram, "ch06_refraction-diagram", IMAGE_TOLERANCE);
     let (out, diagram, _) =
         render_chapter(EXE, "ch06_images_underwater", &["--scene", "underwater"]);
-    assert_matches_reference(&out, "ch06_refraction-underwater", IMAGE_TOLERANCE);
-    assert_matches_reference(
+    refs.check(&out, "ch06_refraction-underwater", IMAGE_TOLERANCE);
+    refs.check(
         &diagram,
         "ch06_refraction-underwater-diagram",
         IMAGE_TOLERANCE,
     );
+    refs.finish();
 }

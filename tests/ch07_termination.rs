@@ -7,9 +7,7 @@
 
 mod common;
 
-use common::{
-    IMAGE_TOLERANCE, assert_matches_reference, facing_mirrors, matte_ball, render_chapter,
-};
+use common::{IMAGE_TOLERANCE, References, facing_mirrors, matte_ball, render_chapter};
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
 use whitted::cli::beside;
@@ -296,14 +294,15 @@ fn probe_pixel_tree_is_as_reviewed() {
 #[test]
 fn images_diagrams_and_heat_maps_match_the_references() {
     let (out, diagram, _) = render_chapter(EXE, "ch07_images", &[]);
-    assert_matches_reference(&out, "ch07_termination", IMAGE_TOLERANCE);
-    assert_matches_reference(&diagram, "ch07_termination-diagram", IMAGE_TOLERANCE);
-    assert_matches_reference(
+    let mut refs = References::default();
+    refs.check(&out, "ch07_termination", IMAGE_TOLERANCE);
+    refs.check(&diagram, "ch07_termination-diagram", IMAGE_TOLERANCE);
+    refs.check(
         &beside(&out, "depth"),
         "ch07_termination-depth",
         IMAGE_TOLERANCE,
     );
-    assert_matches_reference(
+    refs.check(
         &beside(&out, "rays"),
         "ch07_termination-rays",
         IMAGE_TOLERANCE,
@@ -311,21 +310,22 @@ fn images_diagrams_and_heat_maps_match_the_references() {
     for scene in ["closed", "nested_glass"] {
         let (out, diagram, _) =
             render_chapter(EXE, &format!("ch07_images_{scene}"), &["--scene", scene]);
-        assert_matches_reference(&out, &format!("ch07_termination-{scene}"), IMAGE_TOLERANCE);
-        assert_matches_reference(
+        refs.check(&out, &format!("ch07_termination-{scene}"), IMAGE_TOLERANCE);
+        refs.check(
             &beside(&out, "rays"),
             &format!("ch07_termination-{scene}-rays"),
             IMAGE_TOLERANCE,
         );
         // The closed scene's probe tree is the corridor's chain again; nested glass branches.
         if scene == "nested_glass" {
-            assert_matches_reference(
+            refs.check(
                 &diagram,
                 "ch07_termination-nested_glass-diagram",
                 IMAGE_TOLERANCE,
             );
         }
     }
+    refs.finish();
 }
 
 /// The per-pixel statistics behind the heat maps are written in place, row by row, from

@@ -439,3 +439,46 @@ fn default_names_carry_the_scene_and_the_settings_and_the_diagram_follows_the_im
         "without --diagram, the diagram goes beside --out"
     );
 }
+
+#[test]
+fn the_your_scene_example_runs_with_the_full_command_line() {
+    // docs/your_scene.md promises that `cargo run --example your_scene` works like a
+    // chapter. `cargo test` builds the examples beside the test binaries, in
+    // target/<profile>/examples.
+    let exe = std::env::current_exe()
+        .expect("the test binary's path")
+        .parent()
+        .and_then(Path::parent)
+        .map(|profile| profile.join("examples").join("your_scene"))
+        .expect("target/<profile>/examples");
+    if !exe.exists() {
+        // A filtered run (`cargo test --test cli`) does not build the examples: build it.
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let built = std::process::Command::new(cargo)
+            .args(["build", "--example", "your_scene"])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .status()
+            .expect("run cargo build --example your_scene");
+        assert!(built.success(), "cargo build --example your_scene failed");
+    }
+    let dir = scratch_dir("your_scene");
+    let (code, stdout, stderr) = run_in(
+        exe.to_str().unwrap(),
+        &dir,
+        &[
+            "--width",
+            "64",
+            "--height",
+            "48",
+            "--explain",
+            "19,26",
+            "--quiet",
+        ],
+    );
+    assert_eq!(code, Some(0), "the example should run: {stderr}");
+    assert!(
+        stdout.contains("hit \"glass ball\""),
+        "--explain of pixel (19, 26) should follow the ray into the glass ball:\n{stdout}"
+    );
+    assert_eq!(files_in(&dir), ["diagram.png", "image.png"]);
+}

@@ -80,6 +80,15 @@ fn quoted_code_matches_the_source() {
                 "{page}:{}: a code block must follow the quote marker",
                 i + 1
             );
+            // A quote is library code out of its file (no `use` lines): mdBook must not try
+            // to compile or run it.
+            assert_eq!(
+                lines[i + 1],
+                "```rust,ignore",
+                "{page}:{}: a quoted listing is fenced ```rust,ignore, so that `mdbook test` \
+                 does not try to compile it on its own",
+                i + 1
+            );
             let quoted: Vec<&str> = lines[i + 2..]
                 .iter()
                 .take_while(|l| !l.starts_with("```"))
@@ -88,8 +97,11 @@ fn quoted_code_matches_the_source() {
             assert_eq!(
                 quoted.join("\n"),
                 code,
-                "{page}:{} quotes {file}:{name}, but the code has changed since. Copy the code between \
-                 `// ANCHOR: {name}` and `// ANCHOR_END: {name}` into the page (and check the text around it still holds).",
+                "{page}:{} quotes {file}:{name}, but the code has changed since. If you are changing \
+                 that code for an exercise, this is expected and nothing else is wrong: run \
+                 `cargo test --no-fail-fast` to see every other test. Otherwise copy the code \
+                 between `// ANCHOR: {name}` and `// ANCHOR_END: {name}` into the page (and check \
+                 the text around it still holds).",
                 i + 1
             );
             quotes += 1;

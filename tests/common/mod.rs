@@ -97,11 +97,45 @@ fn failure_dir() -> PathBuf {
 /// With `WHITTED_BLESS=1` it copies `actual` over the reference instead: do that only after
 /// looking at the new image and the diff, and say in the commit why it changed.
 pub fn assert_matches_reference(actual: &Path, name: &str, tol: Tolerance) {
+    if let Err(failure) = compare_with_reference(actual, name, tol) {
+        panic!("{failure}");
+    }
+}
+
+/// Several images compared with their references, all of them, before the test fails: so
+/// that a change shows every picture it touched, not just the first. `check` each, then
+/// `finish`, which fails with every difference found.
+#[derive(Default)]
+pub struct References {
+    failures: Vec<String>,
+}
+
+impl References {
+    pub fn check(&mut self, actual: &Path, name: &str, tol: Tolerance) {
+        if let Err(failure) = compare_with_reference(actual, name, tol) {
+            self.failures.push(failure);
+        }
+    }
+
+    pub fn finish(self) {
+        if !self.failures.is_empty() {
+            panic!(
+                "{} of the images differ from their references:\n\n{}",
+                self.failures.len(),
+                self.failures.join("\n\n")
+            );
+        }
+    }
+}
+
+/// [`assert_matches_reference`]'s comparison: `Err` with the message (and the diff image
+/// written) when `actual` is not within `tol` of the reference.
+fn compare_with_reference(actual: &Path, name: &str, tol: Tolerance) -> Result<(), String> {
     let reference = reference_path(name);
     if std::env::var_os("WHITTED_BLESS").is_some_and(|v| v == "1") {
         std::fs::copy(actual, &reference).expect("bless: copy the new image over the reference");
         eprintln!("blessed {}", reference.display());
-        return;
+        return Ok(());
     }
     let got = image::open(actual)
         .unwrap_or_else(|e| panic!("cannot read the image under test {}: {e}", actual.display()))
@@ -115,14 +149,14 @@ pub fn assert_matches_reference(actual: &Path, name: &str, tol: Tolerance) {
             actual.display()
         ),
     };
-    assert_eq!(
-        got.dimensions(),
-        want.dimensions(),
-        "{name}: the image is {:?} but the reference {} is {:?}",
-        got.dimensions(),
-        reference.display(),
-        want.dimensions()
-    );
+    if got.dimensions() != want.dimensions() {
+        return Err(format!(
+            "{name}: the image is {:?} but the reference {} is {:?}",
+            got.dimensions(),
+            reference.display(),
+            want.dimensions()
+        ));
+    }
     let mut diff = image::RgbImage::new(got.width(), got.height());
     let (mut outliers, mut worst) = (0usize, 0u8);
     for (x, y, g) in got.enumerate_pixels() {
@@ -145,7 +179,7 @@ pub fn assert_matches_reference(actual: &Path, name: &str, tol: Tolerance) {
         );
         let _ = std::fs::copy(actual, &actual_copy);
         let _ = diff.save(&diff_path);
-        panic!(
+        return Err(format!(
             "{name}: {outliers} pixels differ from the reference by more than {} levels \
              (at most {allowed} may; the largest difference is {worst}).\n  reference: {}\n  \
              this run:  {}\n  diff:      {} (changed pixels in red)\nIf the change is \
@@ -155,8 +189,9 @@ pub fn assert_matches_reference(actual: &Path, name: &str, tol: Tolerance) {
             reference.display(),
             actual_copy.display(),
             diff_path.display()
-        );
+        ));
     }
+    Ok(())
 }
 
 /// SplitMix64: a tiny, fixed-seed generator, so property tests see the same cases on every
