@@ -113,23 +113,28 @@ fn up_parallel_to_the_direction_is_an_error_not_a_nan_camera() {
     };
     assert_eq!(
         looking(Vec3::Y, Vec3::Y, 45.0),
-        Err(CameraError::UpParallelToDirection)
+        Err(CameraError::UpParallelToDirection),
+        "up parallel to the view direction leaves no right-hand side: Camera::new must refuse it (check the |w × up| test in the basis)"
     );
     assert_eq!(
         looking(-Vec3::Y * 3.0, Vec3::Y, 45.0),
-        Err(CameraError::UpParallelToDirection)
+        Err(CameraError::UpParallelToDirection),
+        "up anti-parallel to the view direction is just as parallel: Camera::new must refuse it"
     );
     assert_eq!(
         looking(Vec3::new(1.0, 0.0, 0.0), Vec3::ZERO, 45.0),
-        Err(CameraError::UpParallelToDirection)
+        Err(CameraError::UpParallelToDirection),
+        "a zero up vector has no direction: Camera::new must refuse it"
     );
     assert_eq!(
         looking(Vec3::ZERO, Vec3::Y, 45.0),
-        Err(CameraError::BadDirection)
+        Err(CameraError::BadDirection),
+        "a zero view direction has no direction: Camera::new must refuse it"
     );
     assert_eq!(
         looking(Vec3::new(f32::NAN, 0.0, 1.0), Vec3::Y, 45.0),
-        Err(CameraError::BadDirection)
+        Err(CameraError::BadDirection),
+        "a NaN view direction must be refused, not turned into a NaN basis"
     );
     for fov in [0.0, 180.0, -10.0, f32::NAN, f32::INFINITY] {
         assert_eq!(
@@ -141,7 +146,10 @@ fn up_parallel_to_the_direction_is_an_error_not_a_nan_camera() {
     // Nearly parallel but not quite (1°) is a valid, finite camera.
     let tilted = Vec3::new(0.0, 1.0, 1f32.to_radians().tan());
     let cam = looking(tilted, Vec3::Y, 45.0).expect("1° off vertical is fine");
-    assert!(cam.u.is_finite() && cam.v.is_finite() && (cam.u.length() - 1.0).abs() < 1e-6);
+    assert!(
+        cam.u.is_finite() && cam.v.is_finite() && (cam.u.length() - 1.0).abs() < 1e-6,
+        "the camera basis must be unit vectors; did the basis stop normalising u = w × up?"
+    );
 }
 
 #[test]
@@ -178,7 +186,8 @@ fn the_camera_basis_is_orthonormal_and_right_handed() {
         assert!(
             cam.u.dot(cam.v).abs() < 1e-6
                 && cam.u.dot(cam.w).abs() < 1e-6
-                && cam.v.dot(cam.w).abs() < 1e-6
+                && cam.v.dot(cam.w).abs() < 1e-6,
+            "u, v and w must be perpendicular: v = u × w, in that order"
         );
         assert!(
             (cam.u.cross(cam.v) + cam.w).length() < 1e-5,
@@ -200,7 +209,10 @@ fn every_primary_ray_is_unit_length_and_finite() {
                     "pixel ({i},{j}) sample {k}: {:?}",
                     r.dir
                 );
-                assert_eq!(r.origin, cam.position);
+                assert_eq!(
+                    r.origin, cam.position,
+                    "every primary ray starts at the eye (Camera::ray_at sets origin = position)"
+                );
             }
         }
     }

@@ -95,8 +95,16 @@ fn a_tangent_ray_touches_once_at_t_5() {
     // discriminant is exactly 0 and both roots are t = 5, at the point (0, 1, −5).
     let s = unit_sphere_at(-5.0);
     let r = ray([0.0, 1.0, 0.0], [0.0, 0.0, -1.0]);
-    assert_eq!(s.roots_stable(&r), Some((5.0, 5.0)));
-    assert_eq!(s.roots_textbook(&r), Some((5.0, 5.0)));
+    assert_eq!(
+        s.roots_stable(&r),
+        Some((5.0, 5.0)),
+        "a tangent ray has a double root at t = 5 (stable form)"
+    );
+    assert_eq!(
+        s.roots_textbook(&r),
+        Some((5.0, 5.0)),
+        "a tangent ray has a double root at t = 5 (textbook form)"
+    );
 }
 
 #[test]
@@ -118,7 +126,11 @@ fn a_ray_starting_inside_the_sphere_hits_the_far_side() {
     // meets the surface from inside, so it is a back-face hit with the normal along the ray.
     let s = unit_sphere_at(-5.0);
     let r = ray([0.0, 0.0, -5.0], [0.0, 1.0, 0.0]);
-    assert_eq!(s.roots_stable(&r), Some((-1.0, 1.0)));
+    assert_eq!(
+        s.roots_stable(&r),
+        Some((-1.0, 1.0)),
+        "from the centre of a unit sphere the roots are −1 and +1: the near root is behind the origin"
+    );
     let scene = Scene::new(
         CameraSettings::look_at(Vec3::ZERO, -Vec3::Z, 45.0),
         Vec3::ZERO,
@@ -127,7 +139,10 @@ fn a_ray_starting_inside_the_sphere_hits_the_far_side() {
     let hit = scene
         .closest_hit(&r, TRange::FORWARD)
         .expect("the inside of the sphere is hit");
-    assert_eq!(hit.t, 1.0);
+    assert_eq!(
+        hit.t, 1.0,
+        "from inside, the hit is the far side at t = 1 (the first root inside the range, not the smaller root)"
+    );
     assert_eq!(hit.normal, Vec3::Y, "the normal is outward, along the ray");
     assert!(!hit.front_face, "hit from inside: back face");
     assert_eq!(
@@ -141,7 +156,11 @@ fn a_ray_starting_inside_the_sphere_hits_the_far_side() {
 fn a_sphere_behind_the_ray_is_not_hit() {
     // Roots −6 and −4: both behind the origin.
     let r = ray([0.0; 3], [0.0, 0.0, -1.0]);
-    assert_eq!(unit_sphere_at(5.0).roots_stable(&r), Some((-6.0, -4.0)));
+    assert_eq!(
+        unit_sphere_at(5.0).roots_stable(&r),
+        Some((-6.0, -4.0)),
+        "a sphere behind the ray has both roots negative; hit_t must then report no hit"
+    );
     for formula in BOTH {
         assert_eq!(
             unit_sphere_at(5.0).intersect(&r, TRange::FORWARD, formula),
@@ -172,7 +191,11 @@ fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
             SphereFormula::Stable,
         )
         .expect("hit");
-    assert_eq!(from_below.normal, Vec3::Y);
+    assert_eq!(
+        from_below.normal,
+        Vec3::Y,
+        "a plane's normal is the same from either side (it is two-sided; front_face tells the side)"
+    );
     // Parallel above the plane, and lying in it: no hit, and nothing infinite or NaN.
     assert_eq!(
         floor.intersect(
@@ -180,7 +203,8 @@ fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
             TRange::FORWARD,
             SphereFormula::Stable
         ),
-        None
+        None,
+        "a ray parallel to the plane, above it, never meets it"
     );
     assert_eq!(
         floor.intersect(
@@ -188,7 +212,8 @@ fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
             TRange::FORWARD,
             SphereFormula::Stable
         ),
-        None
+        None,
+        "a ray lying in the plane must report no hit (the formula would be 0/0)"
     );
     // Pointing away: the hit would be at t < 0.
     assert_eq!(
@@ -197,7 +222,8 @@ fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
             TRange::FORWARD,
             SphereFormula::Stable
         ),
-        None
+        None,
+        "a ray pointing away from the plane would hit it at t < 0, outside the range"
     );
     // Almost parallel: d·n = −1e-39, a subnormal, so t = 1 / 1e-39 overflows f32 (max 3.4e38)
     // to ∞, which the open range (0, ∞) rejects: no infinity escapes as a hit.
@@ -207,7 +233,8 @@ fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
     };
     assert_eq!(
         floor.intersect(&r, TRange::FORWARD, SphereFormula::Stable),
-        None
+        None,
+        "t overflowed to infinity: the open range (0, ∞) must not accept it"
     );
     // At d·n = −1e-30 the plane really is hit, at the finite t = 1e30.
     let r = Ray {
@@ -218,7 +245,8 @@ fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
         floor
             .intersect(&r, TRange::FORWARD, SphereFormula::Stable)
             .map(|h| h.t),
-        Some(1e30)
+        Some(1e30),
+        "an almost parallel ray still hits at the finite t = 1e30"
     );
 }
 
@@ -607,7 +635,11 @@ fn chords_from_the_surface_keep_their_digits() {
             );
             worst_surface = worst_surface.max(surface);
             // And roots_stable must pick the surface form for such a ray.
-            assert_eq!(sphere.roots_stable(&r), sphere.roots_from_surface(&r));
+            assert_eq!(
+                sphere.roots_stable(&r),
+                sphere.roots_from_surface(&r),
+                "roots_stable must take the surface form for a ray that starts on the sphere"
+            );
         }
         // Some rounded origins sit outside the sphere by more than the chord dips in, and
         // their lines miss: fewer chords are left at small angles, never none.

@@ -187,7 +187,8 @@ fn lights_add_and_a_light_behind_adds_nothing() {
     // A light behind the surface leaves the result exactly as without it.
     assert_eq!(
         shade(&scene(m, &[a, Vec3::new(0.0, 0.0, 9.0)]), eye),
-        shade(&scene(m, &[a]), eye)
+        shade(&scene(m, &[a]), eye),
+        "a light behind the surface (n·l < 0) adds nothing, not a negative amount: check the n·l > 0 guard in direct_illumination"
     );
 }
 
@@ -220,7 +221,10 @@ fn reflect_is_the_courses_formula_and_keeps_length_and_angle() {
     );
     let d = Vec3::new(0.3, -0.8, 0.2).normalize();
     let r = reflect(-d, n);
-    assert!((r - (d - 2.0 * d.dot(n) * n)).length() < 1e-7);
+    assert!(
+        (r - (d - 2.0 * d.dot(n) * n)).length() < 1e-7,
+        "reflect(d, n) must equal d − 2(d·n)n: check the formula r = 2(n·l)n − l with l = −d"
+    );
     assert!(
         (r.length() - 1.0).abs() < 1e-6 && (r.dot(n) - (-d).dot(n)).abs() < 1e-6,
         "length and angle kept"

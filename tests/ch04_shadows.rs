@@ -124,7 +124,10 @@ fn in_shadow_of_every_light_leaves_the_ambient_term_alone() {
         ..TraceSettings::DEFAULT
     };
     let unshadowed = Tracer::new(&s, no_shadows).direct_illumination(&hit, Vec3::Y);
-    assert!(unshadowed.min_element() > shaded.max_element());
+    assert!(
+        unshadowed.min_element() > shaded.max_element(),
+        "without shadows both lights add light, so the unshadowed point must be brighter in every channel"
+    );
 }
 
 #[test]
@@ -327,7 +330,13 @@ fn acne_in_the_chapter_image_for_each_policy() {
             .and_then(|s| s.trim_end_matches(['}', '\n']).parse().ok())
             .expect("acne_pixels in the summary");
         match policy {
-            "bound" => assert_eq!(acne, 0, "the error-bound offset must leave no acne"),
+            "bound" => assert_eq!(
+                acne, 0,
+                "the error-bound offset must leave no acne (offset_ray_origin, this chapter). \
+                 If you changed chapter 3's shading: a shadow ray cast to a light behind the \
+                 surface runs into the surface itself and counts as acne too, so check the \
+                 n·l > 0 guard in direct_illumination"
+            ),
             "none" => assert!(
                 acne > 10_000,
                 "the naive origin should show acne plainly, got {acne} pixels"
@@ -395,7 +404,13 @@ fn the_error_bound_picture_does_not_depend_on_the_scenes_scale() {
     let (a, acne_near) = render(&near, OffsetPolicy::ErrorBound);
     let (b, acne_far) = render(&far, OffsetPolicy::ErrorBound);
     let e = image_error(&a, &b).unwrap();
-    assert_eq!((acne_near, acne_far), (0, 0));
+    assert_eq!(
+        (acne_near, acne_far),
+        (0, 0),
+        "the error-bound offset must leave no acne at either scale (offset_ray_origin, this \
+         chapter; or, if you changed chapter 3, a shadow ray to a light behind the surface: \
+         the n·l > 0 guard in direct_illumination)"
+    );
     assert!(
         e.rmse < 0.5,
         "the scaled scene differs by {} levels RMSE (max {})",

@@ -32,7 +32,10 @@ fn reflect_keeps_length_and_angle_and_undoes_itself() {
         worst_angle = worst_angle.max((r.dot(n) - l.dot(n)).abs());
         worst_twice = worst_twice.max((reflect(r, n) - l).abs().max_element());
         let d = -l;
-        assert!((r - (d - 2.0 * d.dot(n) * n)).abs().max_element() < 1e-6);
+        assert!(
+            (r - (d - 2.0 * d.dot(n) * n)).abs().max_element() < 1e-6,
+            "reflect(d, n) must equal d − 2(d·n)n for every unit d and n"
+        );
     }
     assert!(worst_len <= 1e-6, "|reflect| off by {worst_len:e}");
     assert!(
@@ -70,7 +73,10 @@ fn facing_mirrors_match_the_closed_form_at_every_depth() {
             u64::from(depth),
             "depth {depth}: one reflected ray per bounce"
         );
-        assert_eq!(ctx.max_depth_reached, depth);
+        assert_eq!(
+            ctx.max_depth_reached, depth,
+            "the deepest ray should be at the depth limit between facing mirrors: check the depth test in TraceSettings::stops"
+        );
     }
 }
 
@@ -88,7 +94,11 @@ fn depth_0_traces_no_reflected_ray_and_matte_surfaces_spawn_none() {
         },
         false,
     );
-    assert_eq!((ctx.counts.primary, ctx.counts.reflection), (1, 0));
+    assert_eq!(
+        (ctx.counts.primary, ctx.counts.reflection),
+        (1, 0),
+        "at depth 0 only the primary ray is traced, even at a mirror"
+    );
     // A matte ball (k_r = 0) spawns no reflected ray, whatever the depth allows.
     let matte = matte_ball();
     let (_, ctx) = common::trace_ray(

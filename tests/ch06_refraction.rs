@@ -96,11 +96,17 @@ fn the_tir_decision_agrees_with_f64() {
                     k >= 0.0,
                     "refraction reported past the critical angle: c₁ {c1}, η {eta}"
                 );
-                assert!(t.is_finite());
+                assert!(
+                    t.is_finite(),
+                    "a refracted direction must be finite (no NaN from the square root: test for TIR first)"
+                );
             }
         }
     }
-    assert!(checked > 190_000);
+    assert!(
+        checked > 190_000,
+        "most random cases should be checked; if not, the generator or the TIR filter changed"
+    );
 }
 
 #[test]
@@ -108,7 +114,10 @@ fn the_critical_angle_of_glass_is_41_8103_degrees() {
     // θc = asin(1/1.5) = 41.8103149°. Sweep ±2000 ulps of cos θ around cos θc: the answer
     // must flip from refraction to TIR where f64 says it does.
     let theta_c = (1.0f64 / 1.5).asin().to_degrees();
-    assert!((theta_c - 41.810_314_9).abs() < 1e-7);
+    assert!(
+        (theta_c - 41.810_314_9).abs() < 1e-7,
+        "the critical angle of glass to air is asin(1/1.5) = 41.8103149°"
+    );
     let cos_c = (theta_c.to_radians().cos()) as f32;
     let mut c = cos_c;
     for _ in 0..2000 {
@@ -190,7 +199,10 @@ fn a_slab_shifts_a_ray_sideways_and_sends_it_on_parallel() {
 #[test]
 fn fresnel_golden_values() {
     // R = ((1 − 1.5)/(1 + 1.5))² = 0.04 at normal incidence into glass.
-    assert!((fresnel_exact(1.0, 1.0 / 1.5) - 0.04).abs() < 1e-7);
+    assert!(
+        (fresnel_exact(1.0, 1.0 / 1.5) - 0.04).abs() < 1e-7,
+        "R at normal incidence into glass is ((1 − 1.5)/(1 + 1.5))² = 0.04: check fresnel_exact"
+    );
     // At 80° incidence into 1.5: R = 0.387704, refracted angle 41.036411° (docs/numerics.md).
     let c = 80f32.to_radians().cos();
     assert!(
@@ -208,10 +220,16 @@ fn fresnel_golden_values() {
     // At Brewster's angle atan(1.5) = 56.3099°, p-polarised light is not reflected at all:
     // R = R_s / 2, with R_s from its own formula.
     let b = 1.5f64.atan();
-    assert!((b.to_degrees() - 56.309_932).abs() < 1e-5);
+    assert!(
+        (b.to_degrees() - 56.309_932).abs() < 1e-5,
+        "Brewster's angle for glass is atan(1.5) = 56.309932°"
+    );
     let (ci, ct) = (b.cos(), (1.0 - (b.sin() / 1.5).powi(2)).sqrt());
     let rs = ((ci - 1.5 * ct) / (ci + 1.5 * ct)).powi(2);
-    assert!((f64::from(fresnel_exact(b.cos() as f32, 1.0 / 1.5)) - rs / 2.0).abs() < 1e-6);
+    assert!(
+        (f64::from(fresnel_exact(b.cos() as f32, 1.0 / 1.5)) - rs / 2.0).abs() < 1e-6,
+        "at Brewster's angle R_p = 0, so R = R_s / 2: check the p-polarised term of fresnel_exact"
+    );
 }
 
 /// Exact Fresnel reflectance in f64, for the oracle: `cos_i` and `eta = η₁/η₂`.

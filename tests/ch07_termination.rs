@@ -63,7 +63,11 @@ fn the_weight_rule_stops_where_the_logarithm_says() {
             "ρ {rho}, w_min {w}: the weight rule should trace {} bounces",
             want - 1
         );
-        assert_eq!(ctx.max_depth_reached, want - 1);
+        assert_eq!(
+            ctx.max_depth_reached,
+            want - 1,
+            "the weight rule must stop at the depth the logarithm predicts: check the weight test in TraceSettings::stops"
+        );
     }
 }
 
@@ -189,7 +193,10 @@ fn a_closed_model_terminates_under_every_rule_with_the_predicted_count() {
         ),
     ] {
         let (color, ctx) = common::trace_ray(&scene, &ray, settings, false);
-        assert!(color.is_finite());
+        assert!(
+            color.is_finite(),
+            "inside a closed mirror every rule must still end with a finite colour"
+        );
         assert_eq!(
             (ctx.counts.primary, ctx.counts.reflection, ctx.counts.shadow),
             (1, n, n + 1),
@@ -231,7 +238,11 @@ fn material_stopping_spawns_nothing_from_a_matte_surface() {
     );
     assert_eq!(on, off, "rays of weight 0 cannot change the pixel");
     // The weight rule alone also refuses a ray of weight 0.
-    assert_eq!(run(false, 0.01).1, 0);
+    assert_eq!(
+        run(false, 0.01).1,
+        0,
+        "with the material rule off and a weight rule, no ray of zero weight may be spawned either"
+    );
 }
 
 #[test]
@@ -283,7 +294,11 @@ fn probe_pixel_tree_is_as_reviewed() {
         "ch07_probe",
         &["--explain", "400,96", "--min-weight", "0.3"],
     );
-    assert_eq!(stdout.matches("reflection ray from").count(), 11);
+    assert_eq!(
+        stdout.matches("reflection ray from").count(),
+        11,
+        "the probe pixel's tree in the corridor should hold exactly 11 reflected rays at depth 11"
+    );
     assert!(
         stdout.contains("weight below min weight (weight (0.2824, 0.2824, 0.2824))"),
         "{stdout}"
@@ -357,10 +372,21 @@ fn heat_map_statistics_belong_to_their_pixels() {
         )
     };
     let (one, two) = (render(1), render(2));
-    assert_eq!(one.pixel_stats, two.pixel_stats);
-    assert_eq!(one.pixel_stats.len(), 48 * 36);
+    assert_eq!(
+        one.pixel_stats, two.pixel_stats,
+        "the heat maps must not depend on the number of threads"
+    );
+    assert_eq!(
+        one.pixel_stats.len(),
+        48 * 36,
+        "one statistics entry per pixel"
+    );
     let total: u64 = one.pixel_stats.iter().map(|s| u64::from(s.rays)).sum();
-    assert_eq!(total, one.counts.total());
+    assert_eq!(
+        total,
+        one.counts.total(),
+        "the per-pixel ray counts must add up to the summary's total"
+    );
     let mut depths = std::collections::BTreeSet::new();
     for (i, stats) in one.pixel_stats.iter().enumerate() {
         let (x, y) = ((i % 48) as u32, (i / 48) as u32);

@@ -127,7 +127,10 @@ fn an_option_a_chapter_does_not_use_is_rejected_not_ignored() {
                     stderr.contains("is not used by") && stderr.lines().count() == 1,
                     "{stderr}"
                 );
-                assert!(files_in(&dir).is_empty());
+                assert!(
+                    files_in(&dir).is_empty(),
+                    "a rejected option must leave no file behind"
+                );
             }
         }
         let dir = scratch_dir("unused_option");
@@ -195,7 +198,7 @@ fn help_lists_the_options_this_chapter_uses_and_exits_0() {
     for exe in CHAPTERS {
         let run = run_chapter(exe, &["--help"]);
         let text = String::from_utf8_lossy(&run.stdout);
-        assert_eq!(run.status.code(), Some(0));
+        assert_eq!(run.status.code(), Some(0), "--help must succeed (exit 0)");
         for option in [
             "--width",
             "--height",
@@ -320,13 +323,21 @@ fn json_summary_adds_shadow_rays_from_chapter_4() {
             .parse::<u64>()
             .unwrap_or_else(|_| panic!("{k} in {json}"))
     };
-    assert_eq!(field("primary"), 9216);
+    assert_eq!(
+        field("primary"),
+        9216,
+        "one primary ray per pixel and sample: 96×96 pixels"
+    );
     let shadow = field("shadow");
     assert!(
         shadow > 0 && shadow <= 2 * 9216,
         "shadow rays {shadow}: between 1 and 2 per primary ray"
     );
-    assert_eq!(field("total"), 9216 + shadow);
+    assert_eq!(
+        field("total"),
+        9216 + shadow,
+        "the total is primary plus shadow rays in chapter 4"
+    );
     assert_eq!(
         (
             field("reflection"),
@@ -334,7 +345,8 @@ fn json_summary_adds_shadow_rays_from_chapter_4() {
             field("acne_pixels"),
             field("max_depth_reached")
         ),
-        (0, 0, 0, 0)
+        (0, 0, 0, 0),
+        "chapter 4 traces no reflected or refracted rays"
     );
 }
 
@@ -342,7 +354,7 @@ fn json_summary_adds_shadow_rays_from_chapter_4() {
 fn the_summary_line_names_size_rays_and_speed() {
     let dir = scratch_dir("summary_line");
     let (code, _, stderr) = run_in(CHAPTERS[1], &dir, &["--width", "32", "--height", "24"]);
-    assert_eq!(code, Some(0));
+    assert_eq!(code, Some(0), "a small render must succeed");
     let line = stderr.lines().next().unwrap_or_default();
     for part in [
         "32×24",
@@ -480,5 +492,9 @@ fn the_your_scene_example_runs_with_the_full_command_line() {
         stdout.contains("hit \"glass ball\""),
         "--explain of pixel (19, 26) should follow the ray into the glass ball:\n{stdout}"
     );
-    assert_eq!(files_in(&dir), ["diagram.png", "image.png"]);
+    assert_eq!(
+        files_in(&dir),
+        ["diagram.png", "image.png"],
+        "the example writes its image and diagram where --out and --diagram say"
+    );
 }

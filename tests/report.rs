@@ -27,7 +27,11 @@ fn the_quick_report_covers_every_knob() {
         );
     }
     // One plot per termination scene and one for rays per pixel, each a real picture.
-    assert_eq!(report.figures.len(), 4);
+    assert_eq!(
+        report.figures.len(),
+        4,
+        "the report draws four plots: three termination scenes and rays per pixel"
+    );
     for (name, pixmap) in &report.figures {
         assert!(
             report.markdown.contains(&format!("images/{name}")),
@@ -37,8 +41,14 @@ fn the_quick_report_covers_every_knob() {
         assert!(ink > 1000, "{name} is nearly blank");
     }
     // Every table has its Pareto front marked, and no error is NaN.
-    assert!(report.markdown.contains('★'));
-    assert!(!report.markdown.contains("NaN"));
+    assert!(
+        report.markdown.contains('★'),
+        "the report marks its Pareto fronts with ★"
+    );
+    assert!(
+        !report.markdown.contains("NaN"),
+        "no figure in the report may be NaN"
+    );
 }
 
 #[test]
@@ -60,7 +70,10 @@ fn the_report_binary_writes_its_files_and_refuses_bad_arguments() {
             .unwrap()
             .starts_with("# Speed against error")
     );
-    assert!(dir.join("images/report-spp.png").is_file());
+    assert!(
+        dir.join("images/report-spp.png").is_file(),
+        "the report writes its plots into images/ beside the page"
+    );
     for bad in [&["--frobnicate"][..], &["--out", "x.txt"], &["--out"]] {
         let run = std::process::Command::new(exe).args(bad).output().unwrap();
         assert_eq!(run.status.code(), Some(2), "{bad:?}");
