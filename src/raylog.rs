@@ -115,6 +115,42 @@ pub struct RayLog {
 }
 
 impl RayLog {
+    /// Each ray's place in its tree, as `--explain` names it: `P` for the primary ray, and
+    /// then one letter per bounce — `R` reflected, `T` refracted (transmitted), `S0`, `S1`
+    /// the shadow ray to light 0, 1 — so `P.R.T` is the refracted ray at the hit of the
+    /// primary ray's reflection. A key depends only on the path to the ray, not on how many
+    /// rays were traced before it, so one changed ray changes only its own subtree's lines.
+    pub fn keys(&self) -> Vec<String> {
+        let mut keys: Vec<String> = Vec::with_capacity(self.nodes.len());
+        // The lights each ray's hit cast shadow rays to, in order: those in front of it.
+        let mut shadow_lights: Vec<std::collections::VecDeque<usize>> =
+            vec![Default::default(); self.nodes.len()];
+        for note in &self.lights {
+            if let Some(ray) = note.ray.filter(|_| note.n_dot_l > 0.0) {
+                shadow_lights[ray].push_back(note.light);
+            }
+        }
+        for node in &self.nodes {
+            let key = match node.parent {
+                None => "P".to_string(),
+                Some(parent) => {
+                    let step = match node.kind {
+                        RayKind::Reflection => "R".to_string(),
+                        RayKind::Refraction => "T".to_string(),
+                        RayKind::Shadow => match shadow_lights[parent].pop_front() {
+                            Some(light) => format!("S{light}"),
+                            None => "S".to_string(),
+                        },
+                        RayKind::Primary => "P".to_string(),
+                    };
+                    format!("{}.{step}", keys[parent])
+                }
+            };
+            keys.push(key);
+        }
+        keys
+    }
+
     /// What `direct_illumination` noted, light by light, at the hit of logged ray `ray`.
     pub fn lights_at(&self, ray: usize) -> impl Iterator<Item = &LightNote> {
         self.lights.iter().filter(move |n| n.ray == Some(ray))
@@ -301,6 +337,7 @@ pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
         if pixel.samples == 1 { "" } else { "s" },
         vec3(pixel.color)
     );
+    let keys = pixel.log.keys();
     for (index, node) in pixel.log.nodes.iter().enumerate() {
         let indent = "  ".repeat(node.depth as usize + 1);
         if node.parent.is_none() {
@@ -312,7 +349,8 @@ pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
         };
         let _ = writeln!(
             out,
-            "{indent}#{index} {} ray from {} dir {}, t in ({}, {}){weight}",
+            "{indent}{} {} ray from {} dir {}, t in ({}, {}){weight}",
+            keys[index],
             node.kind.name(),
             vec3(node.ray.origin),
             vec3(node.ray.dir),
