@@ -127,6 +127,7 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(
             chapter: chapter.name,
             scene: &scene,
             camera: &camera,
+            settings: &options.settings,
             probes: &render.probes,
         })
     };

@@ -37,6 +37,7 @@ use crate::output::{PngColor, write_png_atomic};
 use crate::ray::Ray;
 use crate::raylog::{PixelLog, RayNode};
 use crate::scene::Scene;
+use crate::tracer::TraceSettings;
 
 pub use canvas::Canvas;
 pub use kit::*;
@@ -62,6 +63,8 @@ pub struct Drawing<'a> {
     pub chapter: &'a str,
     pub scene: &'a Scene,
     pub camera: &'a Camera,
+    /// The settings the rays were traced with.
+    pub settings: &'a TraceSettings,
     pub probes: &'a [PixelLog],
 }
 
@@ -164,7 +167,7 @@ pub const RAY_TREE: Diagram = Diagram {
             "{} — the ray tree of pixel ({x}, {y}), and where it was cut",
             d.heading()
         );
-        tree::draw(d.probes, &title)
+        tree::draw(d.probes, &title, d.settings.min_weight)
     },
 };
 

@@ -3,7 +3,9 @@
 //! Depth runs down the page, one row per level; each traced ray is a node, coloured by
 //! kind and labelled with its weight (the largest channel of the product of the `k`s from the
 //! eye). A ray the stopping rules cut off is drawn as a dashed stub: ending in a red cross
-//! when its weight was too small, in a grey bar when it would have been too deep.
+//! when its weight was too small, in a grey bar when it would have been too deep. A tree
+//! that is one long chain (a ray between mirrors) is drawn as its weight against its depth
+//! instead, with the threshold and the cut.
 
 use glam::Vec2;
 use tiny_skia::{Color, Pixmap};
@@ -43,8 +45,9 @@ enum Item {
 /// column (in leaves from the left).
 type Placed = (Item, Option<usize>, u32, f32);
 
-/// Draws the probe pixel's ray tree (sample 0), with `title`.
-pub fn draw(probes: &[PixelLog], title: &str) -> Pixmap {
+/// Draws the probe pixel's ray tree (sample 0), with `title`; `min_weight` is the weight
+/// rule's threshold (0: no rule).
+pub fn draw(probes: &[PixelLog], title: &str, min_weight: f32) -> Pixmap {
     let mut canvas = Canvas::new();
     canvas.title(title);
     let Some(probe) = probes.first() else {
@@ -59,6 +62,19 @@ pub fn draw(probes: &[PixelLog], title: &str) -> Pixmap {
         return canvas.into_pixmap();
     };
     let (place, leaves) = lay_out(log, root);
+    let kinds: Vec<RayKind> = (place.iter())
+        .filter_map(|p| match p.0 {
+            Item::Ray(i) => Some(log.nodes[i].kind),
+            Item::Pruned(_) => None,
+        })
+        .collect();
+    // A chain of more than a dozen bounces (one leaf) reads better as a plot.
+    if leaves <= 1.0 && place.len() > 12 {
+        let counts = draw_chain(&mut canvas, log, &place, min_weight);
+        let note = "one ray bouncing on: its weight (the largest channel) after each bounce";
+        draw_key(&mut canvas, probe, counts, &kinds, note);
+        return canvas.into_pixmap();
+    }
     let depth = place.iter().map(|p| p.2).max().unwrap_or(0).max(1);
     let (x_step, y_step) = ((PLOT.2 - PLOT.0) / leaves, (PLOT.3 - PLOT.1) / depth as f32);
     let at = |x: f32, d: u32| Vec2::new(PLOT.0 + (x + 0.5) * x_step, PLOT.1 + d as f32 * y_step);
@@ -85,7 +101,8 @@ pub fn draw(probes: &[PixelLog], title: &str) -> Pixmap {
             &mut counts,
         );
     }
-    draw_key(&mut canvas, probe, counts);
+    let note = "depth ↓ (one row per level); labels: weight, the largest channel";
+    draw_key(&mut canvas, probe, counts, &kinds, note);
     canvas.into_pixmap()
 }
 
@@ -198,7 +215,7 @@ fn draw_node(
 }
 
 /// The counts above the tree, and the key below it.
-fn draw_key(canvas: &mut Canvas, probe: &PixelLog, c: Counts) {
+fn draw_key(canvas: &mut Canvas, probe: &PixelLog, c: Counts, kinds: &[RayKind], note: &str) {
     canvas.text_px(
         &format!(
             "pixel ({}, {}): {} rays traced (shadow rays not shown); {} cut by the weight rule, {} by the depth limit",
@@ -210,35 +227,163 @@ fn draw_key(canvas: &mut Canvas, probe: &PixelLog, c: Counts) {
         palette::BLACK,
     );
     canvas.text_px(
-        "depth ↓ (one row per level); labels: weight, the largest channel",
+        note,
         15.0,
         Vec2::new(30.0, 672.0),
         Anchor::Left,
         palette::GREY,
     );
-    canvas.legend(
-        Vec2::new(30.0, 690.0),
+    // Only what the figure shows.
+    let mut rays: Vec<(Swatch, &str)> = Vec::new();
+    for (kind, name) in [
+        (RayKind::Primary, "primary ray"),
+        (RayKind::Reflection, "reflected ray"),
+        (RayKind::Refraction, "refracted ray"),
+    ] {
+        if kinds.contains(&kind) {
+            rays.push((Swatch::Dot(color_of(kind)), name));
+        }
+    }
+    canvas.legend(Vec2::new(30.0, 690.0), &rays);
+    let mut cuts: Vec<(Swatch, &str)> = Vec::new();
+    if c.by_weight > 0 {
+        let cross = Swatch::Line(Pen::solid(palette::VERMILION, 2.5));
+        cuts.push((cross, "× not traced: weight below min weight"));
+    }
+    if c.by_depth > 0 {
+        let bar = Swatch::Line(Pen::solid(palette::GREY, 3.0));
+        cuts.push((bar, "— not traced: max depth reached"));
+    }
+    if !cuts.is_empty() {
+        canvas.legend(Vec2::new(420.0, 690.0), &cuts);
+    }
+}
+
+/// A long chain (a ray between mirrors, bouncing until a rule stops it) is drawn as what it
+/// is, its weight against its depth: log scale, the threshold dashed, the cut marked.
+fn draw_chain(canvas: &mut Canvas, log: &RayLog, place: &[Placed], min_weight: f32) -> Counts {
+    let mut counts = Counts::default();
+    let weight = |item: Item| match item {
+        Item::Ray(i) => log.nodes[i].weight.max_element(),
+        Item::Pruned(i) => log.pruned[i].weight.max_element(),
+    };
+    let last = place.iter().map(|p| p.2).max().unwrap_or(1).max(1);
+    let lowest = place
+        .iter()
+        .map(|p| weight(p.0))
+        .chain((min_weight > 0.0).then_some(min_weight))
+        .fold(1.0f32, f32::min)
+        .max(1e-12);
+    let decades = (-lowest.log10()).ceil().max(1.0);
+    let at = |depth: u32, w: f32| {
+        let x = PLOT.0 + 60.0 + (PLOT.2 - PLOT.0 - 90.0) * depth as f32 / last as f32;
+        let y = PLOT.1 + 20.0 + (PLOT.3 - PLOT.1 - 40.0) * (-w.max(1e-12).log10() / decades);
+        Vec2::new(x, y)
+    };
+    let axis = Pen::solid(palette::BLACK, 1.5);
+    let (x0, y1) = (PLOT.0 + 50.0, PLOT.3 - 10.0);
+    canvas.polyline_px(
         &[
-            (Swatch::Dot(palette::VERMILION), "primary ray"),
-            (Swatch::Dot(palette::PURPLE), "reflected ray"),
-            (Swatch::Dot(palette::SKY_BLUE), "refracted ray"),
+            Vec2::new(x0, PLOT.1),
+            Vec2::new(x0, y1),
+            Vec2::new(PLOT.2, y1),
         ],
+        axis,
+        false,
     );
-    canvas.legend(
-        Vec2::new(420.0, 690.0),
-        &[
-            (
-                Swatch::Line(Pen::dashed(palette::PURPLE, 1.5)),
-                "not traced: …",
-            ),
-            (
-                Swatch::Line(Pen::solid(palette::VERMILION, 2.5)),
-                "× weight below min weight",
-            ),
-            (
-                Swatch::Line(Pen::solid(palette::GREY, 3.0)),
-                "— max depth reached",
-            ),
-        ],
+    for k in 0..=decades as i32 {
+        let y = at(0, 10f32.powi(-k)).y;
+        let grid = [Vec2::new(x0, y), Vec2::new(PLOT.2, y)];
+        canvas.polyline_px(&grid, Pen::solid(palette::LIGHT_GREY, 0.8), false);
+        let text = if k == 0 {
+            "1".to_string()
+        } else {
+            format!("1e-{k}")
+        };
+        canvas.text_px(
+            &text,
+            14.0,
+            Vec2::new(x0 - 6.0, y),
+            Anchor::Right,
+            palette::BLACK,
+        );
+    }
+    for d in (0..=last).step_by(5) {
+        let x = at(d, 1.0).x;
+        canvas.text_px(
+            &d.to_string(),
+            14.0,
+            Vec2::new(x, y1 + 14.0),
+            Anchor::Center,
+            palette::BLACK,
+        );
+    }
+    canvas.text_px(
+        "depth (bounces) →",
+        15.0,
+        Vec2::new(PLOT.2, y1 + 34.0),
+        Anchor::Right,
+        palette::GREY,
     );
+    canvas.text_px(
+        "weight (log)",
+        15.0,
+        Vec2::new(x0, PLOT.1 - 12.0),
+        Anchor::Left,
+        palette::GREY,
+    );
+    if min_weight > 0.0 {
+        let y = at(0, min_weight).y;
+        let line = [Vec2::new(x0, y), Vec2::new(PLOT.2, y)];
+        canvas.polyline_px(&line, Pen::dashed(palette::GREY, 1.5), false);
+        let text = format!("min weight {min_weight}");
+        canvas.text_px(
+            &text,
+            15.0,
+            Vec2::new(x0 + 8.0, y - 12.0),
+            Anchor::Left,
+            palette::GREY,
+        );
+    }
+    let points: Vec<Vec2> = place.iter().map(|p| at(p.2, weight(p.0))).collect();
+    let traced: Vec<Vec2> = (place.iter().zip(&points))
+        .filter(|(p, _)| matches!(p.0, Item::Ray(_)))
+        .map(|(_, &q)| q)
+        .collect();
+    canvas.polyline_px(&traced, Pen::solid(palette::PURPLE, 1.5), false);
+    for (p, &q) in place.iter().zip(&points) {
+        draw_node(canvas, log, p.0, q, false, false, &mut counts);
+        if let Item::Pruned(i) = p.0 {
+            let pr = &log.pruned[i];
+            let why = match pr.reason {
+                Pruned::Weight => "weight rule",
+                Pruned::Depth => "depth limit",
+            };
+            let text = format!(
+                "depth {}: weight {} — not traced ({why})",
+                p.2,
+                weight_label(weight(p.0))
+            );
+            canvas.text_px(
+                &text,
+                15.0,
+                q + Vec2::new(-12.0, 22.0),
+                Anchor::Right,
+                palette::VERMILION,
+            );
+        }
+    }
+    for (k, (p, &q)) in place.iter().zip(&points).enumerate() {
+        if k == 0 || k + 2 == place.len() {
+            let text = weight_label(weight(p.0));
+            canvas.text_px(
+                &text,
+                13.0,
+                q + Vec2::new(9.0, -12.0),
+                Anchor::Left,
+                palette::BLACK,
+            );
+        }
+    }
+    counts
 }
