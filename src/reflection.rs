@@ -30,8 +30,9 @@
 //! - **material**: no reflected ray when `k_r = 0`, no refracted ray when `k_t = 0`
 //!   (`material_stop`, always on except to measure what it saves);
 //! - **weight**: no ray whose weight — the product of the `k`s from the eye, taking the
-//!   *largest* of its three channels — is below `min_weight` (0 turns the rule off). A ray
-//!   that can change no channel of the pixel by more than `min_weight` is not worth tracing.
+//!   *largest* of its three channels — is below `min_weight` (0 turns the rule off). What
+//!   such a ray would have added is its weight times the light its subtree returns, which
+//!   can exceed 1 (docs/ch07_termination.md, "What the weight rule can cost").
 //!
 //! A ray that one of these rules stops is noted in the ray log with the rule, so that the
 //! diagrams can show where the tree was pruned and why.

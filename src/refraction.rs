@@ -48,7 +48,7 @@ use glam::Vec3;
 pub mod index {
     /// Air at sea level.
     pub const AIR: f32 = 1.0003;
-    /// Vacuum, and the "outside" of an object when nothing else is said.
+    /// Vacuum (the materials' constructors put air, [`AIR`], outside an object).
     pub const VACUUM: f32 = 1.0;
     /// Water.
     pub const WATER: f32 = 1.33;

@@ -14,7 +14,8 @@ use tiny_skia::Pixmap;
 
 use super::plot::{COLORS, Plot, Series, draw, pareto_front};
 use super::sections::{
-    Chosen, FresnelRow, Offsets, fresnel, offsets, rays_per_pixel, sphere_formulas, termination,
+    Chosen, Formulas, FresnelRow, Offsets, fresnel, offsets, rays_per_pixel, sphere_formulas,
+    termination,
 };
 use super::{Sample, measure};
 use crate::metrics::{ImageError, image_error};
@@ -162,24 +163,19 @@ pub fn run(size: Size) -> Report {
     preamble(&mut md, size);
     let chosen = termination(&mut md, &mut figures, size);
     let spp = rays_per_pixel(&mut md, &mut figures, size);
-    let textbook_far_wrong = sphere_formulas(&mut md, size);
+    let formulas = sphere_formulas(&mut md, size);
     let offsets = offsets(&mut md, size);
     let fresnel = fresnel(&mut md, size);
     let _ = writeln!(
         md,
-        "\n## f32 against f64\n\nThe tracer works in f32 throughout, with f64 in exactly one place (the \
-         sphere's `c = f·f − r²`, for a camera just above a huge sphere; chapter 2). It offers no f64 \
-         build, so there is nothing to time here. The accuracy of the f32 code is tested against f64 \
-         oracles instead (chapters 2, 4, 6).\n"
+        "\n## f32 against f64\n\nThe tracer works in f32, with f64 where f32 would lose the answer: \
+         the sphere's `c = f·f − r²` (a camera just above a huge sphere), a ray from a sphere's \
+         own surface (`Sphere::roots_from_surface`: grazing chords), the camera's `tan(φ/2)` and \
+         the R2 sample offsets (chapters 1 and 2). It offers no f64 build, so there is nothing to \
+         time here. The accuracy of the f32 code is tested against f64 oracles instead (chapters \
+         2, 4, 6, and `tests/robustness.rs`).\n"
     );
-    defaults(
-        &mut md,
-        &chosen,
-        spp,
-        textbook_far_wrong,
-        &offsets,
-        &fresnel,
-    );
+    defaults(&mut md, &chosen, spp, &formulas, &offsets, &fresnel);
     Report {
         markdown: md,
         figures,
@@ -215,7 +211,7 @@ fn defaults(
     md: &mut String,
     chosen: &[Chosen],
     (spp1, ref_spp): (f64, u32),
-    textbook_far_wrong: usize,
+    formulas: &Formulas,
     offsets: &Offsets,
     fresnel: &FresnelRow,
 ) {
@@ -245,13 +241,16 @@ fn defaults(
          tables (`cargo run --release --example depth_sweep`) show what it leaves out.\n\
          - **One ray per pixel** in every chapter: an RMSE of {spp1:.2} against {ref_spp} rays per pixel, \
          at a fraction of the cost. Use `--spp` for final images.\n\
-         - **The stable sphere formula**: it costs no more than the textbook one; seen from 2000 units \
-         away, the textbook form changes {textbook_far_wrong} pixels.\n\
+         - **The stable sphere formula**: {:.1} ms against the textbook form's {:.1} ms here (both \
+         views), and seen from 2000 units away the textbook form changes {} pixels.\n\
          - **The error-bound offset**: no acne at any scale. The fixed `t_min` gives {fixed_large_acne} \
          acne pixels in the scaled scene; it was {:.0} % faster in these runs (fixed {:.1} ms against \
          bound {:.1} ms, summed over both scales).\n\
          - **Exact Fresnel**: Schlick took {:.1} ms against exact's {:.1} ms here, and it changes the \
          picture by {:.2} levels RMSE (up to {}), so the tracer uses the exact formula.",
+        formulas.stable_ms,
+        formulas.textbook_ms,
+        formulas.textbook_far_wrong,
         100.0 * (1.0 - ms_of("fixed") / ms_of("bound")),
         ms_of("fixed"),
         ms_of("bound"),

@@ -29,8 +29,8 @@ pub(super) fn termination(
     let _ = writeln!(
         md,
         "Depth only: `--max-depth N --min-weight 0`. Weight: `--min-weight W` with depth 64 as a \
-         backstop. Reference: depth 200 and weight 1e-5 — what it leaves out can change no \
-         pixel by more than 1e-5 of its value, far below one level.\n"
+         backstop. Reference: depth 200 and weight 1e-5: a ray it leaves out could add at most \
+         1e-5 times the light its subtree returns.\n"
     );
     let mut chosen = Vec::new();
     for (name, scene) in [
@@ -176,8 +176,16 @@ pub(super) fn rays_per_pixel(
     (spp1, ref_spp)
 }
 
-/// Chapter 2: stable against textbook; returns the pixels the textbook form changes far away.
-pub(super) fn sphere_formulas(md: &mut String, size: Size) -> usize {
+/// What the sphere-formula table found: the pixels the textbook form changes far away, and
+/// each form's time summed over both views.
+pub(super) struct Formulas {
+    pub(super) textbook_far_wrong: usize,
+    pub(super) stable_ms: f64,
+    pub(super) textbook_ms: f64,
+}
+
+/// Chapter 2: stable against textbook.
+pub(super) fn sphere_formulas(md: &mut String, size: Size) -> Formulas {
     let _ = writeln!(md, "## Ray–sphere: stable against textbook (chapter 2)\n");
     let _ = writeln!(
         md,
@@ -195,7 +203,7 @@ pub(super) fn sphere_formulas(md: &mut String, size: Size) -> usize {
     far.camera.position += Vec3::new(0.0, 0.0, 2000.0);
     far.camera.vfov_degrees =
         2.0 * ((22.5f32.to_radians().tan() * 6.0 / 2006.0).atan()).to_degrees();
-    let mut textbook_far_wrong = 0;
+    let (mut textbook_far_wrong, mut stable_ms, mut textbook_ms) = (0, 0.0, 0.0);
     for (name, scene) in [("near (chapter 2)", near), ("2000 units away", far)] {
         let stable = sample(FIRST_HIT, &scene, &TraceSettings::DEFAULT, 1, size);
         let textbook_scene = Scene {
@@ -214,6 +222,8 @@ pub(super) fn sphere_formulas(md: &mut String, size: Size) -> usize {
             textbook_far_wrong = differ;
         }
         let e = err(&textbook, &stable);
+        stable_ms += stable.seconds * 1e3;
+        textbook_ms += textbook.seconds * 1e3;
         let _ = writeln!(
             md,
             "| {name} | stable | {:.1} | 0 | 0 |",
@@ -226,7 +236,11 @@ pub(super) fn sphere_formulas(md: &mut String, size: Size) -> usize {
             e.rmse
         );
     }
-    textbook_far_wrong
+    Formulas {
+        textbook_far_wrong,
+        stable_ms,
+        textbook_ms,
+    }
 }
 
 /// What the offsets table found: acne of the fixed `t_min` at ×1000, and each policy's time.
