@@ -205,7 +205,8 @@ impl Camera {
 ///
 /// The R2 sequence (Roberts 2018), `frac(½ + k·(1/g, 1/g²))` with `g` the plastic number
 /// (the real root of `g³ = g + 1`): sample 0 is the pixel centre, and any first `n` samples
-/// cover the pixel evenly. It depends on `k` alone, so renders are reproducible.
+/// are spread over the pixel with low discrepancy (no large gaps or clumps, though not on a
+/// grid). It depends on `k` alone, so renders are reproducible.
 pub fn sample_offset(k: u32) -> DVec2 {
     const G: f64 = 1.324_717_957_244_746;
     let a = DVec2::new(1.0 / G, 1.0 / (G * G));

@@ -1,9 +1,9 @@
 //! Chapter 4, the second half — where a ray spawned from a surface starts.
 //!
 //! The hit point is computed in floating point, so it lies a little above or below the true
-//! surface. A shadow ray started exactly there finds the surface it starts on in about half
-//! the cases, at a tiny `t`, and the point shadows itself: *shadow acne*, a speckle of dark
-//! pixels. Three policies ([`OffsetPolicy`]):
+//! surface. A shadow ray started exactly there finds the surface it starts on in a large
+//! share of cases (21–65 % in chapter 4's re-intersection table), at a tiny `t`, and the
+//! point shadows itself: *shadow acne*, a speckle of dark pixels. Three policies ([`OffsetPolicy`]):
 //!
 //! - `None`: start at the hit point (acne; kept to show it);
 //! - `FixedTMin(ε)`: ignore hits closer than a fixed `ε = 1e-4`, as most tutorials do. It

@@ -52,7 +52,8 @@ pub mod index {
     pub const VACUUM: f32 = 1.0;
     /// Water.
     pub const WATER: f32 = 1.33;
-    /// Glass spans 1.45 (fused silica) to 1.65 (dense flint); 1.5 is common crown glass.
+    /// Glass spans 1.45 (fused silica) to about 1.9 (the densest flints); 1.5 is common
+    /// crown glass, and 1.65 a dense flint.
     pub const GLASS: f32 = 1.5;
     pub const GLASS_LOW: f32 = 1.45;
     pub const GLASS_HIGH: f32 = 1.65;

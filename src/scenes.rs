@@ -206,9 +206,10 @@ pub fn mirrored_sphere() -> Scene {
         .with_light(Vec3::new(0.0, 3.0, 2.0), Vec3::splat(0.9))
 }
 
-/// Chapter 7: nested glass. Three concentric glass shells (radius 1.6, 1.1, 0.6) on a checkered
-/// floor: every surface a ray meets spawns two rays, so a depth-only limit lets the tree grow
-/// as 2^depth.
+/// Chapter 7: nested glass. Three concentric solid glass spheres (radius 1.6, 1.1, 0.6) on a
+/// checkered floor, each declared as glass in air — not a physical object (the inner ones
+/// do not know they sit in glass), but a test of branching: every surface a ray meets
+/// spawns two rays, so a depth-only limit lets the tree grow as 2^depth.
 pub fn nested_glass() -> Scene {
     use crate::refraction::index;
     let camera = CameraSettings::look_at(Vec3::new(0.0, 1.6, 6.0), Vec3::new(0.0, 1.6, 0.0), 40.0);

@@ -10,7 +10,8 @@
 //!
 //! ## Where it ends
 //!
-//! `t_max` is the distance to the light, less a relative `1e-4`
+//! `t_max` is the distance to the light, less a relative `1e-4` (the margin pbrt-v4 calls
+//! `ShadowEpsilon`)
 //! ([`SHADOW_T_MAX_FRACTION`](crate::offset::SHADOW_T_MAX_FRACTION)): a light that sits exactly on a surface (on the floor, on a
 //! sphere) must not be hidden by that very surface at `t ≈ t_max`.
 

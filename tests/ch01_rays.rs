@@ -153,9 +153,10 @@ fn up_parallel_to_the_direction_is_an_error_not_a_nan_camera() {
 }
 
 #[test]
-fn the_camera_basis_is_orthonormal_and_right_handed() {
-    // u = w × up, v = u × w: unit, perpendicular, and u × v = −w (right, up, and w into the
-    // scene: a right-handed frame looking along −(u × v)). Tolerance 1e-6.
+fn the_camera_basis_is_orthonormal_and_u_v_minus_w_is_right_handed() {
+    // u = w × up, v = u × w: unit, perpendicular, and u × v = −w. So (u, v, w) with w
+    // forward is left-handed, and (u, v, −w) — right, up, towards the eye — is right-handed,
+    // like the world's (x, y, z) for a camera looking down −z. Tolerance 1e-6.
     let mut rng = common::Rng(1);
     for _ in 0..1000 {
         let d = rng.unit_vector().as_vec3();

@@ -31,14 +31,15 @@ fn between_the_mirrors(scene: &Scene, settings: TraceSettings) -> (Vec3, TraceLo
 
 /// The first bounce k whose weight ρ^k falls below w: ⌈ln w / ln ρ⌉ (computed in f64).
 fn first_cut(rho: f64, w: f64) -> u32 {
-    (w.ln() / rho.ln()).ceil() as u32
+    (w.ln() / rho.ln()).floor() as u32 + 1
 }
 
 #[test]
 fn the_weight_rule_stops_where_the_logarithm_says() {
-    // The ray's weight after k bounces is ρ^k. The rule traces bounce k while ρ^k ≥ w_min,
-    // so the first bounce it cuts is k* = ⌈ln w_min / ln ρ⌉, and k* − 1 reflected rays are
-    // traced. ρ = 0.9, w = 0.01 → 44 (docs/numerics.md); w = 1/256 → 53; and two more pairs. None of
+    // The ray's weight after k bounces is ρ^k. The rule cuts a ray whose weight is strictly
+    // below w_min, so it traces bounce k while ρ^k ≥ w_min, and the first bounce it cuts is
+    // the smallest k with ρ^k < w_min: k* = ⌊ln w_min / ln ρ⌋ + 1 (which is ⌈ln w_min / ln ρ⌉
+    // unless the ratio is whole), and k* − 1 reflected rays are traced. ρ = 0.9, w = 0.01 → 44 (docs/numerics.md); w = 1/256 → 53; and two more pairs. None of
     // these has ρ^k within rounding of w.
     for (rho, w, want) in [
         (0.9f32, 0.01f32, 44u32),
@@ -248,7 +249,7 @@ fn material_stopping_spawns_nothing_from_a_matte_surface() {
 #[test]
 fn nested_glass_grows_exponentially_without_the_weight_rule() {
     // Each glass surface spawns two rays, so a ray tree limited by depth alone doubles at
-    // every level where the rays still meet glass. Through the centre of three nested shells:
+    // every level where the rays still meet glass. Through the centre of three nested spheres:
     // the tree at depth 10 traces far more rays than at depth 5, and the weight rule cuts it
     // back to a small fraction.
     let scene = scenes::nested_glass();
@@ -279,7 +280,7 @@ fn nested_glass_grows_exponentially_without_the_weight_rule() {
     insta::assert_snapshot!(
         "nested_glass_growth",
         format!(
-            "one ray through three nested glass shells: depth 5 → {d5}, 10 → {d10}, 14 → {d14} secondary rays; weight 0.01 (depth 64) → {weighted}"
+            "one ray through three nested glass spheres: depth 5 → {d5}, 10 → {d10}, 14 → {d14} secondary rays; weight 0.01 (depth 64) → {weighted}"
         )
     );
 }
