@@ -492,6 +492,7 @@ fn a_camera_just_above_a_huge_sphere_gets_t_right() {
             worst_textbook = worst_textbook.max((f64::from(h.t) - t).abs() / t);
         }
     }
+    println!("stable: worst relative error {worst:.1e}; textbook: {worst_textbook:.1e}");
     assert!(
         worst < 1e-4,
         "stable form: t off by {worst:e} relative (textbook: {worst_textbook:e})"

@@ -19,7 +19,8 @@
 //! - the root that does not cancel, `q = −(b + sign(b)√Δ)`, and the other from the product
 //!   of the roots: `t₀ = c / q`, `t₁ = q`;
 //! - `c = f·f − r²` in `f64`: with the camera just above a huge sphere (radius 1e5, height 1)
-//!   every pure-`f32` form is about 1 % off in `t` (the workbook's hard-case catalogue).
+//!   the textbook form is off in `t` by up to 0.7 % (`tests/ch02_intersection.rs`,
+//!   `a_camera_just_above_a_huge_sphere_gets_t_right`; docs/numerics.md).
 //!
 //! Edge cases: an origin inside the sphere has one negative root, so the first root inside
 //! `(t_min, t_max)` is taken, not the smaller one; `q = 0` (the ray starts on the sphere and
