@@ -80,6 +80,13 @@ fn quoted_code_matches_the_source() {
                 "{page}:{}: a code block must follow the quote marker",
                 i + 1
             );
+            // The reader is told where the listing comes from, on the line above it.
+            let label = format!("*`{file}`, `{name}`:*");
+            assert!(
+                i > 0 && lines[i - 1] == label,
+                "{page}:{}: the line above a quoted listing names its source: {label}",
+                i + 1
+            );
             // A quote is library code out of its file (no `use` lines): mdBook must not try
             // to compile or run it.
             assert_eq!(
