@@ -423,3 +423,43 @@ fn the_error_bound_picture_does_not_depend_on_the_scenes_scale() {
         "the fixed t_min should show acne at this scale, showed {fixed_far} pixels"
     );
 }
+
+#[test]
+fn a_ray_leaving_exactly_along_the_tangent_starts_outside() {
+    // A ray that leaves a sphere exactly along its tangent plane (d·n = 0, here at the top
+    // of a unit sphere, going along +x) belongs outside: pushed inward instead, it would
+    // start inside and meet the sphere again at once, on a tiny chord. The offset takes the
+    // outward side when d·n is not negative. (Found by mutation testing: `< 0` made `≤ 0`
+    // changed no other test.)
+    let sphere = Sphere::new(Vec3::ZERO, 1.0).unwrap();
+    let down = Ray::new(Vec3::new(0.0, 5.0, 0.0), -Vec3::Y).unwrap();
+    let t = sphere
+        .hit_t(&down, TRange::FORWARD, SphereFormula::Stable)
+        .expect("the top of the sphere");
+    let s = sphere.surface_at(down.at(t), down.dir);
+    let hit = Hit {
+        t,
+        point: s.point,
+        normal: s.normal,
+        error: s.error,
+        front_face: true,
+        object: 0,
+    };
+    assert_eq!(
+        hit.normal.dot(Vec3::X),
+        0.0,
+        "the set-up needs d·n = 0 exactly"
+    );
+    let origin = offset_ray_origin(&hit, Vec3::X);
+    assert!(
+        origin.y > hit.point.y,
+        "a tangent ray must start on the outside: origin {origin}, hit {}",
+        hit.point
+    );
+    let (ray, range) = spawn_ray(&hit, Vec3::X, OffsetPolicy::ErrorBound);
+    assert_eq!(
+        sphere.hit_t(&ray, range, SphereFormula::Stable),
+        None,
+        "a ray leaving along the tangent must not hit the sphere it leaves"
+    );
+}
