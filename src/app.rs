@@ -161,6 +161,9 @@ fn probes(scene: &Scene, camera: &Camera, probe: (u32, u32), diagram: Diagram) -
 struct Written {
     render: Render,
     nonfinite_pixels: usize,
+    /// Labels of the diagram on another label or a dot, and with a line through them.
+    labels_on_marks: usize,
+    labels_on_lines: usize,
     heat_maps: Vec<PathBuf>,
 }
 
@@ -171,7 +174,7 @@ fn write_outputs(
     chapter: &Chapter,
     mut render: Render,
     options: &Options,
-    draw: impl Fn(&Render) -> tiny_skia::Pixmap,
+    draw: impl Fn(&Render) -> diagram::Figure,
 ) -> Result<Written, (PathBuf, std::io::Error)> {
     let failed = |path: &Path| {
         let path = path.to_path_buf();
@@ -190,7 +193,10 @@ fn write_outputs(
     .map_err(failed(&options.out))?;
     let nonfinite_pixels = image.nonfinite_pixels;
     drop(image);
-    diagram::write(&draw(&render), &options.diagram).map_err(failed(&options.diagram))?;
+    let figure = draw(&render);
+    diagram::write(&figure.pixmap, &options.diagram).map_err(failed(&options.diagram))?;
+    let (labels_on_marks, labels_on_lines) = (figure.labels_on_marks, figure.labels_on_lines);
+    drop(figure);
     let mut heat_maps = Vec::new();
     if chapter.heat_maps {
         type Field = fn(&PixelStats) -> u32;
@@ -210,6 +216,8 @@ fn write_outputs(
     Ok(Written {
         render,
         nonfinite_pixels,
+        labels_on_marks,
+        labels_on_lines,
         heat_maps,
     })
 }
@@ -229,10 +237,7 @@ fn report(chapter: &Chapter, w: &Written, options: &Options, scene: &Scene) {
         }
     }
     if options.json {
-        println!(
-            "{}",
-            summary_json(chapter.name, render, options, w.nonfinite_pixels)
-        );
+        println!("{}", summary_json(chapter.name, w, options));
     }
     if !options.quiet {
         eprintln!("{}", summary_line(chapter.name, render, w.nonfinite_pixels));
@@ -347,12 +352,13 @@ fn json_path(p: &Path) -> String {
 }
 
 /// The summary as one JSON object (the `--json` output).
-pub fn summary_json(chapter: &str, render: &Render, options: &Options, nonfinite: usize) -> String {
+fn summary_json(chapter: &str, w: &Written, options: &Options) -> String {
+    let (render, nonfinite) = (&w.render, w.nonfinite_pixels);
     let c = &render.counts;
     format!(
         "{{\"chapter\":{},\"width\":{},\"height\":{},\"spp\":{},\"threads\":{},\"seconds\":{:.6},\
          \"rays\":{{\"primary\":{},\"shadow\":{},\"reflection\":{},\"refraction\":{},\"total\":{}}},\
-         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{}}}",
+         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{}}}}}",
         json_string(chapter),
         render.width,
         render.height,
@@ -370,5 +376,7 @@ pub fn summary_json(chapter: &str, render: &Render, options: &Options, nonfinite
         json_path(&options.diagram),
         nonfinite,
         render.acne_pixels,
+        w.labels_on_marks,
+        w.labels_on_lines,
     )
 }

@@ -327,7 +327,7 @@ fn acne_in_the_chapter_image_for_each_policy() {
         let acne: u64 = json
             .split("\"acne_pixels\":")
             .nth(1)
-            .and_then(|s| s.trim_end_matches(['}', '\n']).parse().ok())
+            .and_then(|s| s.split([',', '}']).next()?.trim().parse().ok())
             .expect("acne_pixels in the summary");
         match policy {
             "bound" => assert_eq!(

@@ -498,3 +498,60 @@ fn the_your_scene_example_runs_with_the_full_command_line() {
         "the example writes its image and diagram where --out and --diagram say"
     );
 }
+
+#[test]
+fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
+    // Labels are placed when a diagram is finished, clear of every label, reserved area,
+    // dot and line drawn (docs: src/diagram/labels.rs). A label on another label or on a dot
+    // is unreadable, so there must be none; a line through a label is drawn under its white
+    // halo and allowed, but counted, and the counts are a snapshot so a change shows.
+    let runs: [(&str, usize, &[&str]); 10] = [
+        ("ch01_rays", 0, &[]),
+        ("ch02_intersection", 1, &[]),
+        ("ch03_shading", 2, &[]),
+        ("ch04_shadows", 3, &[]),
+        ("ch05_reflection", 4, &[]),
+        ("ch06_refraction", 5, &[]),
+        (
+            "ch06_refraction --scene underwater",
+            5,
+            &["--scene", "underwater"],
+        ),
+        ("ch07_termination", 6, &[]),
+        ("ch07_termination --scene closed", 6, &["--scene", "closed"]),
+        (
+            "ch07_termination --scene nested_glass",
+            6,
+            &["--scene", "nested_glass"],
+        ),
+    ];
+    let mut table = String::from("run: labels with a line through them\n");
+    for (name, k, args) in runs {
+        let dir = scratch_dir("diagram_labels");
+        let (code, stdout, stderr) = run_in(
+            CHAPTERS[k],
+            &dir,
+            &[&["--json", "--quiet"][..], args].concat(),
+        );
+        assert_eq!(code, Some(0), "{name}: {stderr}");
+        let labels = stdout
+            .split("\"diagram_labels\":{")
+            .nth(1)
+            .expect("diagram_labels in the summary");
+        let count = |key: &str| -> u64 {
+            labels
+                .split(&format!("\"{key}\":"))
+                .nth(1)
+                .and_then(|s| s.split([',', '}']).next()?.parse().ok())
+                .unwrap_or_else(|| panic!("{key} in {labels}"))
+        };
+        assert_eq!(
+            count("on_marks"),
+            0,
+            "{name}: a diagram label sits on another label or a dot; the label placement in \
+             src/diagram/labels.rs found no clear spot among the offsets its caller gave"
+        );
+        table.push_str(&format!("{name}: {}\n", count("on_lines")));
+    }
+    insta::assert_snapshot!("diagram_labels_on_lines", table);
+}

@@ -6,9 +6,8 @@
 //! pixel, with the pixel grid and where each of its samples pierced it.
 
 use glam::Vec2;
-use tiny_skia::Pixmap;
 
-use super::{Anchor, Area, Canvas, LABEL_SIZE, Pen, Section, Swatch, palette};
+use super::{Anchor, Area, Canvas, Figure, LABEL_SIZE, Pen, Section, Swatch, palette};
 use crate::camera::Camera;
 use crate::ray::RayKind;
 use crate::raylog::PixelLog;
@@ -26,10 +25,10 @@ pub fn fan_rows(height: u32) -> Vec<u32> {
 }
 
 /// Draws the diagram from the logs of the probe pixel (`probes[0]`) and of the fan.
-pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Pixmap {
+pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Figure {
     let mut canvas = Canvas::new();
     let Some((probe, probe_ray)) = super::probe_and_ray(probes) else {
-        return canvas.into_pixmap();
+        return canvas.into_figure();
     };
     canvas.title(&format!(
         "ch01 rays — the primary rays of pixel column {}, seen from the side",
@@ -64,7 +63,7 @@ pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Pixmap {
     canvas.frame(SIDE_VIEW);
     draw_zoom(&mut canvas, camera, probe);
     draw_legend(&mut canvas);
-    canvas.into_pixmap()
+    canvas.into_figure()
 }
 
 /// The image plane as the side view sees it: at `x` along the view, half height `h`.

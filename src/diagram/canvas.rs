@@ -8,7 +8,7 @@ use tiny_skia::{
     StrokeDash, Transform,
 };
 
-use super::kit::{Anchor, Area, LABEL_SIZE, Pen, SIZE};
+use super::kit::{Anchor, Area, Pen, SIZE};
 
 /// A diagram being drawn: the pixmap, the current mapping from section coordinates to
 /// pixels, and the boxes of the labels placed so far (so new labels avoid them).
@@ -21,8 +21,32 @@ pub struct Canvas {
     pub(super) clip: Option<Mask>,
     /// The pixel boxes of the labels placed so far, and of reserved areas.
     pub(super) placed: Vec<Area>,
-    /// Labels placed but not yet drawn: they go on top of everything, in [`Canvas::into_pixmap`].
-    pub(super) pending: Vec<(String, Vec2, Anchor, Color)>,
+    /// Every line drawn, as pixel segments, and every dot, as a pixel box: labels keep off
+    /// them.
+    pub(super) strokes: Vec<(Vec2, Vec2)>,
+    pub(super) marks: Vec<Area>,
+    /// Labels asked for, placed when the drawing is finished and every line is known.
+    pub(super) requests: Vec<LabelRequest>,
+}
+
+/// A label asked for: its text and colour, the pixel point it belongs to, where it may go
+/// (offsets from that point, in order of preference), and the view it must stay inside.
+pub(super) struct LabelRequest {
+    pub(super) text: String,
+    pub(super) at: Vec2,
+    pub(super) offsets: Vec<(Vec2, Anchor)>,
+    pub(super) color: Color,
+    pub(super) view: Area,
+}
+
+/// A finished diagram, and how many of its labels found no clear spot.
+pub struct Figure {
+    pub pixmap: Pixmap,
+    /// Labels that sit on another label, a reserved area (title, legend) or a dot: text on
+    /// text, which no halo makes readable.
+    pub labels_on_marks: usize,
+    /// Labels with a line through them (their white halo keeps the letters readable).
+    pub labels_on_lines: usize,
 }
 
 fn paint(color: Color) -> Paint<'static> {
@@ -73,7 +97,9 @@ impl Canvas {
             center_world: Vec2::ZERO,
             clip: None,
             placed: Vec::new(),
-            pending: Vec::new(),
+            strokes: Vec::new(),
+            marks: Vec::new(),
+            requests: Vec::new(),
         }
     }
 
@@ -144,6 +170,8 @@ impl Canvas {
 
     /// A polyline through pixel points.
     pub fn polyline_px(&mut self, points: &[Vec2], pen: Pen, clipped: bool) {
+        self.strokes
+            .extend(points.windows(2).map(|pair| (pair[0], pair[1])));
         let mut pb = PathBuilder::new();
         for (i, p) in points.iter().enumerate() {
             if i == 0 {
@@ -222,6 +250,8 @@ impl Canvas {
 
     /// A dot of `radius` pixels at a pixel point, with a white rim.
     pub fn dot_px(&mut self, p: Vec2, radius: f32, color: Color, clipped: bool) {
+        let r = radius + 1.5;
+        self.marks.push((p.x - r, p.y - r, p.x + r, p.y + r));
         if let Some(path) = PathBuilder::from_circle(p.x, p.y, radius + 1.5) {
             self.fill_px(&path, Color::WHITE, clipped);
         }
@@ -264,12 +294,20 @@ impl Canvas {
         }
     }
 
-    /// The finished diagram, with the placed labels drawn on top.
-    pub fn into_pixmap(mut self) -> Pixmap {
-        for (text, p, anchor, color) in std::mem::take(&mut self.pending) {
-            self.text_px(&text, LABEL_SIZE, p, anchor, color);
+    /// The finished diagram, with its labels placed and drawn on top.
+    pub fn into_pixmap(self) -> Pixmap {
+        self.into_figure().pixmap
+    }
+
+    /// The finished diagram, with its labels placed and drawn on top, and how many of them
+    /// found no clear spot.
+    pub fn into_figure(mut self) -> Figure {
+        let (labels_on_marks, labels_on_lines) = self.place_labels();
+        Figure {
+            pixmap: self.pixmap,
+            labels_on_marks,
+            labels_on_lines,
         }
-        self.pixmap
     }
 }
 

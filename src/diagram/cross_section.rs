@@ -11,9 +11,11 @@
 //! nothing run on, dashed, to the edge.
 
 use glam::{Vec2, Vec3};
-use tiny_skia::{Color, Pixmap};
+use tiny_skia::Color;
 
-use super::{Anchor, Area, Canvas, Drawing, Pen, Section, Swatch, hit_labels, palette, tint};
+use super::{
+    Anchor, Area, Canvas, Drawing, Figure, Pen, Section, Swatch, hit_labels, palette, tint,
+};
 use crate::camera::Camera;
 use crate::intersection::Shape;
 use crate::ray::{RayKind, TRange};
@@ -59,10 +61,10 @@ fn pen_for(kind: RayKind, probe: bool, miss: bool) -> Pen {
 }
 
 /// Draws the cut through the probe pixel's row or column (`probes[0]` is the probe).
-pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Pixmap {
+pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Figure {
     let mut canvas = Canvas::new();
     let Some((probe, probe_ray)) = super::probe_and_ray(d.probes) else {
-        return canvas.into_pixmap();
+        return canvas.into_figure();
     };
     canvas.title(title);
     let section = section_plane(d.scene.diagram_cut, d.camera, probe_ray.dir);
@@ -75,7 +77,7 @@ pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Pixmap {
     canvas.scale_bar();
     canvas.frame(PLOT);
     legend(&mut canvas, probe, &rays, labels);
-    canvas.into_pixmap()
+    canvas.into_figure()
 }
 
 /// The plane of the cut: through the eye, along the camera's right and the probe ray's

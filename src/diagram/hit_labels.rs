@@ -45,6 +45,8 @@ pub(super) fn draw_hits(
                     let offsets = [
                         (Vec2::new(0.0, 0.0), Anchor::Center),
                         (Vec2::new(0.0, 22.0), Anchor::Center),
+                        (Vec2::new(10.0, 0.0), Anchor::Left),
+                        (Vec2::new(-10.0, 0.0), Anchor::Right),
                     ];
                     canvas.label("miss", edge, &offsets, palette::GREY);
                 }

@@ -4,7 +4,7 @@
 use glam::Vec2;
 use tiny_skia::{Color, PathBuilder, Rect};
 
-use super::canvas::{Canvas, overlaps};
+use super::canvas::{Canvas, LabelRequest, overlaps};
 use super::kit::{Anchor, Area, LABEL_SIZE, Pen, Swatch, TITLE_SIZE, palette};
 use super::{text, trim_number};
 
@@ -37,41 +37,101 @@ impl Canvas {
         }
     }
 
-    /// A label near the section point `at`: tried at each of `offsets` (pixels) in turn,
-    /// placed at the first spot that overlaps no label placed before and stays inside the
-    /// view. Returns whether it found room (if not, it is placed at the first offset).
-    /// Labels are drawn last, over all lines, in the order they were placed.
-    pub fn label(
-        &mut self,
-        text: &str,
-        at: Vec2,
-        offsets: &[(Vec2, Anchor)],
-        color: Color,
-    ) -> bool {
-        let p = self.px(at);
-        let area = self.area;
-        let inside = |b: &Area| b.0 >= area.0 && b.2 <= area.2 && b.1 >= area.1 && b.3 <= area.3;
-        let mut choice = None;
-        for &(off, anchor) in offsets {
-            let b = Canvas::text_box(text, LABEL_SIZE, p + off, anchor);
-            if inside(&b) && !self.placed.iter().any(|q| overlaps(q, &b)) {
-                choice = Some((off, anchor, b));
-                break;
-            }
-        }
-        let found = choice.is_some();
-        let Some(&(off0, anchor0)) = offsets.first() else {
-            return false;
+    /// A label near the section point `at`, at the first of `offsets` (pixels, in order of
+    /// preference) where it overlaps no other label, no reserved area, no dot and no line
+    /// and stays inside the current view. The labels are placed when the drawing is
+    /// finished ([`Canvas::into_figure`]), so that they keep off lines drawn after them too,
+    /// in the order they were asked for, and drawn over everything.
+    pub fn label(&mut self, text: &str, at: Vec2, offsets: &[(Vec2, Anchor)], color: Color) {
+        let request = LabelRequest {
+            text: text.to_string(),
+            at: self.px(at),
+            offsets: offsets.to_vec(),
+            color,
+            view: self.area,
         };
-        let (off, anchor, b) = choice.unwrap_or((
-            off0,
-            anchor0,
-            Canvas::text_box(text, LABEL_SIZE, p + off0, anchor0),
-        ));
-        self.placed.push(b);
-        self.pending
-            .push((text.to_string(), p + off, anchor, color));
-        found
+        self.requests.push(request);
+    }
+
+    /// Places every label asked for and draws it; returns how many had to sit on another
+    /// label, a reserved area or a dot, and how many have a line through them.
+    ///
+    /// Each label tries its offsets in order, then the same offsets farther out (×1.6, ×2.4),
+    /// and takes the spot that costs least: another label, a reserved area or a dot under it
+    /// costs 10 (text on text is unreadable), a line through it 1 (its white halo keeps the
+    /// letters clear), and moving farther out 2 or 4 (a label far from its point loses it).
+    /// On a tie the earlier spot wins.
+    pub(super) fn place_labels(&mut self) -> (usize, usize) {
+        let (mut on_marks, mut on_lines) = (0, 0);
+        for request in std::mem::take(&mut self.requests) {
+            let candidates =
+                [(1.0, 0), (1.6, 2), (2.4, 4)]
+                    .into_iter()
+                    .flat_map(|(scale, penalty)| {
+                        let offsets = request.offsets.iter();
+                        offsets.map(move |&(off, anchor)| (off * scale, anchor, penalty))
+                    });
+            let v = request.view;
+            let mut best: Option<Spot> = None;
+            for (off, anchor, penalty) in candidates {
+                let b = Canvas::text_box(&request.text, LABEL_SIZE, request.at + off, anchor);
+                if !(b.0 >= v.0 && b.2 <= v.2 && b.1 >= v.1 && b.3 <= v.3) {
+                    continue;
+                }
+                let (boxes, lines) = self.conflicts(&b);
+                let cost = 10 * boxes + lines + penalty;
+                if best.as_ref().is_none_or(|(c, ..)| cost < *c) {
+                    best = Some((cost, (boxes, lines), off, anchor, b));
+                }
+                if cost == 0 {
+                    break;
+                }
+            }
+            let (_, (boxes, lines), off, anchor, b) = best.unwrap_or_else(|| {
+                let first = request.offsets.first().copied();
+                let (off, anchor) = first.unwrap_or((Vec2::ZERO, Anchor::Center));
+                let b = Canvas::text_box(&request.text, LABEL_SIZE, request.at + off, anchor);
+                (0, self.conflicts(&b), off, anchor, b)
+            });
+            on_marks += usize::from(boxes > 0);
+            on_lines += usize::from(lines > 0);
+            self.placed.push(b);
+            // Moved out from its point: a thin leader line says whose label it is.
+            let nearest = request.offsets.first().map_or(0.0, |(o, _)| o.length());
+            if off.length() > nearest * 1.3 + 1.0 {
+                let edge = Vec2::new(request.at.x.clamp(b.0, b.2), request.at.y.clamp(b.1, b.3));
+                let leader = Pen::solid(palette::GREY, 1.0);
+                let (from, to) = (request.at, edge);
+                if (to - from).length() > 8.0 {
+                    let start = from + (to - from).normalize() * 6.0;
+                    self.polyline_px(&[start, to], leader, false);
+                }
+            }
+            self.text_px(
+                &request.text,
+                LABEL_SIZE,
+                request.at + off,
+                anchor,
+                request.color,
+            );
+        }
+        (on_marks, on_lines)
+    }
+
+    /// What a label in box `b` would sit on: (labels, reserved areas and dots under it;
+    /// lines that pass through it), each more than 2 pixels inside its edge — the box's
+    /// margin and the text's white halo cover what only grazes it.
+    fn conflicts(&self, b: &Area) -> (usize, usize) {
+        // Text boxes carry 3 to 5 pixels of margin: boxes that touch by 2 pixels or less
+        // leave the letters apart.
+        let inner = (b.0 + 2.0, b.1 + 2.0, b.2 - 2.0, b.3 - 2.0);
+        let boxes = (self.placed.iter().chain(&self.marks))
+            .filter(|q| overlaps(q, &inner))
+            .count();
+        let lines = (self.strokes.iter())
+            .filter(|(p, q)| segment_meets_box(*p, *q, &inner))
+            .count();
+        (boxes, lines)
     }
 
     /// Keeps labels out of a pixel box (a legend, a title).
@@ -175,4 +235,31 @@ impl Canvas {
         self.reserve((x0, y - 8.0, x1, y + 2.0));
         self.text_px(&label, LABEL_SIZE, at, Anchor::Center, palette::BLACK);
     }
+}
+
+/// A place a label could go: its cost, what it sits on (boxes, lines), its offset and
+/// anchor, and its box.
+type Spot = (usize, (usize, usize), Vec2, Anchor, Area);
+
+/// Does the segment `p`–`q` pass through the box `b`? (Liang–Barsky: clip the segment's
+/// parameter range to each pair of the box's edges.)
+fn segment_meets_box(p: Vec2, q: Vec2, b: &Area) -> bool {
+    let d = q - p;
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for (delta, low, high, start) in [(d.x, b.0, b.2, p.x), (d.y, b.1, b.3, p.y)] {
+        if delta == 0.0 {
+            if start < low || start > high {
+                return false;
+            }
+            continue;
+        }
+        let (a, c) = ((low - start) / delta, (high - start) / delta);
+        let (a, c) = (a.min(c), a.max(c));
+        t0 = t0.max(a);
+        t1 = t1.min(c);
+        if t0 > t1 {
+            return false;
+        }
+    }
+    true
 }

@@ -39,7 +39,7 @@ use crate::raylog::{PixelLog, RayNode};
 use crate::scene::Scene;
 use crate::tracer::TraceSettings;
 
-pub use canvas::Canvas;
+pub use canvas::{Canvas, Figure};
 pub use kit::*;
 
 /// A pixel `(x, y)` of the image.
@@ -53,7 +53,7 @@ pub struct Diagram {
     /// The pixels whose rays are logged besides the probe (which is always logged, first).
     pub pixels: fn(&Scene, &Camera, Pixel) -> Vec<Pixel>,
     /// Draws the diagram from the logs.
-    pub draw: fn(&Drawing) -> Pixmap,
+    pub draw: fn(&Drawing) -> Figure,
 }
 
 /// What a diagram is drawn from: the chapter that draws it, its scene and camera, and the

@@ -6,10 +6,9 @@
 //! objects appear as the plane cuts them.
 
 use glam::Vec2;
-use tiny_skia::Pixmap;
 
 use super::vectors::light_color;
-use super::{Anchor, Area, Canvas, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
+use super::{Anchor, Area, Canvas, Figure, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
 use crate::intersection::Hit;
 use crate::intersection::Shape;
 use crate::ray::RayKind;
@@ -23,7 +22,7 @@ const BLOCKED: Pen = Pen::solid(palette::VERMILION, 3.0);
 const BEYOND: Pen = Pen::dashed(palette::GREY, 2.0);
 
 /// Draws the shadow rays of the probe's hit, clear or blocked, with each one's `t_max`.
-pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
+pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Figure {
     let mut canvas = Canvas::new();
     let title = |p: &PixelLog| {
         format!(
@@ -32,7 +31,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
         )
     };
     let Some((probe, _, hit)) = super::probe_hit(&mut canvas, probes, title) else {
-        return canvas.into_pixmap();
+        return canvas.into_figure();
     };
     let shadow: Vec<_> = probe
         .log
@@ -64,7 +63,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
         .first()
         .map_or(0.0, |s| (s.ray.origin - hit.point).length());
     draw_summary(&mut canvas, scene, &hit, &notes, offset);
-    canvas.into_pixmap()
+    canvas.into_figure()
 }
 
 /// The plane: through the hit and the first two shadow rays (or the normal).

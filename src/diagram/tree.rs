@@ -8,9 +8,9 @@
 //! instead, with the threshold and the cut.
 
 use glam::Vec2;
-use tiny_skia::{Color, Pixmap};
+use tiny_skia::Color;
 
-use super::{Anchor, Area, Canvas, LABEL_SIZE, Pen, Swatch, palette};
+use super::{Anchor, Area, Canvas, Figure, LABEL_SIZE, Pen, Swatch, palette};
 use crate::ray::RayKind;
 use crate::raylog::{PixelLog, Pruned, RayLog};
 
@@ -47,11 +47,11 @@ type Placed = (Item, Option<usize>, u32, f32);
 
 /// Draws the probe pixel's ray tree (sample 0), with `title`; `min_weight` is the weight
 /// rule's threshold (0: no rule).
-pub fn draw(probes: &[PixelLog], title: &str, min_weight: f32) -> Pixmap {
+pub fn draw(probes: &[PixelLog], title: &str, min_weight: f32) -> Figure {
     let mut canvas = Canvas::new();
     canvas.title(title);
     let Some(probe) = probes.first() else {
-        return canvas.into_pixmap();
+        return canvas.into_figure();
     };
     let log = &probe.log;
     let Some(root) = log
@@ -59,7 +59,7 @@ pub fn draw(probes: &[PixelLog], title: &str, min_weight: f32) -> Pixmap {
         .iter()
         .position(|n| n.parent.is_none() && n.sample == 0)
     else {
-        return canvas.into_pixmap();
+        return canvas.into_figure();
     };
     let (place, leaves) = lay_out(log, root);
     let kinds: Vec<RayKind> = (place.iter())
@@ -73,7 +73,7 @@ pub fn draw(probes: &[PixelLog], title: &str, min_weight: f32) -> Pixmap {
         let counts = draw_chain(&mut canvas, log, &place, min_weight);
         let note = "one ray bouncing on: its weight (the largest channel) after each bounce";
         draw_key(&mut canvas, probe, counts, &kinds, note);
-        return canvas.into_pixmap();
+        return canvas.into_figure();
     }
     let depth = place.iter().map(|p| p.2).max().unwrap_or(0).max(1);
     let (x_step, y_step) = ((PLOT.2 - PLOT.0) / leaves, (PLOT.3 - PLOT.1) / depth as f32);
@@ -103,7 +103,7 @@ pub fn draw(probes: &[PixelLog], title: &str, min_weight: f32) -> Pixmap {
     }
     let note = "depth ↓ (one row per level); labels: weight, the largest channel";
     draw_key(&mut canvas, probe, counts, &kinds, note);
-    canvas.into_pixmap()
+    canvas.into_figure()
 }
 
 /// The tree laid out: leaves left to right in depth-first order, a parent over its

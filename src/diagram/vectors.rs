@@ -6,9 +6,9 @@
 //! `direct_illumination` computed, term by term, from its log.
 
 use glam::{Vec2, Vec3};
-use tiny_skia::{Color, Pixmap};
+use tiny_skia::Color;
 
-use super::{Anchor, Area, Canvas, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
+use super::{Anchor, Area, Canvas, Figure, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
 use crate::intersection::Shape;
 use crate::raylog::{LightNote, PixelLog, vec3};
 use crate::scene::{Object, Scene};
@@ -49,7 +49,7 @@ fn angle_mark(
 }
 
 /// Draws N, L, V and R at the probe's hit, with the numbers of each term beside them.
-pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
+pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Figure {
     let mut canvas = Canvas::new();
     let title = |p: &PixelLog| {
         format!(
@@ -58,7 +58,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
         )
     };
     let Some((probe, primary, hit)) = super::probe_hit(&mut canvas, probes, title) else {
-        return canvas.into_pixmap();
+        return canvas.into_figure();
     };
     let notes: Vec<_> = probe.log.lights_at(0).collect();
     let n = hit.facing_normal();
@@ -87,7 +87,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Pixmap {
     canvas.frame(PLOT);
     let lines = numbers(scene, object, hit.t, &notes, probe.color);
     draw_numbers(&mut canvas, &lines);
-    canvas.into_pixmap()
+    canvas.into_figure()
 }
 
 /// The surface: the object cut by the plane (or the half-plane below a plane), the tangent
