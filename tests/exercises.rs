@@ -215,11 +215,7 @@ fn the_exercises_do_what_their_pages_say() {
             from: "    if !(k >= 0.0) {\n        return None; // total internal reflection (or NaN input)\n    }\n",
             to: "",
             // The glass scene: a ball never reflects totally, so nothing turns magenta.
-            outcome: Outcome::Prints(
-                "ch06_refraction",
-                &[],
-                &["0 non-finite pixels"],
-            ),
+            outcome: Outcome::Prints("ch06_refraction", &[], &["0 non-finite pixels"]),
         },
     ];
     for e in &exercises {
