@@ -65,6 +65,7 @@ pub mod camera;
 pub mod cli;
 pub mod diagram;
 pub mod intersection;
+pub mod light;
 pub mod measure;
 pub mod metrics;
 pub mod offset;

@@ -7,6 +7,8 @@ use crate::intersection::{Hit, Shape, SphereFormula};
 use crate::ray::{GeometryError, Ray, TRange};
 use crate::refraction::{Fresnel, Split, index, interface, split};
 
+pub use crate::light::{Light, PointLight, Sky};
+
 /// What an object looks like: its colour, the weights of the Phong terms (chapter 3), how
 /// much it mirrors (chapter 5) and lets through (chapter 6). Every term a material does
 /// not use is zero, and the tracer skips it: a matte surface spawns no reflected ray, an
@@ -188,68 +190,6 @@ impl Material {
     }
 }
 
-/// The closed set of lights. Chapter 10 adds area lights; until then a light is a point.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Light {
-    Point(PointLight),
-}
-
-/// A point light: it shines equally in all directions, with no fall-off with distance (as
-/// the course's model has it), in the colour and intensity `color`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PointLight {
-    pub position: Vec3,
-    /// Linear RGB intensity; may exceed 1.
-    pub color: Vec3,
-}
-
-impl Light {
-    /// Where shadow rays aim and `l` points: the point light's position.
-    pub fn position(&self) -> Vec3 {
-        match self {
-            Light::Point(p) => p.position,
-        }
-    }
-
-    /// The light's linear RGB intensity.
-    pub fn color(&self) -> Vec3 {
-        match self {
-            Light::Point(p) => p.color,
-        }
-    }
-}
-
-/// What a ray that hits nothing sees. The closed set of skies: one colour everywhere for
-/// now; the business card of chapter 11 needs one that depends on the direction.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Sky {
-    /// The same linear RGB in every direction.
-    Uniform(Vec3),
-}
-
-impl Sky {
-    /// The linear RGB seen along the unit direction `dir`.
-    pub fn color(&self, dir: Vec3) -> Vec3 {
-        let _ = dir;
-        match self {
-            Sky::Uniform(c) => *c,
-        }
-    }
-}
-
-/// Refuses a light the tracer cannot use: a position that is not finite, a colour that is
-/// not finite and non-negative.
-fn check_light(light: &Light) -> Result<(), String> {
-    let (p, c) = (light.position(), light.color());
-    if !p.is_finite() {
-        return Err(format!("the position {p} is not finite"));
-    }
-    if !(c.is_finite() && c.min_element() >= 0.0) {
-        return Err(format!("the colour {c} is not finite and non-negative"));
-    }
-    Ok(())
-}
-
 /// One thing in the scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Object {
@@ -335,7 +275,7 @@ impl Scene {
             }
         }
         for (i, light) in self.lights.iter().enumerate() {
-            if let Err(e) = check_light(light) {
+            if let Err(e) = crate::light::check(light) {
                 reasons.push(format!("light {i}: {e}"));
             }
         }
@@ -382,7 +322,7 @@ impl Scene {
     /// finite and non-negative, is left out and the reason kept in [`Scene::refused`].
     pub fn with_light(mut self, position: Vec3, color: Vec3) -> Scene {
         let light = Light::Point(PointLight { position, color });
-        match check_light(&light) {
+        match crate::light::check(&light) {
             Ok(()) => self.lights.push(light),
             Err(e) => self.refused.push(format!("light at {position}: {e}")),
         }

@@ -9,8 +9,11 @@ use std::ffi::OsString;
 use std::path::PathBuf;
 
 mod later;
+mod paths;
 
 pub use later::{LATER, Later, Opt};
+pub use paths::beside;
+use paths::name_suffix;
 
 use crate::offset::{FIXED_T_MIN, OffsetPolicy};
 use crate::refraction::Fresnel;
@@ -335,41 +338,6 @@ where
     finish(o, explain, &seen, chapter)
 }
 
-/// What a run's default file names carry after the chapter's name: the scene, when it is
-/// not the first, and every setting the command line changed (`-underwater`,
-/// `-offset-none`, `-depth-10`, `-spp-4`), so that no run with other settings silently
-/// overwrites another's pictures.
-fn name_suffix(o: &Options, chapter: &ChapterCli) -> String {
-    let (now, was) = (&o.settings, chapter.settings);
-    let mut parts: Vec<String> = Vec::new();
-    if let Some(scene) = o
-        .scene
-        .as_deref()
-        .filter(|s| Some(s) != chapter.scenes.first())
-    {
-        parts.push(scene.to_string());
-    }
-    if now.offset != was.offset {
-        parts.push(format!("offset-{}", now.offset.name()));
-    }
-    if now.max_depth != was.max_depth {
-        parts.push(format!("depth-{}", now.max_depth));
-    }
-    if now.fresnel != was.fresnel {
-        parts.push(now.fresnel.name().to_string());
-    }
-    if now.min_weight != was.min_weight {
-        parts.push(format!("min-weight-{}", now.min_weight));
-    }
-    if now.material_stop != was.material_stop {
-        parts.push("material-stop-off".to_string());
-    }
-    if o.spp != 1 {
-        parts.push(format!("spp-{}", o.spp));
-    }
-    parts.iter().map(|p| format!("-{p}")).collect()
-}
-
 /// The checks that need every option: the image size, `--explain` within it, the two
 /// output files apart; and the default file names, which follow the settings (the image
 /// under `out/`, the diagram beside the image unless `--diagram` names it).
@@ -405,14 +373,6 @@ fn finish(
         return Err(format!("--out and --diagram are both {}", o.out.display()));
     }
     Ok(Command::Run(o))
-}
-
-/// `dir/name-SUFFIX.png` for `dir/name.png`: where a chapter's other pictures go.
-pub fn beside(image: &std::path::Path, suffix: &str) -> PathBuf {
-    let stem = image
-        .file_stem()
-        .map_or("image".into(), |s| s.to_string_lossy());
-    image.with_file_name(format!("{stem}-{suffix}.png"))
 }
 
 #[cfg(test)]

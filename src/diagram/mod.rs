@@ -18,6 +18,7 @@
 
 pub mod camera_fan;
 pub mod canvas;
+mod chain;
 pub mod cross_section;
 pub mod heatmap;
 mod hit_labels;

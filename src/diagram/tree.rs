@@ -14,10 +14,11 @@ use super::{Anchor, Area, Canvas, Figure, LABEL_SIZE, Pen, Swatch, palette};
 use crate::ray::RayKind;
 use crate::raylog::{PixelLog, Pruned, RayLog};
 
-const PLOT: Area = (30.0, 84.0, 1170.0, 650.0);
+/// Where the tree sits on the canvas.
+pub(super) const PLOT: Area = (30.0, 84.0, 1170.0, 650.0);
 
 /// A weight with enough digits to tell it from the threshold it is compared with.
-fn weight_label(w: f32) -> String {
+pub(super) fn weight_label(w: f32) -> String {
     if w >= 0.1 {
         format!("{w:.2}")
     } else {
@@ -36,14 +37,14 @@ fn color_of(kind: RayKind) -> Color {
 
 /// One drawn item: a traced ray, or a pruned one.
 #[derive(Clone, Copy)]
-enum Item {
+pub(super) enum Item {
     Ray(usize),
     Pruned(usize),
 }
 
 /// A laid-out item: what it is, the slot of its parent in the layout, its depth, and its
 /// column (in leaves from the left).
-type Placed = (Item, Option<usize>, u32, f32);
+pub(super) type Placed = (Item, Option<usize>, u32, f32);
 
 /// Draws the probe pixel's ray tree (sample 0), with `title`; `min_weight` is the weight
 /// rule's threshold (0: no rule).
@@ -70,7 +71,7 @@ pub fn draw(probes: &[PixelLog], title: &str, min_weight: f32) -> Figure {
         .collect();
     // A chain of more than a dozen bounces (one leaf) reads better as a plot.
     if leaves <= 1.0 && place.len() > 12 {
-        let counts = draw_chain(&mut canvas, log, &place, min_weight);
+        let counts = super::chain::draw(&mut canvas, log, &place, min_weight);
         let note = "one ray bouncing on: its weight (the largest channel) after each bounce";
         draw_key(&mut canvas, probe, counts, &kinds, note);
         return canvas.into_figure();
@@ -160,7 +161,7 @@ fn lay_out(log: &RayLog, root: usize) -> (Vec<Placed>, f32) {
 
 /// How many rays were traced, and how many each rule cut.
 #[derive(Clone, Copy, Default)]
-struct Counts {
+pub(super) struct Counts {
     traced: u32,
     by_weight: u32,
     by_depth: u32,
@@ -169,7 +170,7 @@ struct Counts {
 /// One node at `p`: a traced ray's dot with its weight (when `label`), or a pruned ray's
 /// mark — a red cross for the weight rule, a grey bar for the depth limit — with the weight
 /// it would have had (when `label_pruned`).
-fn draw_node(
+pub(super) fn draw_node(
     canvas: &mut Canvas,
     log: &RayLog,
     item: Item,
@@ -257,133 +258,4 @@ fn draw_key(canvas: &mut Canvas, probe: &PixelLog, c: Counts, kinds: &[RayKind],
     if !cuts.is_empty() {
         canvas.legend(Vec2::new(420.0, 690.0), &cuts);
     }
-}
-
-/// A long chain (a ray between mirrors, bouncing until a rule stops it) is drawn as what it
-/// is, its weight against its depth: log scale, the threshold dashed, the cut marked.
-fn draw_chain(canvas: &mut Canvas, log: &RayLog, place: &[Placed], min_weight: f32) -> Counts {
-    let mut counts = Counts::default();
-    let weight = |item: Item| match item {
-        Item::Ray(i) => log.nodes[i].weight.max_element(),
-        Item::Pruned(i) => log.pruned[i].weight.max_element(),
-    };
-    let last = place.iter().map(|p| p.2).max().unwrap_or(1).max(1);
-    let lowest = place
-        .iter()
-        .map(|p| weight(p.0))
-        .chain((min_weight > 0.0).then_some(min_weight))
-        .fold(1.0f32, f32::min)
-        .max(1e-12);
-    let decades = (-lowest.log10()).ceil().max(1.0);
-    let at = |depth: u32, w: f32| {
-        let x = PLOT.0 + 60.0 + (PLOT.2 - PLOT.0 - 90.0) * depth as f32 / last as f32;
-        let y = PLOT.1 + 20.0 + (PLOT.3 - PLOT.1 - 40.0) * (-w.max(1e-12).log10() / decades);
-        Vec2::new(x, y)
-    };
-    let axis = Pen::solid(palette::BLACK, 1.5);
-    let (x0, y1) = (PLOT.0 + 50.0, PLOT.3 - 10.0);
-    canvas.polyline_px(
-        &[
-            Vec2::new(x0, PLOT.1),
-            Vec2::new(x0, y1),
-            Vec2::new(PLOT.2, y1),
-        ],
-        axis,
-        false,
-    );
-    for k in 0..=decades as i32 {
-        let y = at(0, 10f32.powi(-k)).y;
-        let grid = [Vec2::new(x0, y), Vec2::new(PLOT.2, y)];
-        canvas.polyline_px(&grid, Pen::solid(palette::LIGHT_GREY, 0.8), false);
-        let text = if k == 0 {
-            "1".to_string()
-        } else {
-            format!("1e-{k}")
-        };
-        canvas.text_px(
-            &text,
-            14.0,
-            Vec2::new(x0 - 6.0, y),
-            Anchor::Right,
-            palette::BLACK,
-        );
-    }
-    for d in (0..=last).step_by(5) {
-        let x = at(d, 1.0).x;
-        canvas.text_px(
-            &d.to_string(),
-            14.0,
-            Vec2::new(x, y1 + 14.0),
-            Anchor::Center,
-            palette::BLACK,
-        );
-    }
-    canvas.text_px(
-        "depth (bounces) →",
-        15.0,
-        Vec2::new(PLOT.2, y1 + 34.0),
-        Anchor::Right,
-        palette::GREY,
-    );
-    canvas.text_px(
-        "weight (log)",
-        15.0,
-        Vec2::new(x0, PLOT.1 - 12.0),
-        Anchor::Left,
-        palette::GREY,
-    );
-    if min_weight > 0.0 {
-        let y = at(0, min_weight).y;
-        let line = [Vec2::new(x0, y), Vec2::new(PLOT.2, y)];
-        canvas.polyline_px(&line, Pen::dashed(palette::GREY, 1.5), false);
-        let text = format!("min weight {min_weight}");
-        canvas.text_px(
-            &text,
-            15.0,
-            Vec2::new(x0 + 8.0, y - 12.0),
-            Anchor::Left,
-            palette::GREY,
-        );
-    }
-    let points: Vec<Vec2> = place.iter().map(|p| at(p.2, weight(p.0))).collect();
-    let traced: Vec<Vec2> = (place.iter().zip(&points))
-        .filter(|(p, _)| matches!(p.0, Item::Ray(_)))
-        .map(|(_, &q)| q)
-        .collect();
-    canvas.polyline_px(&traced, Pen::solid(palette::PURPLE, 1.5), false);
-    for (p, &q) in place.iter().zip(&points) {
-        draw_node(canvas, log, p.0, q, false, false, &mut counts);
-        if let Item::Pruned(i) = p.0 {
-            let pr = &log.pruned[i];
-            let why = match pr.reason {
-                Pruned::Weight => "weight rule",
-                Pruned::Depth => "depth limit",
-            };
-            let text = format!(
-                "depth {}: weight {} — not traced ({why})",
-                p.2,
-                weight_label(weight(p.0))
-            );
-            canvas.text_px(
-                &text,
-                15.0,
-                q + Vec2::new(-12.0, 22.0),
-                Anchor::Right,
-                palette::VERMILION,
-            );
-        }
-    }
-    for (k, (p, &q)) in place.iter().zip(&points).enumerate() {
-        if k == 0 || k + 2 == place.len() {
-            let text = weight_label(weight(p.0));
-            canvas.text_px(
-                &text,
-                13.0,
-                q + Vec2::new(9.0, -12.0),
-                Anchor::Left,
-                palette::BLACK,
-            );
-        }
-    }
-    counts
 }

@@ -17,6 +17,10 @@ use crate::render::{PixelStats, Render, RenderOptions, compute_image};
 use crate::scene::Scene;
 use crate::tracer::{TraceFn, TraceSettings, Tracer};
 
+mod summary;
+use summary::summary_json;
+pub use summary::summary_line;
+
 /// A scene a chapter can render: its name for `--scene`, and the function that builds it.
 pub type NamedScene = (&'static str, fn() -> Scene);
 
@@ -61,50 +65,13 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(
     diagram: Diagram,
     args: I,
 ) -> ExitCode {
-    let scene_names: Vec<&str> = chapter.scenes.iter().map(|(name, _)| *name).collect();
-    let cli = ChapterCli {
-        name: chapter.name,
-        title: chapter.title,
-        accepts: chapter.options,
-        scenes: &scene_names,
-        settings: &chapter.settings,
+    let options = match parse_options(chapter, args) {
+        Ok(o) => o,
+        Err(code) => return code,
     };
-    let options = match cli::parse(&cli, args) {
-        Ok(Command::Run(o)) => o,
-        Ok(Command::Help) => {
-            print!("{}", cli::help(&cli));
-            return ExitCode::SUCCESS;
-        }
-        Err(reason) => return bad_arguments(chapter, &reason),
-    };
-    if options.default_paths {
-        let _ = std::fs::create_dir_all("out");
-    }
-    for (flag, path) in [("--out", &options.out), ("--diagram", &options.diagram)] {
-        if let Err(reason) = output::check_writable(path) {
-            return bad_arguments(chapter, &format!("{flag} {}: {reason}", path.display()));
-        }
-    }
-    let scene = options
-        .scene
-        .as_deref()
-        .and_then(|name| chapter.scenes.iter().find(|(n, _)| *n == name))
-        .or(chapter.scenes.first())
-        .map(|(_, make)| make());
-    let Some(scene) = scene else {
-        eprintln!("{}: the chapter declares no scene", chapter.name);
-        return ExitCode::FAILURE;
-    };
-    if let Err(reason) = scene.check() {
-        eprintln!("{}: the scene is unusable: {reason}", chapter.name);
-        return ExitCode::FAILURE;
-    }
-    let camera = match Camera::new(&scene.camera, options.width, options.height) {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("{}: the scene's camera is unusable: {e}", chapter.name);
-            return ExitCode::FAILURE;
-        }
+    let (scene, camera) = match build_scene(chapter, &options) {
+        Ok(built) => built,
+        Err(code) => return code,
     };
     let probe = options
         .explain
@@ -137,6 +104,66 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(
             ExitCode::SUCCESS
         }
         Err((path, e)) => write_failed(chapter, &path, e),
+    }
+}
+
+/// Reads the command line: the options to run with, or the exit code to stop with (0 after
+/// `--help`, 2 for bad arguments, with the reason printed). Nothing is written but `out/`.
+fn parse_options<I: IntoIterator<Item = std::ffi::OsString>>(
+    chapter: &Chapter,
+    args: I,
+) -> Result<Options, ExitCode> {
+    let scene_names: Vec<&str> = chapter.scenes.iter().map(|(name, _)| *name).collect();
+    let cli = ChapterCli {
+        name: chapter.name,
+        title: chapter.title,
+        accepts: chapter.options,
+        scenes: &scene_names,
+        settings: &chapter.settings,
+    };
+    let options = match cli::parse(&cli, args) {
+        Ok(Command::Run(o)) => o,
+        Ok(Command::Help) => {
+            print!("{}", cli::help(&cli));
+            return Err(ExitCode::SUCCESS);
+        }
+        Err(reason) => return Err(bad_arguments(chapter, &reason)),
+    };
+    if options.default_paths {
+        let _ = std::fs::create_dir_all("out");
+    }
+    for (flag, path) in [("--out", &options.out), ("--diagram", &options.diagram)] {
+        if let Err(reason) = output::check_writable(path) {
+            let msg = format!("{flag} {}: {reason}", path.display());
+            return Err(bad_arguments(chapter, &msg));
+        }
+    }
+    Ok(options)
+}
+
+/// The scene `--scene` names (or the chapter's first) and its camera for the image's size;
+/// exit code 1, with the reason printed, when either is unusable.
+fn build_scene(chapter: &Chapter, options: &Options) -> Result<(Scene, Camera), ExitCode> {
+    let scene = options
+        .scene
+        .as_deref()
+        .and_then(|name| chapter.scenes.iter().find(|(n, _)| *n == name))
+        .or(chapter.scenes.first())
+        .map(|(_, make)| make());
+    let Some(scene) = scene else {
+        eprintln!("{}: the chapter declares no scene", chapter.name);
+        return Err(ExitCode::FAILURE);
+    };
+    if let Err(reason) = scene.check() {
+        eprintln!("{}: the scene is unusable: {reason}", chapter.name);
+        return Err(ExitCode::FAILURE);
+    }
+    match Camera::new(&scene.camera, options.width, options.height) {
+        Ok(camera) => Ok((scene, camera)),
+        Err(e) => {
+            eprintln!("{}: the scene's camera is unusable: {e}", chapter.name);
+            Err(ExitCode::FAILURE)
+        }
     }
 }
 
@@ -293,90 +320,4 @@ fn with_progress(
         finished.store(true, Ordering::Relaxed);
         render
     })
-}
-
-/// Rays per second, or 0 when the render was too quick to time.
-fn rays_per_second(render: &Render) -> f64 {
-    if render.seconds > 0.0 {
-        render.counts.total() as f64 / render.seconds
-    } else {
-        0.0
-    }
-}
-
-/// The one-line summary printed on stderr. It names the acne pixels when shadow rays were
-/// traced.
-pub fn summary_line(chapter: &str, render: &Render, nonfinite: usize) -> String {
-    let c = &render.counts;
-    let acne = if c.shadow > 0 {
-        format!(", {} acne pixels", render.acne_pixels)
-    } else {
-        String::new()
-    };
-    format!(
-        "{chapter}: {}×{}, {} ray{}/pixel, {:.3} s on {} thread{}, rays: {} primary, {} shadow, {} reflection, {} refraction, {} total, {:.2} M rays/s, max depth {}, {} non-finite pixels{acne}",
-        render.width,
-        render.height,
-        render.spp,
-        if render.spp == 1 { "" } else { "s" },
-        render.seconds,
-        render.threads,
-        if render.threads == 1 { "" } else { "s" },
-        c.primary,
-        c.shadow,
-        c.reflection,
-        c.refraction,
-        c.total(),
-        rays_per_second(render) / 1e6,
-        render.max_depth_reached,
-        nonfinite,
-    )
-}
-
-fn json_string(s: &str) -> String {
-    let mut out = String::from("\"");
-    for ch in s.chars() {
-        match ch {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
-}
-
-fn json_path(p: &Path) -> String {
-    json_string(&p.to_string_lossy())
-}
-
-/// The summary as one JSON object (the `--json` output).
-fn summary_json(chapter: &str, w: &Written, options: &Options) -> String {
-    let (render, nonfinite) = (&w.render, w.nonfinite_pixels);
-    let c = &render.counts;
-    format!(
-        "{{\"chapter\":{},\"width\":{},\"height\":{},\"spp\":{},\"threads\":{},\"seconds\":{:.6},\
-         \"rays\":{{\"primary\":{},\"shadow\":{},\"reflection\":{},\"refraction\":{},\"total\":{}}},\
-         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{}}}}}",
-        json_string(chapter),
-        render.width,
-        render.height,
-        render.spp,
-        render.threads,
-        render.seconds,
-        c.primary,
-        c.shadow,
-        c.reflection,
-        c.refraction,
-        c.total(),
-        rays_per_second(render),
-        render.max_depth_reached,
-        json_path(&options.out),
-        json_path(&options.diagram),
-        nonfinite,
-        render.acne_pixels,
-        w.labels_on_marks,
-        w.labels_on_lines,
-    )
 }

@@ -1,0 +1,49 @@
+//! Where a run's pictures go by default: names that carry the scene and every setting the
+//! command line changed, and the diagram and heat maps beside the image.
+
+use std::path::{Path, PathBuf};
+
+use super::{ChapterCli, Options};
+
+/// What a run's default file names carry after the chapter's name: the scene, when it is
+/// not the first, and every setting the command line changed (`-underwater`,
+/// `-offset-none`, `-depth-10`, `-spp-4`), so that no run with other settings silently
+/// overwrites another's pictures.
+pub(super) fn name_suffix(o: &Options, chapter: &ChapterCli) -> String {
+    let (now, was) = (&o.settings, chapter.settings);
+    let mut parts: Vec<String> = Vec::new();
+    if let Some(scene) = o
+        .scene
+        .as_deref()
+        .filter(|s| Some(s) != chapter.scenes.first())
+    {
+        parts.push(scene.to_string());
+    }
+    if now.offset != was.offset {
+        parts.push(format!("offset-{}", now.offset.name()));
+    }
+    if now.max_depth != was.max_depth {
+        parts.push(format!("depth-{}", now.max_depth));
+    }
+    if now.fresnel != was.fresnel {
+        parts.push(now.fresnel.name().to_string());
+    }
+    if now.min_weight != was.min_weight {
+        parts.push(format!("min-weight-{}", now.min_weight));
+    }
+    if now.material_stop != was.material_stop {
+        parts.push("material-stop-off".to_string());
+    }
+    if o.spp != 1 {
+        parts.push(format!("spp-{}", o.spp));
+    }
+    parts.iter().map(|p| format!("-{p}")).collect()
+}
+
+/// `dir/name-SUFFIX.png` for `dir/name.png`: where a chapter's other pictures go.
+pub fn beside(image: &Path, suffix: &str) -> PathBuf {
+    let stem = image
+        .file_stem()
+        .map_or("image".into(), |s| s.to_string_lossy());
+    image.with_file_name(format!("{stem}-{suffix}.png"))
+}
