@@ -32,6 +32,9 @@ enum Outcome {
 
 /// One exercise: the page and its number, the file it changes, the code it replaces (which
 /// must occur exactly once) and what it puts there, and what happens.
+/// The guard in `refract` that chapter 6's first exercise deletes.
+const TIR_GUARD: &str = "    if !(k >= 0.0) {\n        return None; // total internal reflection (or NaN input)\n    }\n";
+
 struct Exercise {
     page: &'static str,
     number: u32,
@@ -200,7 +203,7 @@ fn the_exercises_do_what_their_pages_say() {
             page: "ch06_refraction.md",
             number: 1,
             file: "src/refraction.rs",
-            from: "    if !(k >= 0.0) {\n        return None; // total internal reflection (or NaN input)\n    }\n",
+            from: TIR_GUARD,
             to: "",
             outcome: Outcome::Prints(
                 "ch06_refraction",
@@ -212,7 +215,7 @@ fn the_exercises_do_what_their_pages_say() {
             page: "ch06_refraction.md",
             number: 1,
             file: "src/refraction.rs",
-            from: "    if !(k >= 0.0) {\n        return None; // total internal reflection (or NaN input)\n    }\n",
+            from: TIR_GUARD,
             to: "",
             // The glass scene: a ball never reflects totally, so nothing turns magenta.
             outcome: Outcome::Prints("ch06_refraction", &[], &["0 non-finite pixels"]),
