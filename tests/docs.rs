@@ -135,3 +135,22 @@ fn every_image_a_page_shows_exists() {
         }
     }
 }
+
+/// mdBook reads `book.toml`'s `additional-css` paths from the book's root (where
+/// `book.toml` is), not from `src = "docs"`; a path written from `docs/` fails `mdbook build`
+/// with "failed to open … for hashing". Every such file must exist from the root.
+#[test]
+fn the_books_extra_files_exist_where_mdbook_looks() {
+    let book = std::fs::read_to_string(Path::new(ROOT).join("book.toml")).unwrap();
+    let mut checked = 0;
+    for line in book.lines().filter(|l| l.trim_start().starts_with("additional-")) {
+        for path in line.split('"').skip(1).step_by(2) {
+            assert!(
+                Path::new(ROOT).join(path).is_file(),
+                "book.toml names {path}, which is not a file from the book's root"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 0, "book.toml names no additional-css: this test checks nothing");
+}
