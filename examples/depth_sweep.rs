@@ -82,7 +82,12 @@ fn main() {
         }
         if glass {
             let d = CH06_DEPTH as usize - 1;
-            fresnel_table(&samples[d], &samples[10], &reference, (&times[d], &times[10]));
+            fresnel_table(
+                &samples[d],
+                &samples[10],
+                &reference,
+                (&times[d], &times[10]),
+            );
         }
     }
 }

@@ -143,7 +143,10 @@ fn every_image_a_page_shows_exists() {
 fn the_books_extra_files_exist_where_mdbook_looks() {
     let book = std::fs::read_to_string(Path::new(ROOT).join("book.toml")).unwrap();
     let mut checked = 0;
-    for line in book.lines().filter(|l| l.trim_start().starts_with("additional-")) {
+    for line in book
+        .lines()
+        .filter(|l| l.trim_start().starts_with("additional-"))
+    {
         for path in line.split('"').skip(1).step_by(2) {
             assert!(
                 Path::new(ROOT).join(path).is_file(),
@@ -152,5 +155,8 @@ fn the_books_extra_files_exist_where_mdbook_looks() {
             checked += 1;
         }
     }
-    assert!(checked > 0, "book.toml names no additional-css: this test checks nothing");
+    assert!(
+        checked > 0,
+        "book.toml names no additional-css: this test checks nothing"
+    );
 }
