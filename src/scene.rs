@@ -1,4 +1,5 @@
-//! What is in the world: objects with a shape and a material, the sky, and the camera set-up.
+//! What is in the world: objects with a shape and a material, the lights and the sky (see
+//! [`crate::light`]), and the camera set-up.
 
 use glam::Vec3;
 

@@ -4,7 +4,7 @@
 
 use glam::Vec2;
 
-use super::tree::{Counts, Item, PLOT, Placed, draw_node, weight_label};
+use super::tree_nodes::{Counts, Item, PLOT, Placed, draw_node, weight_label};
 use super::{Anchor, Canvas, Pen, palette};
 use crate::raylog::{Pruned, RayLog};
 

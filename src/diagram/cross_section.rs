@@ -19,23 +19,16 @@ use super::{
 use crate::camera::Camera;
 use crate::intersection::Shape;
 use crate::ray::{RayKind, TRange};
-use crate::raylog::{PixelLog, RayNode};
+use crate::raylog::PixelLog;
 use crate::scene::{DiagramCut, Scene};
+use hit_labels::Drawn;
+pub use hit_labels::Labels;
 
 const PLOT: Area = (24.0, 56.0, 860.0, 780.0);
 
 /// In a ray-tree diagram, rays of smaller weight (Fresnel's few per cent off glass) are not
 /// drawn: they would bury the paths that matter.
 pub const MIN_DRAWN_WEIGHT: f32 = 0.1;
-
-/// What the labels on the rays say.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Labels {
-    /// Every primary hit with its `t` and normal (chapter 2).
-    HitDistances,
-    /// The probe pixel's tree: each bounce's weight (chapters 5 and 6).
-    Weights,
-}
 
 /// The columns of the probe's row whose rays the diagram shows: eleven across the image.
 pub fn row_columns(width: u32) -> Vec<u32> {
@@ -110,9 +103,6 @@ fn section_plane(cut: DiagramCut, camera: &Camera, probe_dir: Vec3) -> Section {
         }
     }
 }
-
-/// A logged ray to draw, with the index of its pixel in the probes (0: the probe).
-pub(super) type Drawn<'a> = (usize, &'a RayNode);
 
 /// Sample 0 of each logged pixel: its rays, shadow rays aside (they leave the plane); in a
 /// ray tree, only the rays that still carry weight (the main paths, and TIR).

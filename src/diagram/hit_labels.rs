@@ -3,13 +3,24 @@
 
 use glam::{Vec2, Vec3};
 
-use super::cross_section::{Drawn, Labels};
 use super::{Anchor, Canvas, Pen, Section, palette};
 use crate::intersection::Hit;
 use crate::ray::RayKind;
 use crate::raylog::RayNode;
 use crate::refraction;
 use crate::scene::Scene;
+
+/// What the labels on the rays say.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Labels {
+    /// Every primary hit with its `t` and normal (chapter 2).
+    HitDistances,
+    /// The probe pixel's tree: each bounce's weight (chapters 5 and 6).
+    Weights,
+}
+
+/// A logged ray to draw, with the index of its pixel in the probes (0: the probe).
+pub(super) type Drawn<'a> = (usize, &'a RayNode);
 
 /// Normals, hit points and labels, on top of the rays.
 pub(super) fn draw_hits(

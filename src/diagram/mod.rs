@@ -27,6 +27,7 @@ pub mod labels;
 pub mod shadow_rays;
 pub mod text;
 pub mod tree;
+mod tree_nodes;
 pub mod vectors;
 
 use glam::{Vec2, Vec3};

@@ -4,6 +4,7 @@
 
 pub mod plot;
 pub mod report;
+mod rows;
 mod sections;
 
 use std::time::Instant;

@@ -7,7 +7,7 @@ use glam::Vec3;
 use tiny_skia::Pixmap;
 
 use super::Sample;
-use super::report::{FIRST_HIT, LOCAL, RECURSIVE, Row, Size, err, plot_rows, sample, table};
+use super::rows::{FIRST_HIT, LOCAL, RECURSIVE, Row, Size, err, plot_rows, sample, table};
 use crate::intersection::SphereFormula;
 use crate::metrics::ImageError;
 use crate::offset::{FIXED_T_MIN, OffsetPolicy};
