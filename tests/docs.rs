@@ -160,3 +160,41 @@ fn the_books_extra_files_exist_where_mdbook_looks() {
         "book.toml names no additional-css: this test checks nothing"
     );
 }
+
+/// Every figure on a page (an image on a line of its own, not a table's thumbnail) opens
+/// full size on click and carries a visible caption: the line
+/// `[![ALT](images/F.png)](images/F.png)\` followed by `*ALT*`.
+#[test]
+fn every_figure_opens_full_size_and_has_a_caption() {
+    let mut figures = 0;
+    for (page, text) in pages() {
+        let lines: Vec<&str> = text.lines().collect();
+        for (i, line) in lines.iter().enumerate() {
+            if !line.contains("![") || line.starts_with('|') || line.starts_with("<!--") {
+                continue;
+            }
+            let (alt, rest) = line
+                .strip_prefix("[![")
+                .and_then(|l| l.split_once("]("))
+                .unwrap_or_else(|| panic!("{page}:{}: a figure not wrapped in a link", i + 1));
+            let target = rest.split(')').next().unwrap();
+            assert_eq!(
+                *line,
+                format!("[![{alt}]({target})]({target})\\"),
+                "{page}:{}: a figure links to itself, with a line break after it",
+                i + 1
+            );
+            assert_eq!(
+                lines.get(i + 1).copied(),
+                Some(format!("*{alt}*").as_str()),
+                "{page}:{}: a figure's caption (its alt text, in italics) follows it",
+                i + 1
+            );
+            figures += 1;
+        }
+    }
+    assert!(
+        figures >= 30,
+        "only {figures} figures found: the test reads the wrong files"
+    );
+}

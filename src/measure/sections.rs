@@ -71,10 +71,7 @@ pub(super) fn termination(
                 &["depth only", "weight"],
             ),
         ));
-        let _ = writeln!(
-            md,
-            "\n![{name}: error against rays per pixel](images/{file})\n"
-        );
+        figure(md, &format!("{name}: error against rays per pixel"), &file);
         if let Some(r) = rows.iter().find(|r| r.setting == "min weight 0.01") {
             chosen.push((
                 name,
@@ -168,10 +165,7 @@ pub(super) fn rays_per_pixel(
         "report-spp.png".into(),
         plot_rows("rays per pixel: error against cost", &rows, &["spp"]),
     ));
-    let _ = writeln!(
-        md,
-        "\n![Error against rays per pixel](images/report-spp.png)\n"
-    );
+    figure(md, "Error against rays per pixel", "report-spp.png");
     let spp1 = rows[0].error.rmse;
     (spp1, ref_spp)
 }
@@ -357,4 +351,12 @@ pub(super) fn fresnel(md: &mut String, size: Size) -> FresnelRow {
         exact_ms: exact_again.seconds * 1e3,
         error: e,
     }
+}
+
+/// A figure on the page: the image (opening full size on click) and its caption.
+fn figure(md: &mut String, caption: &str, file: &str) {
+    let _ = writeln!(
+        md,
+        "\n[![{caption}](images/{file})](images/{file})\\\n*{caption}*\n"
+    );
 }
