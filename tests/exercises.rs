@@ -30,11 +30,11 @@ enum Outcome {
     ),
 }
 
-/// One exercise: the page and its number, the file it changes, the code it replaces (which
-/// must occur exactly once) and what it puts there, and what happens.
 /// The guard in `refract` that chapter 6's first exercise deletes.
 const TIR_GUARD: &str = "    if !(k >= 0.0) {\n        return None; // total internal reflection (or NaN input)\n    }\n";
 
+/// One exercise: the page and its number, the file it changes, the code it replaces (which
+/// must occur exactly once) and what it puts there, and what happens.
 struct Exercise {
     page: &'static str,
     number: u32,
