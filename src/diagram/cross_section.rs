@@ -285,20 +285,23 @@ fn draw_rays(canvas: &mut Canvas, section: &Section, rays: &[Drawn]) {
 /// The legend: the styles drawn, and what the labels mean.
 fn legend(canvas: &mut Canvas, probe: &PixelLog, rays: &[Drawn], labels: Labels) {
     let line = |kind, probe, miss| Swatch::Line(pen_for(kind, probe, miss));
-    let mut legend = vec![
-        (
-            line(RayKind::Primary, false, false),
-            "primary ray, to its hit".to_string(),
-        ),
-        (
-            line(RayKind::Primary, false, true),
-            "primary ray that misses".to_string(),
-        ),
-        (
-            line(RayKind::Primary, true, false),
-            format!("probe pixel ({}, {})", probe.x, probe.y),
-        ),
-    ];
+    // The other pixels' primary rays, as drawn: to a hit, or missing everything.
+    let other_primary = |miss: bool| {
+        (rays.iter()).any(|(i, n)| *i != 0 && n.kind == RayKind::Primary && n.hit.is_none() == miss)
+    };
+    let mut legend = Vec::new();
+    for (miss, text) in [
+        (false, "primary ray, to its hit"),
+        (true, "primary ray that misses"),
+    ] {
+        if other_primary(miss) {
+            legend.push((line(RayKind::Primary, false, miss), text.to_string()));
+        }
+    }
+    legend.push((
+        line(RayKind::Primary, true, false),
+        format!("probe pixel ({}, {})", probe.x, probe.y),
+    ));
     let drawn = |kind| rays.iter().any(|(_, n)| n.kind == kind);
     for (kind, text) in [
         (RayKind::Reflection, "reflected ray"),
@@ -307,6 +310,11 @@ fn legend(canvas: &mut Canvas, probe: &PixelLog, rays: &[Drawn], labels: Labels)
         if drawn(kind) {
             legend.push((line(kind, false, false), text.to_string()));
         }
+    }
+    // A reflected or refracted ray that meets nothing is drawn dashed in its own colour.
+    if (rays.iter()).any(|(_, n)| n.kind != RayKind::Primary && n.hit.is_none()) {
+        let dashed = Swatch::Line(Pen::dashed(palette::GREY, 1.8));
+        legend.push((dashed, "dashed: meets nothing".to_string()));
     }
     let hit_text = match labels {
         Labels::HitDistances => "hit point, with its t",
