@@ -51,10 +51,12 @@ fn interleaved(scene: &Scene, settings: &[TraceSettings]) -> (Vec<Sample>, Vec<V
 }
 
 fn main() {
-    for (title, scene, base) in [
-        ("ch05 mirrors", scenes::mirrors(), TraceSettings::DEFAULT),
-        ("ch06 glass", scenes::glass(), TraceSettings::DEFAULT),
+    // Each scene, and whether to compare Schlick with exact Fresnel on it (glass only).
+    for (title, scene, glass) in [
+        ("ch05 mirrors", scenes::mirrors(), false),
+        ("ch06 glass", scenes::glass(), true),
     ] {
+        let base = TraceSettings::DEFAULT;
         let at_depth = |max_depth| TraceSettings { max_depth, ..base };
         let reference = render(&scene, &at_depth(REFERENCE_DEPTH));
         let mut settings: Vec<TraceSettings> = (1..=10).map(at_depth).collect();
@@ -62,7 +64,6 @@ fn main() {
             fresnel: Fresnel::Schlick,
             ..at_depth(CH06_DEPTH)
         };
-        let glass = title.starts_with("ch06");
         if glass {
             settings.push(schlick);
         }
@@ -81,13 +82,10 @@ fn main() {
             );
         }
         if glass {
-            let d = CH06_DEPTH as usize - 1;
-            fresnel_table(
-                &samples[d],
-                &samples[10],
-                &reference,
-                (&times[d], &times[10]),
-            );
+            // The exact row is the depth table's depth-6 render; Schlick's is the last one.
+            let (d, last) = (CH06_DEPTH as usize - 1, samples.len() - 1);
+            let times = (&times[d][..], &times[last][..]);
+            fresnel_table(&samples[d], &samples[last], &reference, times);
         }
     }
 }
