@@ -21,8 +21,8 @@ use crate::intersection::Shape;
 use crate::ray::{RayKind, TRange};
 use crate::raylog::PixelLog;
 use crate::scene::{DiagramCut, Scene};
-use hit_labels::Drawn;
 pub use hit_labels::Labels;
+use hit_labels::{Drawn, Noted};
 
 const PLOT: Area = (24.0, 56.0, 860.0, 780.0);
 
@@ -66,10 +66,10 @@ pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Figure {
     frame_view(&mut canvas, d, &section, &cuts, &rays, labels);
     draw_objects(&mut canvas, d.scene, &section, &cuts);
     draw_rays(&mut canvas, &section, &rays);
-    hit_labels::draw_hits(&mut canvas, d.scene, &section, &rays, labels);
+    let noted = hit_labels::draw_hits(&mut canvas, d.scene, &section, &rays, labels);
     canvas.scale_bar();
     canvas.frame(PLOT);
-    legend(&mut canvas, probe, &rays, labels);
+    legend(&mut canvas, probe, &rays, (labels, noted));
     canvas.into_figure()
 }
 
@@ -283,7 +283,7 @@ fn draw_rays(canvas: &mut Canvas, section: &Section, rays: &[Drawn]) {
 }
 
 /// The legend: the styles drawn, and what the labels mean.
-fn legend(canvas: &mut Canvas, probe: &PixelLog, rays: &[Drawn], labels: Labels) {
+fn legend(canvas: &mut Canvas, probe: &PixelLog, rays: &[Drawn], (labels, noted): (Labels, Noted)) {
     let line = |kind, probe, miss| Swatch::Line(pen_for(kind, probe, miss));
     // The other pixels' primary rays, as drawn: to a hit, or missing everything.
     let other_primary = |miss: bool| {
@@ -325,13 +325,16 @@ fn legend(canvas: &mut Canvas, probe: &PixelLog, rays: &[Drawn], labels: Labels)
     legend.push((normal, "outward normal N".to_string()));
     let cut = Swatch::Fill(palette::LIGHT_GREY);
     legend.push((cut, "object cut by the plane".to_string()));
-    if labels == Labels::Weights {
-        let note = || Swatch::Line(Pen::solid(palette::WHITE, 0.1));
+    let note = || Swatch::Line(Pen::solid(palette::WHITE, 0.1));
+    if noted.weights {
         legend.push((note(), "w: weight of the bounce".to_string()));
-        if drawn(RayKind::Refraction) {
-            legend.push((note(), "θ: angle of incidence".to_string()));
-            legend.push((note(), format!("weight < {MIN_DRAWN_WEIGHT}: not drawn")));
-        }
+    }
+    if noted.angles {
+        legend.push((note(), "θ: angle of incidence".to_string()));
+        legend.push((note(), "R: Fresnel reflectance".to_string()));
+    }
+    if labels == Labels::Weights && drawn(RayKind::Refraction) {
+        legend.push((note(), format!("weight < {MIN_DRAWN_WEIGHT}: not drawn")));
     }
     let entries: Vec<(Swatch, &str)> = legend
         .iter()

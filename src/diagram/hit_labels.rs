@@ -22,14 +22,25 @@ pub enum Labels {
 /// A logged ray to draw, with the index of its pixel in the probes (0: the probe).
 pub(super) type Drawn<'a> = (usize, &'a RayNode);
 
-/// Normals, hit points and labels, on top of the rays.
+/// Which kinds of probe-tree label were drawn, so that the legend explains those and no
+/// others.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Noted {
+    /// `w`: a bounce's weight.
+    pub(super) weights: bool,
+    /// `θ` and `R`: the angle of incidence and Fresnel's reflectance, at glass or water.
+    pub(super) angles: bool,
+}
+
+/// Normals, hit points and labels, on top of the rays; returns which labels were drawn.
 pub(super) fn draw_hits(
     canvas: &mut Canvas,
     scene: &Scene,
     section: &Section,
     rays: &[Drawn],
     labels: Labels,
-) {
+) -> Noted {
+    let mut noted = Noted::default();
     let (view_min, view_max) = canvas.view_bounds();
     for &(i, node) in rays {
         let o = section.project(node.ray.origin);
@@ -50,7 +61,10 @@ pub(super) fn draw_hits(
                     canvas.label(&text, edge, &offsets, palette::BLACK);
                 }
             }
-            Some(h) => draw_hit(canvas, scene, section, (i == 0, node, h), dir, labels),
+            Some(h) => {
+                let drawn = (i == 0, node, h);
+                draw_hit(canvas, scene, section, drawn, (dir, labels), &mut noted);
+            }
             None => {
                 if shown {
                     let offsets = [
@@ -64,6 +78,7 @@ pub(super) fn draw_hits(
             }
         }
     }
+    noted
 }
 
 /// One hit inside the view: its normal (for primary rays, or every hit in chapter 2), its
@@ -73,8 +88,8 @@ fn draw_hit(
     scene: &Scene,
     section: &Section,
     (probe_tree, node, h): (bool, &RayNode, &Hit),
-    dir: Vec2,
-    labels: Labels,
+    (dir, labels): (Vec2, Labels),
+    noted: &mut Noted,
 ) {
     let p = section.project(h.point);
     let show_normal = labels == Labels::HitDistances || probe_tree;
@@ -97,7 +112,7 @@ fn draw_hit(
     canvas.dot(p, 4.5, palette::BLACK);
     let text = match labels {
         Labels::HitDistances => Some(format!("t = {:.2}", h.t)),
-        Labels::Weights if probe_tree => weight_label(scene, node, h),
+        Labels::Weights if probe_tree => weight_label(scene, node, h, noted),
         Labels::Weights => None,
     };
     if let Some(text) = text {
@@ -112,9 +127,10 @@ fn draw_hit(
 
 /// In the probe's ray tree: at glass or water, the angle of incidence and what Fresnel made
 /// of it; at another bounce, the ray's kind, depth and weight.
-fn weight_label(scene: &Scene, node: &RayNode, h: &Hit) -> Option<String> {
+fn weight_label(scene: &Scene, node: &RayNode, h: &Hit, noted: &mut Noted) -> Option<String> {
     let m = &scene.objects[h.object].material;
     if m.transmission != Vec3::ZERO {
+        noted.angles = true;
         let (n, eta) = refraction::interface(h.normal, h.front_face, m.ior, m.outside_ior);
         let cos_i = (-n.dot(node.ray.dir)).clamp(0.0, 1.0);
         let theta = cos_i.acos().to_degrees();
@@ -127,6 +143,7 @@ fn weight_label(scene: &Scene, node: &RayNode, h: &Hit) -> Option<String> {
         });
     }
     (node.kind != RayKind::Primary).then(|| {
+        noted.weights = true;
         let w = node.weight.max_element();
         format!("{} {}: w {w:.2}", node.kind.name(), node.depth)
     })
