@@ -497,6 +497,20 @@ fn the_your_scene_example_runs_with_the_full_command_line() {
         ["diagram.png", "image.png"],
         "the example writes its image and diagram where --out and --diagram say"
     );
+    // At its default size, the pictures docs/your_scene.md shows are what it makes.
+    let full = scratch_dir("your_scene_full");
+    let (code, _, stderr) = run_in(exe.to_str().unwrap(), &full, &["--quiet"]);
+    assert_eq!(
+        code,
+        Some(0),
+        "the example should run at its default size: {stderr}"
+    );
+    for (file, reference) in [
+        ("image.png", "your_scene"),
+        ("diagram.png", "your_scene-diagram"),
+    ] {
+        common::assert_matches_reference(&full.join(file), reference, common::IMAGE_TOLERANCE);
+    }
 }
 
 #[test]
