@@ -23,7 +23,9 @@
 //! The value under the root is computed as `(1 − η)(1 + η) + (η·c₁)²` ([`cos_transmitted`]),
 //! which equals `1 − η²(1 − c₁²)` without ever forming `1 − c₁²`: at η = 1 it is `c₁²`
 //! itself, so a ray that passes between two media of the same index goes on exactly as it
-//! came (the textbook form moves grazing rays by up to 1.7e-4).
+//! came (the textbook form moves grazing rays by up to 1.7e-4). It is no more accurate near
+//! total internal reflection at η = 1.5, where both forms cancel terms of about 1.25
+//! (`docs/ch06_refraction.md` gives the measured errors).
 //!
 //! ## Which side, which index
 //!

@@ -135,6 +135,53 @@ fn the_critical_angle_of_glass_is_41_8103_degrees() {
     }
 }
 
+/// The largest error of `cos θ₂` from each radicand, against f64 arithmetic on the same f32
+/// inputs, over 200 000 evenly spaced `cos θ₁` in `[lo, hi]` (where f64 says no TIR).
+fn cos_t_errors(eta: f32, lo: f64, hi: f64) -> (f64, f64) {
+    let (mut rearranged, mut textbook) = (0.0f64, 0.0f64);
+    let n = 200_000;
+    for i in 0..n {
+        let c = (lo + (hi - lo) * (f64::from(i) + 0.5) / f64::from(n)) as f32;
+        let (e, cd) = (f64::from(eta), f64::from(c));
+        let exact = 1.0 - e * e * (1.0 - cd * cd);
+        if exact <= 0.0 {
+            continue;
+        }
+        let textbook_k = 1.0 - eta * eta * (1.0 - c * c);
+        let ours = f64::from(whitted::refraction::cos_transmitted(c, eta).unwrap_or(0.0));
+        rearranged = rearranged.max((ours - exact.sqrt()).abs());
+        textbook = textbook.max((f64::from(textbook_k.max(0.0).sqrt()) - exact.sqrt()).abs());
+    }
+    (rearranged, textbook)
+}
+
+#[test]
+fn the_rearranged_radicand_wins_near_eta_1_and_not_near_total_internal_reflection() {
+    // Near η = 1, for grazing rays (cos θ₁ in [1e-4, 0.05]), the textbook form forms 1 − c₁²
+    // ≈ 1 and subtracts η²·that from 1: the difference is a few ulps of 1, all rounding,
+    // and its root turns an ε-sized error into a √ε-sized one. The rearranged form never
+    // forms 1 − c₁²: its terms are small, so its error is small with them. Measured:
+    // 4.9e-8 against 1.6e-4.
+    let (ours, textbook) = cos_t_errors(1.0001, 1e-4, 0.05);
+    assert!(
+        ours < 1e-6 && textbook > 1e-5,
+        "near η = 1 the rearranged radicand should be far better for grazing rays: \
+         rearranged {ours:e}, textbook {textbook:e}"
+    );
+    // Leaving glass (η = 1.5) within 0.01 of the critical cosine, both forms add terms of
+    // size about 1.25 that cancel to near 0, so both are a few ε of 1 off before the root;
+    // the rearranged form rounds (1 − η)(1 + η) = −1.25 as well and is no better here.
+    // Measured: 3.2e-4 against 7.7e-5.
+    let critical = (1.0 - 1.0 / 1.5f64.powi(2)).sqrt();
+    let (ours, textbook) = cos_t_errors(1.5, critical - 0.01, critical + 0.01);
+    assert!(
+        ours >= textbook && ours < 1e-3,
+        "near total internal reflection at η = 1.5 the rearranged radicand is no better \
+         than the textbook one (and both stay below 1e-3): rearranged {ours:e}, textbook \
+         {textbook:e}"
+    );
+}
+
 #[test]
 fn eta_1_is_exactly_the_identity_and_normal_incidence_goes_straight() {
     // With η = 1: k = 0·2 + c₁² = c₁² exactly, √(c₁²) = c₁ exactly (IEEE), so t = i with no

@@ -2,10 +2,14 @@
 //! to a scratch copy of the workbook, built and run there, and what the page says will
 //! happen is checked — the test that fails, the message it gives, the figure it prints.
 //!
-//! Each exercise builds the workbook again (about 20 s here), so these tests are left out of
-//! a plain `cargo test`, which a student runs after every edit; CI runs them:
+//! Each exercise builds the workbook again (about 10–20 s here), so carrying them out is
+//! left out of a plain `cargo test`, which a student runs after every edit; CI runs it:
 //!
 //!     cargo test --test exercises -- --ignored --test-threads 1
+//!
+//! What a plain `cargo test` does check, in a few milliseconds, is the inventory: every
+//! numbered step under every page's "Try this" is either carried out here or listed in
+//! [`NOT_CARRIED_OUT`] with the reason, and every change below still names code that exists.
 //!
 //! An exercise names the code it changes word for word. When that code changes, the test
 //! fails until the page and the exercise are brought up to date with it.
@@ -19,6 +23,8 @@ const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 enum Outcome {
     /// `cargo test --test TEST` fails, and its output says each of these.
     Fails(&'static str, &'static [&'static str]),
+    /// `cargo test --test TEST` fails, and these are the only tests that fail.
+    FailsOnly(&'static str, &'static [&'static str]),
     /// `cargo test --test TEST` still passes.
     Passes(&'static str),
     /// `cargo run --bin BIN -- ARGS` succeeds, and its output says each of these.
@@ -111,7 +117,9 @@ fn carry_out(e: &Exercise) {
     );
     let dir = scratch_copy(&name, e.file, e.from, e.to);
     let (output, expect_success, wanted): (Output, bool, &[&str]) = match e.outcome {
-        Outcome::Fails(test, wanted) => (cargo(&dir, &["test", "--test", test]), false, wanted),
+        Outcome::Fails(test, wanted) | Outcome::FailsOnly(test, wanted) => {
+            (cargo(&dir, &["test", "--test", test]), false, wanted)
+        }
         Outcome::Passes(test) => (cargo(&dir, &["test", "--test", test]), true, &[]),
         Outcome::Prints(bin, args, wanted) => {
             let mut all = vec!["run", "--bin", bin, "--"];
@@ -143,13 +151,58 @@ fn carry_out(e: &Exercise) {
             e.page
         );
     }
+    if let Outcome::FailsOnly(_, only) = e.outcome {
+        let failed: Vec<&str> = text
+            .lines()
+            .filter_map(|l| l.strip_prefix("test ")?.strip_suffix(" ... FAILED"))
+            .collect();
+        assert_eq!(
+            failed, only,
+            "{name}: docs/{} says only these tests fail; these did:\n{text}",
+            e.page
+        );
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-#[test]
-#[ignore = "builds the workbook once per exercise: cargo test --test exercises -- --ignored"]
-fn the_exercises_do_what_their_pages_say() {
-    let exercises = [
+/// The guard in `Scene::any_hit` that chapter 4's fourth exercise replaces.
+const ANY_HIT_BODY: &str = "        self.objects.iter().enumerate().find_map(|(object, o)| {
+            o.shape
+                .hit_t(ray, range, self.sphere_formula)
+                .map(|t| (object, t))
+        })";
+
+/// Every exercise that changes the code and promises an outcome.
+fn exercises() -> Vec<Exercise> {
+    vec![
+        Exercise {
+            page: "ch01_rays.md",
+            number: 1,
+            file: "src/scenes.rs",
+            from: "Vec3::new(0.0, 1.0, 6.0), Vec3::new(0.0, 1.0, 0.0), 45.0)",
+            to: "Vec3::new(0.0, 1.0, 6.0), Vec3::new(0.0, 1.0, 0.0), 90.0)",
+            outcome: Outcome::Fails(
+                "ch01_rays",
+                &[
+                    "image_and_diagram_match_the_references",
+                    "(changed pixels in red)",
+                ],
+            ),
+        },
+        Exercise {
+            page: "ch01_rays.md",
+            number: 2,
+            file: "src/camera.rs",
+            from: "(DVec2::splat(0.5) + f64::from(k) * a).fract()",
+            to: "(DVec2::ZERO + f64::from(k) * a).fract()",
+            outcome: Outcome::Fails(
+                "ch01_rays",
+                &[
+                    "the_centre_ray_points_along_the_view_direction",
+                    "sub_pixel_samples_start_at_the_centre_and_cover_the_pixel_evenly",
+                ],
+            ),
+        },
         Exercise {
             page: "ch01_rays.md",
             number: 3,
@@ -163,11 +216,53 @@ fn the_exercises_do_what_their_pages_say() {
         },
         Exercise {
             page: "ch02_intersection.md",
+            number: 1,
+            file: "src/scene.rs",
+            from: "                range.max = t;\n",
+            to: "",
+            // Only the order test fails: the chapter's image does not change.
+            outcome: Outcome::FailsOnly(
+                "ch02_intersection",
+                &["the_closest_hit_wins_whatever_the_order_of_the_objects"],
+            ),
+        },
+        Exercise {
+            page: "ch02_intersection.md",
             number: 2,
             file: "src/scene.rs",
             from: "sphere_formula: SphereFormula::default(),",
             to: "sphere_formula: SphereFormula::Textbook,",
             outcome: Outcome::Passes("ch02_intersection"),
+        },
+        Exercise {
+            page: "ch03_shading.md",
+            number: 2,
+            file: "src/shading.rs",
+            from: "let facing = n_dot_l > 0.0;",
+            to: "let facing = true;",
+            outcome: Outcome::Fails(
+                "ch03_shading",
+                &["the_classic_known_answers", "light behind the surface"],
+            ),
+        },
+        Exercise {
+            page: "ch03_shading.md",
+            number: 3,
+            file: "src/shading.rs",
+            from: "m.specular * r_dot_v.powf(m.shininess) * light",
+            to: "m.specular * r_dot_v.powf(m.shininess) * light * albedo",
+            outcome: Outcome::Fails(
+                "ch03_shading",
+                &["the_highlight_has_the_lights_colour_and_diffuse_light_the_surfaces"],
+            ),
+        },
+        Exercise {
+            page: "ch03_shading.md",
+            number: 4,
+            file: "src/shading.rs",
+            from: "let n = hit.facing_normal();",
+            to: "let n = hit.normal;",
+            outcome: Outcome::Passes("ch03_shading"),
         },
         Exercise {
             page: "ch04_shadows.md",
@@ -182,6 +277,14 @@ fn the_exercises_do_what_their_pages_say() {
                     "455 of 2000 floor points hidden from a light on the ball's surface",
                 ],
             ),
+        },
+        Exercise {
+            page: "ch04_shadows.md",
+            number: 4,
+            file: "src/scene.rs",
+            from: ANY_HIT_BODY,
+            to: "        self.closest_hit(ray, range).map(|h| (h.object, h.t))",
+            outcome: Outcome::Passes("ch04_shadows"),
         },
         Exercise {
             page: "ch05_reflection.md",
@@ -220,8 +323,141 @@ fn the_exercises_do_what_their_pages_say() {
             // The glass scene: a ball never reflects totally, so nothing turns magenta.
             outcome: Outcome::Prints("ch06_refraction", &[], &["0 non-finite pixels"]),
         },
-    ];
+        Exercise {
+            page: "ch06_refraction.md",
+            number: 2,
+            file: "src/refraction.rs",
+            from: "(-outward, inside_ior / outside_ior)",
+            to: "(-outward, outside_ior / inside_ior)",
+            outcome: Outcome::Fails(
+                "ch06_refraction",
+                &[
+                    "a_slab_shifts_a_ray_sideways_and_sends_it_on_parallel",
+                    "a_bubble_in_glass_bends_light_as_its_four_interfaces_say",
+                ],
+            ),
+        },
+    ]
+}
+
+/// The "Try this" steps no test carries out, and why: each asks a question or sends the
+/// student to a command whose figures another test already holds to the page.
+const NOT_CARRIED_OUT: &[(&str, u32, &str)] = &[
+    (
+        "ch01_rays.md",
+        4,
+        "a hand calculation; tests/ch01_rays.rs shows the arithmetic",
+    ),
+    (
+        "ch02_intersection.md",
+        3,
+        "a change whose effect the page defers to chapter 4",
+    ),
+    (
+        "ch02_intersection.md",
+        4,
+        "the report's far-sphere figures (tests/report.rs)",
+    ),
+    (
+        "ch03_shading.md",
+        1,
+        "a question about the highlight's size",
+    ),
+    (
+        "ch04_shadows.md",
+        1,
+        "command-line runs; tests/ch04_shadows.rs holds the acne counts",
+    ),
+    (
+        "ch04_shadows.md",
+        2,
+        "an open question about the ulp's share of the margin",
+    ),
+    ("ch05_reflection.md", 1, "command-line runs to compare"),
+    ("ch05_reflection.md", 3, "a question about ray counts"),
+    ("ch06_refraction.md", 3, "command-line runs to compare"),
+    (
+        "ch06_refraction.md",
+        4,
+        "a question about the inverted image",
+    ),
+    ("ch07_termination.md", 1, "command-line runs to compare"),
+    ("ch07_termination.md", 2, "a question about ray counts"),
+    (
+        "ch07_termination.md",
+        3,
+        "a question about which reflections disappear",
+    ),
+    ("ch07_termination.md", 4, "a question about cost"),
+    ("your_scene.md", 1, "open-ended play with one's own scene"),
+    ("your_scene.md", 2, "open-ended play with one's own scene"),
+    ("your_scene.md", 3, "open-ended play with one's own scene"),
+    ("your_scene.md", 4, "open-ended play with one's own scene"),
+];
+
+/// The numbers of the steps under a page's "## Try this" heading.
+fn steps(page: &str) -> Vec<u32> {
+    let text = std::fs::read_to_string(Path::new(ROOT).join("docs").join(page))
+        .unwrap_or_else(|e| panic!("docs/{page}: {e}"));
+    let Some((_, after)) = text.split_once("## Try this") else {
+        return Vec::new();
+    };
+    let section = after.split("\n## ").next().unwrap_or("");
+    section
+        .lines()
+        .filter_map(|line| line.split_once(". ").and_then(|(n, _)| n.parse().ok()))
+        .collect()
+}
+
+/// Runs in a plain `cargo test` (it builds nothing): every step on every page is either
+/// carried out below or listed with its reason, and every change an exercise makes still
+/// names code that exists, exactly once.
+#[test]
+fn every_exercise_on_every_page_is_accounted_for_and_names_code_that_exists() {
+    let exercises = exercises();
+    let docs = std::fs::read_dir(Path::new(ROOT).join("docs")).expect("read docs/");
+    let mut pages: Vec<String> = docs
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter(|name| name.ends_with(".md"))
+        .collect();
+    pages.sort();
+    let mut missing = Vec::new();
+    for page in &pages {
+        for n in steps(page) {
+            let carried = exercises.iter().any(|e| e.page == page && e.number == n);
+            let listed = NOT_CARRIED_OUT.iter().any(|&(p, k, _)| p == page && k == n);
+            if carried == listed {
+                missing.push(format!(
+                    "docs/{page} step {n}: {}",
+                    if carried {
+                        "both carried out and listed as not carried out"
+                    } else {
+                        "neither carried out nor listed in NOT_CARRIED_OUT with a reason"
+                    }
+                ));
+            }
+        }
+    }
     for e in &exercises {
+        let text = std::fs::read_to_string(Path::new(ROOT).join(e.file)).unwrap();
+        if text.matches(e.from).count() != 1 {
+            missing.push(format!(
+                "docs/{} step {}: the exercise changes `{}` in {}, which must occur there \
+                 exactly once; if the code changed, bring the page and this test up to date",
+                e.page, e.number, e.from, e.file
+            ));
+        }
+        if !steps(e.page).contains(&e.number) {
+            missing.push(format!("docs/{} has no step {}", e.page, e.number));
+        }
+    }
+    assert!(missing.is_empty(), "{}", missing.join("\n"));
+}
+
+#[test]
+#[ignore = "builds the workbook once per exercise: cargo test --test exercises -- --ignored"]
+fn the_exercises_do_what_their_pages_say() {
+    for e in &exercises() {
         carry_out(e);
     }
 }

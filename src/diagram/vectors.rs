@@ -235,8 +235,9 @@ fn numbers(
         lines.push((format!("  diffuse  {}", vec3(note.diffuse)), color));
         let power = note.r_dot_v.max(0.0).powf(m.shininess);
         let r_dot_v = format!(
-            "  r·v = {:.4}, (r·v)^{} = {power:.4}",
-            note.r_dot_v, m.shininess
+            "  r·v = {:.4}, (r·v){} = {power:.4}",
+            note.r_dot_v,
+            superscript(m.shininess)
         );
         lines.push((r_dot_v, color));
         lines.push((format!("  specular {}", vec3(note.specular)), color));
@@ -291,5 +292,34 @@ fn draw_numbers(canvas: &mut Canvas, lines: &[(String, Color)]) {
         ("of N and V; the angles are true 3-D ones.", 780.0),
     ] {
         canvas.text_px(text, 14.0, Vec2::new(x0, y), Anchor::Left, palette::GREY);
+    }
+}
+
+/// A whole exponent in superscript digits (`60` → `⁶⁰`), as the pages write powers; any
+/// other value keeps a caret.
+fn superscript(power: f32) -> String {
+    if power.fract() != 0.0 || !(0.0..1e6).contains(&power) {
+        return format!("^{power}");
+    }
+    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    format!("{power}")
+        .chars()
+        .map(|d| d.to_digit(10).map_or(d, |k| DIGITS[k as usize]))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::superscript;
+
+    #[test]
+    fn whole_powers_are_written_as_superscripts() {
+        assert_eq!(superscript(60.0), "⁶⁰", "the ch03 panel writes (r·v)⁶⁰");
+        assert_eq!(superscript(200.0), "²⁰⁰");
+        assert_eq!(
+            superscript(2.5),
+            "^2.5",
+            "a fractional power keeps the caret"
+        );
     }
 }
