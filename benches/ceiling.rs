@@ -144,6 +144,8 @@ impl<const STEP: u8> Lean<'_, STEP> {
                     d: shape.normal().dot(shape.point()),
                     object,
                 }),
+                // The ceiling is measured on the sphere-and-plane chapters only.
+                Shape::Triangle(_) => panic!("the ceiling bench has no triangle kernel"),
             }
         }
         Lean {
@@ -240,6 +242,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
         let normal = match self.scene.objects[object].shape {
             Shape::Sphere(s) => (point - s.center()) / s.radius(),
             Shape::Plane(p) => p.normal(),
+            Shape::Triangle(t) => t.normal(),
         };
         Hit {
             t,

@@ -61,12 +61,14 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod app;
+pub mod bvh;
 pub mod camera;
 pub mod cli;
 pub mod diagram;
 pub mod intersection;
 pub mod light;
 pub mod measure;
+pub mod mesh;
 pub mod metrics;
 pub mod offset;
 pub mod output;

@@ -29,6 +29,8 @@ pub enum GeometryError {
     /// A sphere's radius is below the spacing of `f32` numbers at its centre, so that its
     /// surface cannot be told from its centre.
     RadiusBelowSpacing { radius: f32, spacing: f32 },
+    /// A triangle's corners are on one line (or one point): it has no area and no normal.
+    NoArea,
 }
 
 impl std::fmt::Display for GeometryError {
@@ -43,6 +45,7 @@ impl std::fmt::Display for GeometryError {
                 f,
                 "the radius {r} is not a positive number whose square f32 can hold (1.1e-19 to 1.8e19)"
             ),
+            GeometryError::NoArea => write!(f, "the triangle's corners are on one line"),
             GeometryError::RadiusBelowSpacing { radius, spacing } => write!(
                 f,
                 "the radius {radius} is below the spacing of f32 numbers at the centre ({spacing}): \

@@ -62,6 +62,10 @@ pub struct Render {
     /// Per pixel, row-major: rays traced and the deepest ray; empty unless
     /// `RenderOptions::pixel_stats`.
     pub pixel_stats: Vec<PixelStats>,
+    /// Chapter 8: tree nodes visited and objects tested by all the render's rays (0
+    /// without a tree; [`crate::bvh`]).
+    pub nodes_visited: u64,
+    pub object_tests: u64,
     /// Wall-clock time of the render alone.
     pub seconds: f64,
     /// Worker threads actually used.
@@ -81,6 +85,8 @@ pub struct PixelStats {
     pub rays: u32,
     /// The deepest reflection or refraction level its rays reached.
     pub depth: u32,
+    /// Chapter 8: tree nodes its rays visited (0 without a tree).
+    pub nodes: u32,
 }
 
 // ANCHOR: compute_image
@@ -170,10 +176,13 @@ impl Image {
     fn finish(self, rows: (Vec<RowTally>, usize), spp: u32, seconds: f64) -> Render {
         let (tallies, threads) = rows;
         let (mut log, mut acne_pixels, mut probes) = (TraceLog::counting(), 0, Vec::new());
+        let (mut nodes_visited, mut object_tests) = (0, 0);
         for tally in tallies {
             log.add_counts(&tally.tracer.log);
             acne_pixels += tally.acne_pixels;
             probes.extend(tally.logs);
+            nodes_visited += tally.tree.0;
+            object_tests += tally.tree.1;
         }
         probes.sort_by_key(|(index, _)| *index);
         Render {
@@ -187,6 +196,8 @@ impl Image {
             acne_pixels,
             probes: probes.into_iter().map(|(_, log)| log).collect(),
             pixel_stats: self.stats,
+            nodes_visited,
+            object_tests,
             seconds,
             threads,
         }
@@ -207,6 +218,9 @@ struct RowTally<'s> {
     probe: Option<(usize, Tracer<'s>)>,
     /// The row's rays, acne rays and deepest ray before the pixel being traced.
     before: (u64, u64, u32),
+    /// The thread's tree counts (nodes, tests) before the pixel, and the row's totals.
+    tree_before: (u64, u64),
+    tree: (u64, u64),
     acne_pixels: u64,
     logs: Vec<(usize, PixelLog)>,
 }
@@ -221,6 +235,8 @@ impl<'s> RowTally<'s> {
                 .collect(),
             probe: None,
             before: (0, 0, 0),
+            tree_before: (0, 0),
+            tree: (0, 0),
             acne_pixels: 0,
             logs: Vec::new(),
         }
@@ -228,6 +244,7 @@ impl<'s> RowTally<'s> {
 
     /// The tracer for pixel `x` of the row.
     fn start_pixel(&mut self, x: u32) -> &mut Tracer<'s> {
+        self.tree_before = crate::bvh::thread_counts();
         if let Some(&(_, index)) = self.probes.iter().find(|(px, _)| *px == x) {
             let probe = self.probe.insert((index, self.tracer.fresh(true)));
             return &mut probe.1;
@@ -241,12 +258,18 @@ impl<'s> RowTally<'s> {
     /// What pixel `(x, y)` (of `spp` samples, `color`) cost, once it is traced; a probe
     /// pixel's log is kept.
     fn end_pixel(&mut self, (x, y, spp): (u32, u32, u32), color: Vec3) -> PixelStats {
+        let (nodes, tests) = crate::bvh::thread_counts();
+        let nodes = nodes - self.tree_before.0;
+        self.tree.0 += nodes;
+        self.tree.1 += tests - self.tree_before.1;
+        let nodes = nodes as u32;
         let Some((index, probe)) = self.probe.take() else {
             let log = &mut self.tracer.log;
             let (rays, acne, depth) = self.before;
             let stats = PixelStats {
                 rays: (log.counts.total() - rays) as u32,
                 depth: log.max_depth_reached,
+                nodes,
             };
             self.acne_pixels += u64::from(log.self_occluded > acne);
             log.max_depth_reached = log.max_depth_reached.max(depth);
@@ -258,6 +281,7 @@ impl<'s> RowTally<'s> {
         let stats = PixelStats {
             rays: log.counts.total() as u32,
             depth: log.max_depth_reached,
+            nodes,
         };
         let pixel = PixelLog {
             x,

@@ -3,8 +3,10 @@
 
 use glam::Vec3;
 
+use crate::bvh::{Bvh, BvhKind};
 use crate::camera::CameraSettings;
 use crate::intersection::{Hit, Shape, SphereFormula};
+use crate::mesh::Mesh;
 use crate::ray::{GeometryError, Ray, TRange};
 use crate::refraction::{Fresnel, Split, index, interface, split};
 
@@ -191,6 +193,12 @@ impl Material {
     }
 }
 
+impl AsRef<Shape> for Object {
+    fn as_ref(&self) -> &Shape {
+        &self.shape
+    }
+}
+
 /// One thing in the scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Object {
@@ -219,6 +227,9 @@ pub struct Scene {
     /// What [`Scene::with`] and [`Scene::with_light`] refused, with the reasons; the runner
     /// will not render a scene that refused anything ([`Scene::check`]).
     pub refused: Vec<String>,
+    /// Chapter 8: a tree over the objects ([`Scene::with_bvh`]); `None` tests every
+    /// object, as chapters 1–7 do. Adding an object drops it (it would be out of date).
+    pub bvh: Option<Bvh>,
 }
 
 /// See [`Scene::diagram_cut`].
@@ -241,6 +252,7 @@ impl Scene {
             sphere_formula: SphereFormula::default(),
             diagram_cut: DiagramCut::default(),
             refused: Vec::new(),
+            bvh: None,
         }
     }
 
@@ -253,6 +265,7 @@ impl Scene {
         shape: impl Into<Result<Shape, GeometryError>>,
         material: Material,
     ) -> Scene {
+        self.bvh = None;
         match (shape.into(), material.check()) {
             (Ok(shape), Ok(())) => self.objects.push(Object {
                 name: name.to_string(),
@@ -335,6 +348,11 @@ impl Scene {
     // ANCHOR: closest_hit
     /// The closest hit of `ray` among all objects, with `t` in `range`.
     pub fn closest_hit(&self, ray: &Ray, range: TRange) -> Option<Hit> {
+        if let Some(bvh) = self.tree() {
+            // Chapter 8: the tree finds the same hit, testing fewer objects.
+            let (object, t) = bvh.closest(&self.objects, ray, range, self.sphere_formula)?;
+            return Some(self.hit_on(ray, object, t));
+        }
         let mut best: Option<(usize, f32)> = None;
         let mut range = range;
         for (index, object) in self.objects.iter().enumerate() {
@@ -355,6 +373,9 @@ impl Scene {
     /// that something is in the way (shadow rays). It stops at the first object that reports
     /// a hit, and returns that object's index and the hit's `t`.
     pub fn any_hit(&self, ray: &Ray, range: TRange) -> Option<(usize, f32)> {
+        if let Some(bvh) = self.tree() {
+            return bvh.any(&self.objects, ray, range, self.sphere_formula);
+        }
         self.objects.iter().enumerate().find_map(|(object, o)| {
             o.shape
                 .hit_t(ray, range, self.sphere_formula)
@@ -362,6 +383,35 @@ impl Scene {
         })
     }
     // ANCHOR_END: any_hit
+
+    /// Adds each triangle of `mesh` as an object named `name` (chapter 8). A triangle with
+    /// no area (its corners on a line, common in files) is left out and counted in the
+    /// returned number; one with a corner that is not finite is refused like any shape.
+    pub fn with_mesh(mut self, name: &str, mesh: &Mesh, material: Material) -> (Scene, usize) {
+        let mut no_area = 0;
+        for i in 0..mesh.triangles.len() {
+            let [a, b, c] = mesh.corners(i);
+            match Shape::triangle(a, b, c) {
+                Err(GeometryError::NoArea) => no_area += 1,
+                shape => self = self.with(name, shape, material),
+            }
+        }
+        (self, no_area)
+    }
+
+    /// This scene with a tree of `kind` over its objects (chapter 8); [`BvhKind::None`]
+    /// keeps testing every object, counted as the tree counts.
+    pub fn with_bvh(mut self, kind: BvhKind) -> Scene {
+        self.bvh = Some(Bvh::build(kind, &self.objects));
+        self
+    }
+
+    /// The tree, if there is one and it is not out of date (built over these objects).
+    fn tree(&self) -> Option<&Bvh> {
+        self.bvh
+            .as_ref()
+            .filter(|b| b.objects == self.objects.len())
+    }
 
     /// The full [`Hit`] of `ray` on object `object` at `t`: the point moved onto the
     /// surface, with its error bound and normal.

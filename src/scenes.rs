@@ -231,3 +231,122 @@ pub fn nested_glass() -> Scene {
     }
     scene.with_light(Vec3::new(-4.0, 7.0, 6.0), Vec3::splat(0.9))
 }
+
+/// Chapter 8's default number of spheres: about a second at 640×480 in the debug build
+/// (`docs/ch08_acceleration.md`).
+pub const SPHERES: u32 = 1000;
+
+/// Chapter 8: [`SPHERES`] spheres.
+pub fn many_spheres() -> Scene {
+    spheres(SPHERES)
+}
+
+/// Chapter 8: `count` spheres on a checkered floor, in a square grid filled row by row
+/// (the side is ⌈√count⌉), each a little off its cell's centre and of its own size, every
+/// seventh a mirror. The grid keeps its overall size, so more spheres are smaller ones.
+/// Placement comes from a hash of the index: the same count always gives the same scene.
+pub fn spheres(count: u32) -> Scene {
+    let camera =
+        CameraSettings::look_at(Vec3::new(0.0, 9.0, 15.0), Vec3::new(0.0, 0.0, -1.0), 45.0);
+    let mut scene = Scene::new(camera, Vec3::new(0.62, 0.74, 0.92)).with(
+        "floor",
+        Shape::plane(Vec3::ZERO, Vec3::Y),
+        Material::matte(Vec3::splat(0.8)).checkered(Vec3::new(0.3, 0.3, 0.35), 1.0),
+    );
+    let side = (f64::from(count).sqrt().ceil() as u32).max(1);
+    let cell = 20.0 / side as f32;
+    let colours = [
+        Vec3::new(0.80, 0.15, 0.12),
+        Vec3::new(0.15, 0.55, 0.25),
+        Vec3::new(0.15, 0.30, 0.75),
+        Vec3::new(0.85, 0.65, 0.15),
+        Vec3::new(0.55, 0.25, 0.65),
+    ];
+    for k in 0..count {
+        let h = |salt: u32| hash01(k.wrapping_mul(3).wrapping_add(salt));
+        let (i, j) = (k % side, k / side);
+        let r = cell * (0.25 + 0.15 * h(0));
+        let x = -10.0 + cell * (i as f32 + 0.3 + 0.4 * h(1));
+        let z = -12.0 + cell * (j as f32 + 0.3 + 0.4 * h(2));
+        let material = if k % 7 == 3 {
+            Material::mirror(Vec3::splat(0.8))
+        } else {
+            Material::plastic(colours[k as usize % colours.len()]).with_shininess(60.0)
+        };
+        let shape = Shape::sphere(Vec3::new(x, r, z), r);
+        scene = scene.with(&format!("sphere {k}"), shape, material);
+    }
+    scene
+        .with_light(Vec3::new(-6.0, 12.0, 8.0), Vec3::splat(0.85))
+        .with_light(Vec3::new(8.0, 6.0, 4.0), Vec3::splat(0.3))
+}
+
+/// A number in `[0, 1)` from `k`, the same on every machine (a 32-bit integer hash).
+fn hash01(k: u32) -> f32 {
+    let mut x = k.wrapping_mul(0x9E37_79B9) ^ 0x85EB_CA6B;
+    x ^= x >> 16;
+    x = x.wrapping_mul(0x7FEB_352D);
+    x ^= x >> 15;
+    x = x.wrapping_mul(0x846C_A68B);
+    x ^= x >> 16;
+    (x >> 8) as f32 / (1 << 24) as f32
+}
+
+/// Chapter 8: a glass icosphere (1280 triangles) over the checkered floor, with a torus
+/// behind it to be seen through the glass.
+pub fn glass_mesh() -> Scene {
+    mesh_scene(&crate::mesh::Mesh::icosphere(3).transformed(1.0, Vec3::new(0.0, 1.0, 0.0)))
+}
+
+/// Chapter 8's mesh scene around any mesh (`--mesh FILE.obj`), already placed: glass over
+/// the checkered floor, with a plastic torus behind it.
+pub fn mesh_scene(mesh: &crate::mesh::Mesh) -> Scene {
+    use crate::mesh::Mesh;
+    use crate::refraction::index;
+    let camera = CameraSettings::look_at(Vec3::new(0.0, 1.6, 5.0), Vec3::new(0.0, 0.9, 0.0), 45.0);
+    let scene = Scene::new(camera, Vec3::new(0.62, 0.74, 0.92)).with(
+        "floor",
+        Shape::plane(Vec3::ZERO, Vec3::Y),
+        Material::matte(Vec3::splat(0.8)).checkered(Vec3::new(0.55, 0.12, 0.10), 0.5),
+    );
+    let (scene, _) = scene.with_mesh("glass mesh", mesh, Material::dielectric(index::GLASS));
+    let torus = Mesh::torus(1.0, 0.3, 48, 16).transformed(1.0, Vec3::new(0.8, 0.3, -2.5));
+    let (scene, _) = scene.with_mesh(
+        "torus",
+        &torus,
+        Material::plastic(Vec3::new(0.15, 0.45, 0.75)).with_shininess(60.0),
+    );
+    scene
+        .with_light(Vec3::new(-4.0, 7.0, 6.0), Vec3::splat(0.9))
+        .with_light(Vec3::new(5.0, 5.0, 2.0), Vec3::splat(0.35))
+}
+
+/// Chapter 8's scenes by name, built with the command line's `--count` and `--mesh`.
+pub fn acceleration(name: &str, args: &crate::cli::SceneArgs) -> Result<Scene, String> {
+    use crate::mesh::Mesh;
+    match name {
+        "spheres" => Ok(spheres(args.count.unwrap_or(SPHERES))),
+        "mesh" => match &args.mesh {
+            None => Ok(glass_mesh()),
+            Some(path) => Ok(mesh_scene(&fitted(Mesh::read_obj(path)?))),
+        },
+        _ => Ok(glass()),
+    }
+}
+
+/// A mesh moved and scaled to fill the unit ball standing on the floor at the origin.
+fn fitted(mesh: crate::mesh::Mesh) -> crate::mesh::Mesh {
+    let (lo, hi) = mesh.positions.iter().fold(
+        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+        |(lo, hi), &p| (lo.min(p), hi.max(p)),
+    );
+    let center = 0.5 * (lo + hi);
+    let radius = mesh
+        .positions
+        .iter()
+        .map(|p| (*p - center).length())
+        .fold(0.0, f32::max);
+    let scale = if radius > 0.0 { 1.0 / radius } else { 1.0 };
+    let moved = mesh.transformed(1.0, -center);
+    moved.transformed(scale, Vec3::new(0.0, 1.0, 0.0))
+}

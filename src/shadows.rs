@@ -37,7 +37,7 @@ impl Tracer<'_> {
 
     /// Counts and logs a shadow ray. A shadow ray blocked by the very object it starts on is
     /// counted as *acne* (`TraceLog::self_occluded`) when that cannot really happen: a line
-    /// meets a plane only once, and a ray leaving the *outside* of a sphere (a front-face
+    /// meets a plane (or a triangle) only once, and a ray leaving the *outside* of a sphere (a front-face
     /// hit) cannot meet the sphere again. From the inside of a sphere (a back-face hit,
     /// inside glass) the far wall really can be in the way, so that is not counted.
     #[inline]
@@ -48,12 +48,18 @@ impl Tracer<'_> {
         range: TRange,
         blocker: Option<(usize, f32)>,
     ) {
-        if blocker.is_some_and(|(object, _)| object == hit.object) {
-            let impossible = match self.scene.objects[hit.object].shape {
-                Shape::Plane(_) => true,
+        // Whether the ray's own surface is in its way, asked of that surface itself: which
+        // blocker `any_hit` reports first depends on the order it tries objects in (a
+        // BVH's differs from the list's), and the acne count must not.
+        if blocker.is_some() {
+            let own = &self.scene.objects[hit.object].shape;
+            let impossible = match own {
+                Shape::Plane(_) | Shape::Triangle(_) => true,
                 Shape::Sphere(_) => hit.front_face,
             };
-            self.log.self_occluded += u64::from(impossible);
+            let formula = self.scene.sphere_formula;
+            let self_hit = impossible && own.hit_t(ray, range, formula).is_some();
+            self.log.self_occluded += u64::from(self_hit);
         }
         let scene = self.scene;
         self.log.shadow_ray(ray, range, blocker, |object, t| {

@@ -20,6 +20,8 @@
 
 use glam::Vec3;
 
+use crate::bvh::BvhKind;
+
 use crate::intersection::Hit;
 use crate::offset::OffsetPolicy;
 use crate::ray::{Ray, RayKind, TRange};
@@ -135,6 +137,9 @@ pub struct TraceSettings {
     /// Spawn no ray a material gives no weight to. Always on, except in chapter 7, which
     /// turns it off to measure what it saves.
     pub material_stop: bool,
+    /// Chapter 8: the tree the scene's objects are put in before rendering; `None` puts
+    /// them in none and tests every object (chapters 1–7).
+    pub bvh: Option<BvhKind>,
 }
 
 impl TraceSettings {
@@ -147,6 +152,7 @@ impl TraceSettings {
         fresnel: Fresnel::Exact,
         min_weight: 0.0,
         material_stop: true,
+        bvh: None,
     };
 
     // ANCHOR: stops

@@ -389,6 +389,8 @@ const NOT_CARRIED_OUT: &[(&str, u32, &str)] = &[
         "a question about which reflections disappear",
     ),
     ("ch07_termination.md", 4, "a question about cost"),
+    ("ch08_acceleration.md", 1, "command-line runs to compare"),
+    ("ch08_acceleration.md", 2, "a question: which test fails"),
     ("your_scene.md", 1, "open-ended play with one's own scene"),
     ("your_scene.md", 2, "open-ended play with one's own scene"),
     ("your_scene.md", 3, "open-ended play with one's own scene"),

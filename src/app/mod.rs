@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use crate::camera::Camera;
-use crate::cli::{self, ChapterCli, Command, Opt, Options, beside};
+use crate::cli::{self, ChapterCli, Command, Opt, Options, SceneArgs, beside};
 use crate::diagram::{self, Diagram, Drawing};
 use crate::output::{self, PngColor};
 use crate::raylog;
@@ -23,6 +23,10 @@ pub use summary::summary_line;
 
 /// A scene a chapter can render: its name for `--scene`, and the function that builds it.
 pub type NamedScene = (&'static str, fn() -> Scene);
+
+/// Builds the scene `--scene` names from what else the command line says of it (chapter
+/// 8's `--count` and `--mesh`); the reason, when the arguments cannot make a scene.
+pub type SceneBuilder = fn(&str, &SceneArgs) -> Result<Scene, String>;
 
 /// A chapter, as its binary declares it: the shared runner does the rest.
 #[derive(Clone, Copy)]
@@ -55,6 +59,18 @@ impl Chapter {
     pub fn run(&self, trace: TraceFn, diagram: Diagram) -> ExitCode {
         run(self, trace, diagram, std::env::args_os().skip(1))
     }
+
+    /// As [`Chapter::run`], with the scene made by `build` from its name and the command
+    /// line's scene arguments (chapter 8); the chapter's `scenes` name the choices.
+    pub fn run_with(&self, trace: TraceFn, diagram: Diagram, build: SceneBuilder) -> ExitCode {
+        run_built(
+            self,
+            trace,
+            diagram,
+            Some(build),
+            std::env::args_os().skip(1),
+        )
+    }
 }
 
 /// Runs a chapter with the given arguments: 0 done, 1 an output could not be written, 2 bad
@@ -65,11 +81,22 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(
     diagram: Diagram,
     args: I,
 ) -> ExitCode {
+    run_built(chapter, trace, diagram, None, args)
+}
+
+/// [`run`], with the scene from `build` when there is one.
+pub fn run_built<I: IntoIterator<Item = std::ffi::OsString>>(
+    chapter: &Chapter,
+    trace: TraceFn,
+    diagram: Diagram,
+    build: Option<SceneBuilder>,
+    args: I,
+) -> ExitCode {
     let options = match parse_options(chapter, args) {
         Ok(o) => o,
         Err(code) => return code,
     };
-    let (scene, camera) = match build_scene(chapter, &options) {
+    let (scene, camera) = match build_scene(chapter, &options, build) {
         Ok(built) => built,
         Err(code) => return code,
     };
@@ -82,7 +109,7 @@ pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(
         threads: options.threads,
         probes: probes(&scene, &camera, probe, diagram),
         progress: Some(&rows_done),
-        pixel_stats: chapter.heat_maps,
+        pixel_stats: chapter.heat_maps || options.settings.bvh.is_some(),
     };
     let tracer = Tracer::new(&scene, options.settings);
     let show = !options.quiet && std::io::stderr().is_terminal();
@@ -143,16 +170,28 @@ fn parse_options<I: IntoIterator<Item = std::ffi::OsString>>(
 
 /// The scene `--scene` names (or the chapter's first) and its camera for the image's size;
 /// exit code 1, with the reason printed, when either is unusable.
-fn build_scene(chapter: &Chapter, options: &Options) -> Result<(Scene, Camera), ExitCode> {
-    let scene = options
+fn build_scene(
+    chapter: &Chapter,
+    options: &Options,
+    build: Option<SceneBuilder>,
+) -> Result<(Scene, Camera), ExitCode> {
+    let named = options
         .scene
         .as_deref()
         .and_then(|name| chapter.scenes.iter().find(|(n, _)| *n == name))
-        .or(chapter.scenes.first())
-        .map(|(_, make)| make());
-    let Some(scene) = scene else {
+        .or(chapter.scenes.first());
+    let Some(&(name, make)) = named else {
         eprintln!("{}: the chapter declares no scene", chapter.name);
         return Err(ExitCode::FAILURE);
+    };
+    let scene = match build {
+        None => make(),
+        // What the arguments name (an OBJ file) may be missing or malformed: bad input.
+        Some(build) => build(name, &options.scene_args).map_err(|e| bad_arguments(chapter, &e))?,
+    };
+    let scene = match options.settings.bvh {
+        Some(kind) => scene.with_bvh(kind),
+        None => scene,
     };
     if let Err(reason) = scene.check() {
         eprintln!("{}: the scene is unusable: {reason}", chapter.name);
@@ -225,14 +264,29 @@ fn write_outputs(
     let (labels_on_marks, labels_on_lines) = (figure.labels_on_marks, figure.labels_on_lines);
     drop(figure);
     let mut heat_maps = Vec::new();
+    type Field = fn(&PixelStats) -> u32;
+    let mut maps: Vec<(&str, Field, &str, &str)> = Vec::new();
     if chapter.heat_maps {
-        type Field = fn(&PixelStats) -> u32;
         let depth: Field = |s| s.depth;
         let rays: Field = |s| s.rays;
         for (suffix, field, title, unit) in [
             ("depth", depth, "depth reached per pixel", "bounces"),
             ("rays", rays, "rays traced per pixel (all kinds)", "rays"),
         ] {
+            maps.push((suffix, field, title, unit));
+        }
+    }
+    if options.settings.bvh.is_some() {
+        let nodes: Field = |s| s.nodes;
+        maps.push((
+            "nodes",
+            nodes,
+            "tree nodes visited per pixel (all rays)",
+            "nodes",
+        ));
+    }
+    {
+        for (suffix, field, title, unit) in maps {
             let values: Vec<u32> = render.pixel_stats.iter().map(field).collect();
             let path = beside(&options.out, suffix);
             let map = diagram::heatmap::draw(&values, render.width, render.height, title, unit);
@@ -264,10 +318,16 @@ fn report(chapter: &Chapter, w: &Written, options: &Options, scene: &Scene) {
         }
     }
     if options.json {
-        println!("{}", summary_json(chapter.name, w, options));
+        println!(
+            "{}",
+            summary_json(chapter.name, w, options, scene.bvh.as_ref())
+        );
     }
     if !options.quiet {
         eprintln!("{}", summary_line(chapter.name, render, w.nonfinite_pixels));
+        if let Some(bvh) = &scene.bvh {
+            eprintln!("{}", summary::accel_line(bvh, render));
+        }
         eprintln!("  image:   {}", options.out.display());
         eprintln!("  diagram: {}", options.diagram.display());
         for path in &w.heat_maps {

@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use super::Written;
+use crate::bvh::Bvh;
 use crate::cli::Options;
 use crate::render::Render;
 
@@ -63,14 +64,56 @@ fn json_path(p: &Path) -> String {
     json_string(&p.to_string_lossy())
 }
 
+/// Nodes visited and objects tested per ray (every ray makes one search).
+fn per_ray(render: &Render) -> (f64, f64) {
+    let rays = render.counts.total().max(1) as f64;
+    (
+        render.nodes_visited as f64 / rays,
+        render.object_tests as f64 / rays,
+    )
+}
+
+/// Chapter 8: what the tree is and what it saved, for the summary line.
+pub fn accel_line(bvh: &Bvh, render: &Render) -> String {
+    let (nodes, tests) = per_ray(render);
+    format!(
+        "  bvh {}: {} nodes, depth {}, built in {:.3} s; per ray {nodes:.1} nodes visited, {tests:.1} objects tested",
+        bvh.kind.name(),
+        bvh.node_count(),
+        bvh.depth,
+        bvh.build_seconds
+    )
+}
+
+/// Chapter 8's `accel` member of the JSON summary (empty without a tree).
+fn accel_json(bvh: Option<&Bvh>, render: &Render) -> String {
+    let Some(bvh) = bvh else {
+        return String::new();
+    };
+    let (nodes, tests) = per_ray(render);
+    format!(
+        ",\"accel\":{{\"kind\":{},\"nodes\":{},\"depth\":{},\"build_seconds\":{:.6},\"nodes_per_ray\":{nodes:.4},\"tests_per_ray\":{tests:.4}}}",
+        json_string(bvh.kind.name()),
+        bvh.node_count(),
+        bvh.depth,
+        bvh.build_seconds
+    )
+}
+
 /// The summary as one JSON object (the `--json` output).
-pub(super) fn summary_json(chapter: &str, w: &Written, options: &Options) -> String {
+pub(super) fn summary_json(
+    chapter: &str,
+    w: &Written,
+    options: &Options,
+    bvh: Option<&Bvh>,
+) -> String {
     let (render, nonfinite) = (&w.render, w.nonfinite_pixels);
     let c = &render.counts;
+    let accel = accel_json(bvh, render);
     format!(
         "{{\"chapter\":{},\"width\":{},\"height\":{},\"spp\":{},\"threads\":{},\"seconds\":{:.6},\
          \"rays\":{{\"primary\":{},\"shadow\":{},\"reflection\":{},\"refraction\":{},\"total\":{}}},\
-         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{}}}}}",
+         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{}}}{accel}}}",
         json_string(chapter),
         render.width,
         render.height,

@@ -12,6 +12,9 @@ pub enum Opt {
     Fresnel,
     MinWeight,
     MaterialStop,
+    Bvh,
+    Count,
+    Mesh,
 }
 
 /// What the help and the error messages say about a later option.
@@ -28,7 +31,7 @@ pub struct Later {
 }
 
 /// Every option that arrives after chapter 1, in the order `--help` lists them.
-pub const LATER: [Later; 5] = [
+pub const LATER: [Later; 8] = [
     Later {
         opt: Opt::Offset,
         flag: "--offset",
@@ -69,6 +72,30 @@ pub const LATER: [Later; 5] = [
         arrives: "ch07_termination",
         idea: "the stopping rules",
     },
+    Later {
+        opt: Opt::Bvh,
+        flag: "--bvh",
+        value: "KIND",
+        help: "the tree over the objects: sah, midpoint, none (test every object)",
+        arrives: "ch08_acceleration",
+        idea: "a spatial data structure",
+    },
+    Later {
+        opt: Opt::Count,
+        flag: "--count",
+        value: "N",
+        help: "spheres in the spheres scene (1..=1000000)",
+        arrives: "ch08_acceleration",
+        idea: "a spatial data structure",
+    },
+    Later {
+        opt: Opt::Mesh,
+        flag: "--mesh",
+        value: "FILE.obj",
+        help: "the mesh scene's glass object, from a Wavefront OBJ file (fitted to a unit ball)",
+        arrives: "ch08_acceleration",
+        idea: "a spatial data structure",
+    },
 ];
 
 impl Later {
@@ -80,6 +107,9 @@ impl Later {
             Opt::Fresnel => settings.fresnel.name().to_string(),
             Opt::MinWeight => settings.min_weight.to_string(),
             Opt::MaterialStop => if settings.material_stop { "on" } else { "off" }.to_string(),
+            Opt::Bvh => settings.bvh.map_or("none", |k| k.name()).to_string(),
+            Opt::Count => crate::scenes::SPHERES.to_string(),
+            Opt::Mesh => "an icosphere of 1280 triangles".to_string(),
         }
     }
 }

@@ -15,6 +15,7 @@ pub use later::{LATER, Later, Opt};
 pub use paths::beside;
 use paths::name_suffix;
 
+use crate::bvh::BvhKind;
 use crate::offset::{FIXED_T_MIN, OffsetPolicy};
 use crate::refraction::Fresnel;
 use crate::tracer::TraceSettings;
@@ -62,7 +63,21 @@ pub struct Options {
     pub threads: usize,
     pub json: bool,
     pub quiet: bool,
+    /// Chapter 8: `--count N` and `--mesh FILE.obj`, for the scene to be built with.
+    pub scene_args: SceneArgs,
 }
+
+/// What chapter 8's scenes are built from besides their name.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SceneArgs {
+    /// `--count N`: spheres in the spheres scene; `None` for the chapter's default.
+    pub count: Option<u32>,
+    /// `--mesh FILE.obj`: the mesh scene's object.
+    pub mesh: Option<PathBuf>,
+}
+
+/// The most spheres `--count` accepts: a million (about 0.3 GB with their tree).
+pub const MAX_COUNT: u32 = 1_000_000;
 
 /// What the command line asks for.
 #[derive(Clone, Debug, PartialEq)]
@@ -241,6 +256,32 @@ fn apply(
         "--material-stop" => {
             s.material_stop = choice(name, &value, &[("on", true), ("off", false)])?
         }
+        "--bvh" => {
+            s.bvh = Some(choice(
+                name,
+                &value,
+                &[
+                    ("sah", BvhKind::Sah),
+                    ("midpoint", BvhKind::Midpoint),
+                    ("none", BvhKind::None),
+                ],
+            )?)
+        }
+        "--count" => {
+            o.scene_args.count = Some(in_range(name, &value, 1, u64::from(MAX_COUNT))? as u32)
+        }
+        "--mesh" => {
+            let path = PathBuf::from(&value);
+            if !path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("obj"))
+            {
+                return Err(format!(
+                    "{name} expects a file name ending in .obj, got \"{value}\""
+                ));
+            }
+            o.scene_args.mesh = Some(path);
+        }
         _ => {
             let w: f32 = number(name, &value, "a number from 0 to 1")?;
             if !(0.0..=1.0).contains(&w) {
@@ -285,6 +326,7 @@ where
         threads: 0,
         json: false,
         quiet: false,
+        scene_args: SceneArgs::default(),
     };
     let (mut seen, mut explain) = (Vec::<String>::new(), None);
     let mut args = args.into_iter();

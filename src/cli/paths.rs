@@ -34,6 +34,15 @@ pub(super) fn name_suffix(o: &Options, chapter: &ChapterCli) -> String {
     if now.material_stop != was.material_stop {
         parts.push("material-stop-off".to_string());
     }
+    if now.bvh != was.bvh {
+        parts.push(format!("bvh-{}", now.bvh.map_or("none", |k| k.name())));
+    }
+    if let Some(count) = o.scene_args.count {
+        parts.push(format!("count-{count}"));
+    }
+    if let Some(stem) = o.scene_args.mesh.as_deref().and_then(Path::file_stem) {
+        parts.push(format!("mesh-{}", stem.to_string_lossy()));
+    }
     if o.spp != 1 {
         parts.push(format!("spp-{}", o.spp));
     }

@@ -133,7 +133,7 @@ fn sphere_cuts(scene: &Scene, section: &Section) -> Vec<(usize, Vec2, f32)> {
                     cuts.push((index, c, r));
                 }
             }
-            Shape::Plane(_) => {}
+            Shape::Plane(_) | Shape::Triangle(_) => {}
         }
     }
     cuts
@@ -207,6 +207,11 @@ fn draw_objects(
             Shape::Plane(p) => {
                 if let Some((foot, dir)) = section.cut_plane(p.point(), p.normal()) {
                     draw_plane(canvas, &object.name, foot, dir, look(scene, index).1);
+                }
+            }
+            Shape::Triangle(t) => {
+                if let Some((a, b)) = section.cut_triangle(t.corners()) {
+                    canvas.line(a, b, Pen::solid(look(scene, index).1, 2.0));
                 }
             }
             Shape::Sphere(_) => {}
@@ -361,7 +366,7 @@ pub fn bundle(scene: &Scene, camera: &Camera, probe: (u32, u32)) -> Vec<(u32, u3
     let sphere = scene.closest_hit(&ray, TRange::FORWARD).and_then(|h| {
         match scene.objects[h.object].shape {
             Shape::Sphere(s) => Some(s),
-            Shape::Plane(_) => None,
+            Shape::Plane(_) | Shape::Triangle(_) => None,
         }
     });
     let Some(s) = sphere else { return Vec::new() };

@@ -84,6 +84,23 @@ impl Section {
         let foot = Vec2::new(nx, ny) * (k / len2);
         Some((foot, Vec2::new(-ny, nx).normalize()))
     }
+
+    /// The segment in which the plane cuts a triangle, in section coordinates; `None` when
+    /// the triangle lies wholly on one side.
+    pub fn cut_triangle(&self, corners: [Vec3; 3]) -> Option<(Vec2, Vec2)> {
+        let n = self.normal();
+        let side = corners.map(|p| (p - self.origin).dot(n));
+        let mut ends = Vec::with_capacity(2);
+        for i in 0..3 {
+            let j = (i + 1) % 3;
+            let (a, b) = (side[i], side[j]);
+            if (a <= 0.0) != (b <= 0.0) {
+                let f = a / (a - b);
+                ends.push(self.project(corners[i] + (corners[j] - corners[i]) * f));
+            }
+        }
+        (ends.len() == 2).then(|| (ends[0], ends[1]))
+    }
 }
 
 /// A stroke style: colour, width in pixels, and an optional dash pattern.

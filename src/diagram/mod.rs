@@ -16,6 +16,7 @@
 //! - [`tree`]: chapter 7, one pixel's ray tree, with weights and the branches each rule cut;
 //! - [`heatmap`]: chapter 7, a per-pixel count (depth reached, rays traced) as a heat map.
 
+pub mod bvh_boxes;
 pub mod camera_fan;
 pub mod canvas;
 mod chain;
@@ -126,6 +127,20 @@ pub const VECTORS: Diagram = Diagram {
 pub const SHADOW_RAYS: Diagram = Diagram {
     pixels: probe_only,
     draw: |d| shadow_rays::draw(d.scene, d.probes),
+};
+
+/// Chapter 8: the tree's boxes at the height of the probe's hit, seen from above, and the
+/// boxes the probe ray entered.
+pub const BVH_BOXES: Diagram = Diagram {
+    pixels: probe_only,
+    draw: |d| {
+        let (x, y) = d.probe();
+        let title = format!(
+            "{} — the tree's boxes at the height where pixel ({x}, {y}) hits",
+            d.heading()
+        );
+        bvh_boxes::draw(d.scene, d.probes, &title)
+    },
 };
 
 /// Chapter 5: the probe's ray tree in the plane of its row, bounce by bounce.

@@ -126,6 +126,11 @@ fn draw_object(canvas: &mut Canvas, object: &Object, section: &Section) {
                 }
             }
         }
+        Shape::Triangle(t) => {
+            if let Some((a, b)) = section.cut_triangle(t.corners()) {
+                canvas.line(a, b, Pen::solid(tint(color, 0.0), 2.0));
+            }
+        }
     }
 }
 

@@ -101,7 +101,7 @@ fn draw_surface(canvas: &mut Canvas, object: &Object, section: &Section) {
                 canvas.circle(c, r, Some(tint(color, 0.65)), Some(outline));
             }
         }
-        Shape::Plane(_) => {
+        Shape::Plane(_) | Shape::Triangle(_) => {
             let below = [
                 Vec2::new(-3.0, 0.0),
                 Vec2::new(3.0, 0.0),

@@ -11,20 +11,26 @@
 //!   Haines, Günther and Akenine-Möller (*Ray Tracing Gems*, ch. 7), with the textbook form
 //!   kept beside it for comparison ([`SphereFormula`]).
 //! - [`plane`]: `n·(o + t·d − p₀) = 0`, so `t = n·(p₀ − o) / n·d`; no hit when `n·d = 0`.
+//! - [`triangle`] (chapter 8): the watertight test of Woop, Benthin and Wald, with
+//!   Möller–Trumbore kept to compare; [`aabb`], the boxes a BVH is made of.
 //!
 //! A [`Hit`] carries the shape's outward normal and whether the ray struck the front
 //! (outside) face. Non-finite input never produces a hit: every comparison is written so
 //! that `NaN` fails it.
 
+pub mod aabb;
 pub mod plane;
 pub mod sphere;
+pub mod triangle;
 
 use glam::Vec3;
 
 use crate::ray::{GeometryError, Ray, TRange};
 
+pub use aabb::Aabb;
 pub use plane::Plane;
 pub use sphere::{Sphere, SphereFormula};
+pub use triangle::{Triangle, TriangleHit};
 
 /// The closed set of shapes. Adding one means adding a variant and extending each `match`;
 /// the compiler lists them (every `match` on `Shape` in the crate names each variant: no
@@ -33,6 +39,7 @@ pub use sphere::{Sphere, SphereFormula};
 pub enum Shape {
     Sphere(Sphere),
     Plane(Plane),
+    Triangle(Triangle),
 }
 
 /// A point on a surface, computed on the primitive itself, with a bound on its rounding
@@ -65,11 +72,38 @@ impl Shape {
         Plane::new(point, normal).map(Shape::Plane)
     }
 
+    /// A triangle ([`Triangle::new`]), refused with the reason when it cannot be traced.
+    pub fn triangle(p0: Vec3, p1: Vec3, p2: Vec3) -> Result<Shape, GeometryError> {
+        Triangle::new(p0, p1, p2).map(Shape::Triangle)
+    }
+
+    /// A box that holds every point where a ray can hit the shape, or `None` when it is
+    /// unbounded (a plane). A sphere's box is widened by a few ulps of its size, so that a
+    /// hit rounding puts just outside the exact box is still inside (chapter 8's tree must
+    /// find every hit the list does).
+    pub fn bounds(&self) -> Option<Aabb> {
+        match self {
+            Shape::Sphere(s) => {
+                let r = s.radius() + (s.center().abs().max_element() + s.radius()) * gamma(4);
+                Some(Aabb {
+                    min: s.center() - Vec3::splat(r),
+                    max: s.center() + Vec3::splat(r),
+                })
+            }
+            Shape::Plane(_) => None,
+            Shape::Triangle(t) => {
+                let [a, b, c] = t.corners();
+                Some(Aabb::EMPTY.grow(a).grow(b).grow(c))
+            }
+        }
+    }
+
     /// The same shape `scale` times larger about the origin and moved by `offset`.
     pub fn scaled_and_moved(&self, scale: f32, offset: Vec3) -> Result<Shape, GeometryError> {
         match self {
             Shape::Sphere(s) => s.scaled_and_moved(scale, offset).map(Shape::Sphere),
             Shape::Plane(p) => p.scaled_and_moved(scale, offset).map(Shape::Plane),
+            Shape::Triangle(t) => t.scaled_and_moved(scale, offset).map(Shape::Triangle),
         }
     }
 
@@ -78,6 +112,7 @@ impl Shape {
         match self {
             Shape::Sphere(s) => s.hit_t(ray, range, formula),
             Shape::Plane(p) => p.hit_t(ray, range),
+            Shape::Triangle(t) => t.hit(ray, range).map(|h| h.t),
         }
     }
 
@@ -87,6 +122,7 @@ impl Shape {
         match self {
             Shape::Sphere(s) => s.surface_at(ray.at(t), ray.dir),
             Shape::Plane(p) => p.surface_at(ray.at(t)),
+            Shape::Triangle(tri) => tri.surface_at(ray, t),
         }
     }
 }

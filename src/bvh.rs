@@ -1,0 +1,496 @@
+//! A bounding volume hierarchy (chapter 8): a binary tree of boxes over the scene's bounded
+//! objects, so that a ray tests only the objects whose boxes it passes through.
+//!
+//! **Building.** Start with every object in one node; split a node's objects in two along
+//! one axis, and recurse, until a node holds a few objects (a *leaf*). Where to split:
+//!
+//! - [`BvhKind::Midpoint`]: at the middle of the node's centres along its longest axis
+//!   (falling back to halving the list when every centre lands on one side);
+//! - [`BvhKind::Sah`]: where the *surface area heuristic* says a ray will do the least work.
+//!   A ray that passes through a box passes through a child box with probability about
+//!   area(child)/area(parent), so the expected cost of a split is
+//!   `C_node + Σ area(child)/area(parent) · objects(child)·C_object`. The centres are
+//!   sorted into 12 bins along each axis and every boundary between bins is costed
+//!   (binning: Wald 2007; pbrt-v4 §7.3). A node becomes a leaf when no split beats testing
+//!   its objects one by one.
+//!
+//! Infinite planes have no box; they stay outside the tree and are tested by every ray.
+//!
+//! **Traversal.** Closest hit: visit the child whose box the ray enters first, keep the
+//! other on a stack with its entry distance, and drop it unvisited if a hit nearer than that
+//! entry is found meanwhile. Any hit (shadow rays): stop at the first object that blocks.
+//!
+//! **The same answer as testing everything.** The tree must change how fast the answer
+//! comes, never the answer: the same object and the same `t`, bit for bit. Each object's
+//! test gives the same `t` whatever the range, as long as it is in range; what differs is
+//! the order objects are tested in. So a tie — two objects hit at exactly the same `t`, as
+//! two triangles are along their shared edge — goes to the object earlier in the scene's
+//! list, as it does in the list's own loop: an object before the best so far may also hit
+//! at the best `t`, one after it must beat it.
+
+use std::cell::Cell;
+
+use glam::Vec3;
+
+use crate::intersection::{Aabb, Shape, SphereFormula, gamma};
+use crate::ray::{Ray, TRange};
+
+/// How the tree is split; `None` tests every object, as chapters 1–7 do.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BvhKind {
+    #[default]
+    Sah,
+    Midpoint,
+    None,
+}
+
+impl BvhKind {
+    /// The name on the command line and in the summary.
+    pub fn name(self) -> &'static str {
+        match self {
+            BvhKind::Sah => "sah",
+            BvhKind::Midpoint => "midpoint",
+            BvhKind::None => "none",
+        }
+    }
+}
+
+/// One node: its box and either two children (`count == 0`; at `first` and `first + 1`) or
+/// `count` objects (`items[first..first + count]`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Node {
+    bounds: Aabb,
+    first: u32,
+    count: u32,
+}
+
+/// The tree over a scene's bounded objects, with the unbounded ones (planes) beside it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bvh {
+    pub kind: BvhKind,
+    nodes: Vec<Node>,
+    /// Object indices, leaf by leaf.
+    items: Vec<u32>,
+    /// Objects with no box, tested by every ray.
+    unbounded: Vec<u32>,
+    /// How many objects the scene had when the tree was built.
+    pub objects: usize,
+    /// Levels below the root.
+    pub depth: u32,
+    pub build_seconds: f64,
+}
+
+/// Nodes a ray may have to come back to; a tree is never deeper than [`MAX_DEPTH`].
+const STACK: usize = 128;
+/// Below this many levels the builder splits by the median, so no tree is deeper than
+/// about 48 + log₂(objects) (well within the traversal's stack).
+const MAX_DEPTH: u32 = 48;
+/// Objects in a leaf that the midpoint split stops at.
+const LEAF: usize = 4;
+/// The SAH's cost of visiting a node, against 1 for testing an object.
+const NODE_COST: f32 = 1.0;
+const BINS: usize = 12;
+/// Up to this many bounded objects no tree is built: at 320×240 on one thread, 10 spheres
+/// took 120 ns per ray through a SAH tree against 98 ns tested one by one, and chapter 6's
+/// four spheres 1.31× as long; 100 spheres were 3× faster through the tree
+/// (`docs/ch08_acceleration.md`).
+const SMALL: usize = 16;
+
+thread_local! {
+    /// Nodes visited and objects tested by this thread's queries since it started: the
+    /// renderer reads them before and after each pixel for the heat map and the summary.
+    static COUNTS: Cell<(u64, u64)> = const { Cell::new((0, 0)) };
+}
+
+/// Nodes visited and objects tested so far on this thread (the renderer reads them around each pixel).
+pub fn thread_counts() -> (u64, u64) {
+    COUNTS.with(Cell::get)
+}
+
+/// Adds one query's nodes and tests to this thread's counts.
+pub(crate) fn count(nodes: u64, tests: u64) {
+    COUNTS.with(|c| {
+        let (n, t) = c.get();
+        c.set((n + nodes, t + tests));
+    });
+}
+
+/// A box and centre for each bounded object; `None` for the unbounded.
+struct Item {
+    index: u32,
+    bounds: Aabb,
+    center: Vec3,
+}
+
+impl Bvh {
+    /// Builds the tree of `kind` over `shapes` (the scene's objects, in order). With
+    /// [`BvhKind::None`] there is no tree: every object is tested in order, as chapters 1–7
+    /// do, but counted like the tree's tests.
+    pub fn build<S: AsRef<Shape>>(kind: BvhKind, shapes: &[S]) -> Bvh {
+        let start = std::time::Instant::now();
+        let mut unbounded = Vec::new();
+        let mut items = Vec::new();
+        let bounded = shapes
+            .iter()
+            .filter(|s| s.as_ref().bounds().is_some())
+            .count();
+        for (i, s) in shapes.iter().enumerate() {
+            let bounds = match kind {
+                BvhKind::None => None,
+                // A few objects are tested faster one by one than through boxes.
+                _ if bounded <= SMALL => None,
+                BvhKind::Sah | BvhKind::Midpoint => s.as_ref().bounds(),
+            };
+            match bounds {
+                Some(b) => items.push(Item {
+                    index: i as u32,
+                    bounds: b,
+                    center: b.center(),
+                }),
+                None => unbounded.push(i as u32),
+            }
+        }
+        let mut bvh = Bvh {
+            kind,
+            nodes: Vec::with_capacity(2 * items.len().max(1)),
+            items: Vec::new(),
+            unbounded,
+            objects: shapes.len(),
+            depth: 0,
+            build_seconds: 0.0,
+        };
+        if !items.is_empty() {
+            bvh.nodes.push(Node {
+                bounds: Aabb::EMPTY,
+                first: 0,
+                count: 0,
+            });
+            let n = items.len();
+            bvh.split(0, &mut items, 0, n, 0);
+        }
+        bvh.items = items.iter().map(|i| i.index).collect();
+        bvh.build_seconds = start.elapsed().as_secs_f64();
+        bvh
+    }
+
+    /// Nodes in the tree.
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Makes `node` hold `items[lo..hi]`: a leaf, or two children split as `kind` says.
+    fn split(&mut self, node: usize, items: &mut [Item], lo: usize, hi: usize, depth: u32) {
+        self.depth = self.depth.max(depth);
+        let here = &mut items[lo..hi];
+        let bounds = here.iter().fold(Aabb::EMPTY, |b, i| b.union(i.bounds));
+        let centers = here.iter().fold(Aabb::EMPTY, |b, i| b.grow(i.center));
+        self.nodes[node] = Node {
+            bounds,
+            first: lo as u32,
+            count: (hi - lo) as u32,
+        };
+        let extent = centers.max - centers.min;
+        let axis = extent.max_position();
+        if hi - lo <= 1 || extent[axis] <= 0.0 {
+            return; // one object, or all centres at one point: nothing to split
+        }
+        let mid = if depth >= MAX_DEPTH {
+            median(here, axis)
+        } else {
+            match self.kind {
+                BvhKind::Midpoint if hi - lo <= LEAF => return,
+                BvhKind::Midpoint | BvhKind::None => midpoint(here, axis, centers),
+                BvhKind::Sah => match sah(here, bounds, centers) {
+                    Some(m) => m,
+                    None => return, // no split beats a leaf
+                },
+            }
+        };
+        let children = self.nodes.len();
+        let empty = Node {
+            bounds: Aabb::EMPTY,
+            first: 0,
+            count: 0,
+        };
+        self.nodes.extend([empty, empty]);
+        self.nodes[node] = Node {
+            bounds,
+            first: children as u32,
+            count: 0,
+        };
+        self.split(children, items, lo, lo + mid, depth + 1);
+        self.split(children + 1, items, lo + mid, hi, depth + 1);
+    }
+
+    // ANCHOR: closest
+    /// The closest hit among the scene's objects: `(object, t)` of the smallest `t` in
+    /// `range`, ties to the lower index (the same answer as testing every object in order).
+    pub fn closest<S: AsRef<Shape>>(
+        &self,
+        shapes: &[S],
+        ray: &Ray,
+        range: TRange,
+        formula: SphereFormula,
+    ) -> Option<(usize, f32)> {
+        let mut best: Option<(u32, f32)> = None;
+        let (mut visited, mut tests) = (0u64, 0u64);
+        // An object before the best may tie with it; one after must beat it.
+        let test = |i: u32, best: &mut Option<(u32, f32)>, tests: &mut u64| {
+            *tests += 1;
+            let max = match *best {
+                Some((b, t)) if i < b => t.next_up(),
+                Some((_, t)) => t,
+                None => range.max,
+            };
+            let r = TRange::new(range.min, max);
+            if let Some(t) = shapes[i as usize].as_ref().hit_t(ray, r, formula) {
+                *best = Some((i, t));
+            }
+        };
+        for &i in &self.unbounded {
+            test(i, &mut best, &mut tests);
+        }
+        let inv = ray.dir.recip();
+        let limit = |best: &Option<(u32, f32)>| best.map_or(range.max, |(_, t)| t);
+        let mut stack = [(0u32, 0f32); STACK];
+        let mut top = 0;
+        let mut node = self.nodes.first().and_then(|root| {
+            visited += 1;
+            root.bounds
+                .enter::<true>(ray, inv, range.min, range.max)
+                .map(|_| 0u32)
+        });
+        while let Some(n) = node {
+            let Node { first, count, .. } = self.nodes[n as usize];
+            node = None;
+            if count > 0 {
+                for &i in &self.items[first as usize..(first + count) as usize] {
+                    test(i, &mut best, &mut tests);
+                }
+            } else {
+                // Both children: the nearer first, the farther kept for later.
+                visited += 2;
+                let max = limit(&best);
+                let enter = |c: u32| {
+                    let b = &self.nodes[c as usize].bounds;
+                    b.enter::<true>(ray, inv, range.min, max)
+                };
+                match (enter(first), enter(first + 1)) {
+                    (Some(a), Some(b)) => {
+                        let (near, far) = if b < a {
+                            ((first + 1, b), (first, a))
+                        } else {
+                            ((first, a), (first + 1, b))
+                        };
+                        stack[top] = far;
+                        top += 1;
+                        node = Some(near.0);
+                    }
+                    (Some(_), None) => node = Some(first),
+                    (None, Some(_)) => node = Some(first + 1),
+                    (None, None) => {}
+                }
+            }
+            // Nothing chosen: come back to a kept node, unless a hit now lies before it.
+            while node.is_none() && top > 0 {
+                top -= 1;
+                let (kept, entry) = stack[top];
+                // Widened as the slab test widens its exit: an entry rounded up past the
+                // best hit must not drop a box that holds a tie.
+                if entry <= limit(&best) * (1.0 + 2.0 * gamma(3)) {
+                    node = Some(kept);
+                }
+            }
+        }
+        count(visited, tests);
+        best.map(|(i, t)| (i as usize, t))
+    }
+    // ANCHOR_END: closest
+
+    /// Some hit in `range` (shadow rays): the first blocker found, `(object, t)`.
+    pub fn any<S: AsRef<Shape>>(
+        &self,
+        shapes: &[S],
+        ray: &Ray,
+        range: TRange,
+        formula: SphereFormula,
+    ) -> Option<(usize, f32)> {
+        let (mut visited, mut tests) = (0u64, 0u64);
+        let found = self.any_counted(shapes, ray, range, formula, &mut visited, &mut tests);
+        count(visited, tests);
+        found
+    }
+
+    fn any_counted<S: AsRef<Shape>>(
+        &self,
+        shapes: &[S],
+        ray: &Ray,
+        range: TRange,
+        formula: SphereFormula,
+        visited: &mut u64,
+        tests: &mut u64,
+    ) -> Option<(usize, f32)> {
+        let test = |i: u32, tests: &mut u64| {
+            *tests += 1;
+            let hit = shapes[i as usize].as_ref().hit_t(ray, range, formula);
+            hit.map(|t| (i as usize, t))
+        };
+        for &i in &self.unbounded {
+            if let Some(hit) = test(i, tests) {
+                return Some(hit);
+            }
+        }
+        let inv = ray.dir.recip();
+        let mut stack = [0u32; STACK];
+        let mut top = 0;
+        if !self.nodes.is_empty() {
+            stack[0] = 0;
+            top = 1;
+        }
+        while top > 0 {
+            top -= 1;
+            let node = self.nodes[stack[top] as usize];
+            *visited += 1;
+            if node
+                .bounds
+                .enter::<true>(ray, inv, range.min, range.max)
+                .is_none()
+            {
+                continue;
+            }
+            if node.count > 0 {
+                let leaf = &self.items[node.first as usize..(node.first + node.count) as usize];
+                for &i in leaf {
+                    if let Some(hit) = test(i, tests) {
+                        return Some(hit);
+                    }
+                }
+            } else {
+                stack[top] = node.first + 1;
+                stack[top + 1] = node.first;
+                top += 2;
+            }
+        }
+        None
+    }
+
+    /// The boxes `ray` enters with `t` in `range` (where its search may go), with their
+    /// depth and whether each is a leaf, root first (for the diagram).
+    pub fn boxes_entered(&self, ray: &Ray, range: TRange) -> Vec<(Aabb, u32, bool)> {
+        let inv = ray.dir.recip();
+        let enters = |b: &Aabb| b.enter::<true>(ray, inv, range.min, range.max).is_some();
+        let mut out = Vec::new();
+        let mut stack = vec![(0u32, 0u32)];
+        while let Some((n, depth)) = stack.pop() {
+            let Some(node) = self.nodes.get(n as usize) else {
+                break;
+            };
+            if !enters(&node.bounds) {
+                continue;
+            }
+            out.push((node.bounds, depth, node.count > 0));
+            if node.count == 0 {
+                stack.push((node.first + 1, depth + 1));
+                stack.push((node.first, depth + 1));
+            }
+        }
+        out
+    }
+
+    /// The boxes of the tree with their depth, root first (for the diagram).
+    pub fn boxes(&self) -> Vec<(Aabb, u32, bool)> {
+        let mut out = Vec::new();
+        let mut stack = vec![(0u32, 0u32)];
+        while let Some((n, depth)) = stack.pop() {
+            let Some(node) = self.nodes.get(n as usize) else {
+                break;
+            };
+            out.push((node.bounds, depth, node.count > 0));
+            if node.count == 0 {
+                stack.push((node.first + 1, depth + 1));
+                stack.push((node.first, depth + 1));
+            }
+        }
+        out
+    }
+}
+
+/// Sorts `items` by their centre along `axis` about the middle and returns the split.
+fn median(items: &mut [Item], axis: usize) -> usize {
+    let mid = items.len() / 2;
+    items.select_nth_unstable_by(mid, |a, b| a.center[axis].total_cmp(&b.center[axis]));
+    mid
+}
+
+/// Splits at the middle of the centres' box along `axis`; halves the list when every
+/// centre falls on one side.
+fn midpoint(items: &mut [Item], axis: usize, centers: Aabb) -> usize {
+    let middle = centers.center()[axis];
+    let mut left = 0;
+    for i in 0..items.len() {
+        if items[i].center[axis] < middle {
+            items.swap(i, left);
+            left += 1;
+        }
+    }
+    if left == 0 || left == items.len() {
+        median(items, axis)
+    } else {
+        left
+    }
+}
+
+/// The binned SAH split: the place to split, or `None` when a leaf is cheaper.
+fn sah(items: &mut [Item], bounds: Aabb, centers: Aabb) -> Option<usize> {
+    let parent = bounds.half_area();
+    let mut best: Option<(f32, usize, usize)> = None; // (cost, axis, boundary)
+    for axis in 0..3 {
+        let (lo, extent) = (centers.min[axis], centers.max[axis] - centers.min[axis]);
+        if extent <= 0.0 {
+            continue;
+        }
+        let bin = |c: Vec3| (((c[axis] - lo) / extent * BINS as f32) as usize).min(BINS - 1);
+        let mut boxes = [Aabb::EMPTY; BINS];
+        let mut counts = [0usize; BINS];
+        for item in items.iter() {
+            let b = bin(item.center);
+            boxes[b] = boxes[b].union(item.bounds);
+            counts[b] += 1;
+        }
+        // Sweep from the right, then from the left, costing each of the 11 boundaries.
+        let mut right = [(0.0f32, 0usize); BINS];
+        let (mut acc, mut n) = (Aabb::EMPTY, 0);
+        for b in (1..BINS).rev() {
+            acc = acc.union(boxes[b]);
+            n += counts[b];
+            right[b] = (acc.half_area(), n);
+        }
+        let (mut acc, mut n) = (Aabb::EMPTY, 0);
+        for b in 0..BINS - 1 {
+            acc = acc.union(boxes[b]);
+            n += counts[b];
+            let (ra, rn) = right[b + 1];
+            if n == 0 || rn == 0 {
+                continue;
+            }
+            let cost = NODE_COST + (acc.half_area() * n as f32 + ra * rn as f32) / parent;
+            if best.is_none_or(|(c, ..)| cost < c) {
+                best = Some((cost, axis, b));
+            }
+        }
+    }
+    let (cost, axis, boundary) = best?;
+    if cost >= items.len() as f32 && items.len() <= 2 * LEAF {
+        return None;
+    }
+    let (lo, extent) = (centers.min[axis], centers.max[axis] - centers.min[axis]);
+    let bin = |c: Vec3| (((c[axis] - lo) / extent * BINS as f32) as usize).min(BINS - 1);
+    let mut left = 0;
+    for i in 0..items.len() {
+        if bin(items[i].center) <= boundary {
+            items.swap(i, left);
+            left += 1;
+        }
+    }
+    Some(left)
+}

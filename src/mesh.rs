@@ -1,0 +1,251 @@
+//! Triangle meshes (chapter 8): built in code — an icosphere, a torus, a heightfield — or
+//! read from a Wavefront OBJ file.
+//!
+//! A mesh is a list of corner positions and a list of triangles, each three indices into
+//! it, anticlockwise seen from outside. Triangles that share an edge share its two corners
+//! (the same numbers, not copies that happen to be equal), which is what lets the
+//! watertight test ([`crate::intersection::triangle`]) close every seam.
+//!
+//! The OBJ reader takes what a mesh needs and no more: `v x y z` lines and `f` lines of
+//! one-based (or negative, counted from the end) vertex indices, in any of the forms
+//! `i`, `i/t`, `i//n`, `i/t/n`; a face of more than three corners is split into a fan.
+//! Every other line (`vn`, `vt`, `o`, `g`, `usemtl`, `s`, comments) is skipped. Errors
+//! name the file and the line. A small reader costs nothing to build; the `tobj` crate
+//! would add a dependency for features (materials, texture coordinates) no chapter uses
+//! (`docs/ch08_acceleration.md` has the measurement).
+
+use std::fmt::Write as _;
+
+use glam::Vec3;
+
+/// Corner positions and triangles (indices into `positions`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Mesh {
+    pub positions: Vec<Vec3>,
+    pub triangles: Vec<[u32; 3]>,
+}
+
+impl Mesh {
+    /// The three corners of triangle `i`.
+    pub fn corners(&self, i: usize) -> [Vec3; 3] {
+        self.triangles[i].map(|k| self.positions[k as usize])
+    }
+
+    /// The mesh scaled about the origin by `scale`, then moved by `offset`.
+    pub fn transformed(mut self, scale: f32, offset: Vec3) -> Mesh {
+        for p in &mut self.positions {
+            *p = *p * scale + offset;
+        }
+        self
+    }
+
+    /// A unit sphere made by splitting each face of an icosahedron into four,
+    /// `subdivisions` times, and pushing the new corners out onto the sphere: 20·4ⁿ
+    /// triangles.
+    pub fn icosphere(subdivisions: u32) -> Mesh {
+        let g = (1.0 + 5f32.sqrt()) / 2.0;
+        let positions = [
+            (-1.0, g, 0.0),
+            (1.0, g, 0.0),
+            (-1.0, -g, 0.0),
+            (1.0, -g, 0.0),
+            (0.0, -1.0, g),
+            (0.0, 1.0, g),
+            (0.0, -1.0, -g),
+            (0.0, 1.0, -g),
+            (g, 0.0, -1.0),
+            (g, 0.0, 1.0),
+            (-g, 0.0, -1.0),
+            (-g, 0.0, 1.0),
+        ];
+        let mut mesh = Mesh {
+            positions: positions
+                .iter()
+                .map(|&(x, y, z)| Vec3::new(x, y, z).normalize())
+                .collect(),
+            triangles: vec![
+                [0, 11, 5],
+                [0, 5, 1],
+                [0, 1, 7],
+                [0, 7, 10],
+                [0, 10, 11],
+                [1, 5, 9],
+                [5, 11, 4],
+                [11, 10, 2],
+                [10, 7, 6],
+                [7, 1, 8],
+                [3, 9, 4],
+                [3, 4, 2],
+                [3, 2, 6],
+                [3, 6, 8],
+                [3, 8, 9],
+                [4, 9, 5],
+                [2, 4, 11],
+                [6, 2, 10],
+                [8, 6, 7],
+                [9, 8, 1],
+            ],
+        };
+        for _ in 0..subdivisions {
+            mesh = mesh.subdivided();
+        }
+        mesh
+    }
+
+    /// Each triangle split into four at its edges' midpoints, pushed onto the unit sphere;
+    /// a midpoint is made once and shared by the two triangles of its edge.
+    fn subdivided(&self) -> Mesh {
+        let mut positions = self.positions.clone();
+        let mut midpoints = std::collections::HashMap::new();
+        let mut mid = |a: u32, b: u32| -> u32 {
+            *midpoints.entry((a.min(b), a.max(b))).or_insert_with(|| {
+                let p = (positions[a as usize] + positions[b as usize]).normalize();
+                positions.push(p);
+                (positions.len() - 1) as u32
+            })
+        };
+        let mut triangles = Vec::with_capacity(self.triangles.len() * 4);
+        for &[a, b, c] in &self.triangles {
+            let (ab, bc, ca) = (mid(a, b), mid(b, c), mid(c, a));
+            triangles.extend([[a, ab, ca], [b, bc, ab], [c, ca, bc], [ab, bc, ca]]);
+        }
+        Mesh {
+            positions,
+            triangles,
+        }
+    }
+
+    /// A torus about the y axis: the tube of radius `minor` around the circle of radius
+    /// `major`, with `around` × `tube` quads, two triangles each.
+    pub fn torus(major: f32, minor: f32, around: u32, tube: u32) -> Mesh {
+        let tau = std::f32::consts::TAU;
+        let mut positions = Vec::new();
+        for i in 0..around {
+            let (su, cu) = (tau * i as f32 / around as f32).sin_cos();
+            for j in 0..tube {
+                let (sv, cv) = (tau * j as f32 / tube as f32).sin_cos();
+                let r = major + minor * cv;
+                positions.push(Vec3::new(r * cu, minor * sv, r * su));
+            }
+        }
+        let at = |i: u32, j: u32| (i % around) * tube + (j % tube);
+        let mut triangles = Vec::new();
+        for i in 0..around {
+            for j in 0..tube {
+                let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+                triangles.extend([[a, c, b], [a, d, c]]);
+            }
+        }
+        Mesh {
+            positions,
+            triangles,
+        }
+    }
+
+    /// A heightfield over the square `[−1, 1]²` in x and z, `n × n` cells, with height
+    /// `height(x, z)`; its top faces up.
+    pub fn heightfield(n: u32, height: impl Fn(f32, f32) -> f32) -> Mesh {
+        let mut positions = Vec::new();
+        for i in 0..=n {
+            for j in 0..=n {
+                let (x, z) = (
+                    2.0 * i as f32 / n as f32 - 1.0,
+                    2.0 * j as f32 / n as f32 - 1.0,
+                );
+                positions.push(Vec3::new(x, height(x, z), z));
+            }
+        }
+        let at = |i: u32, j: u32| i * (n + 1) + j;
+        let mut triangles = Vec::new();
+        for i in 0..n {
+            for j in 0..n {
+                let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+                triangles.extend([[a, d, c], [a, c, b]]);
+            }
+        }
+        Mesh {
+            positions,
+            triangles,
+        }
+    }
+
+    /// The mesh as OBJ text (positions written exactly: reading it back gives the same
+    /// numbers).
+    pub fn to_obj(&self, comment: &str) -> String {
+        let mut s = String::new();
+        for line in comment.lines() {
+            let _ = writeln!(s, "# {line}");
+        }
+        for p in &self.positions {
+            let _ = writeln!(s, "v {:?} {:?} {:?}", p.x, p.y, p.z);
+        }
+        for t in &self.triangles {
+            let _ = writeln!(s, "f {} {} {}", t[0] + 1, t[1] + 1, t[2] + 1);
+        }
+        s
+    }
+
+    /// Reads an OBJ file; the error names the file and the line.
+    pub fn read_obj(path: &std::path::Path) -> Result<Mesh, String> {
+        let text =
+            std::fs::read_to_string(path).map_err(|e| format!("--mesh {}: {e}", path.display()))?;
+        Mesh::parse_obj(&text).map_err(|e| format!("{}:{e}", path.display()))
+    }
+
+    /// Parses OBJ text (see the module's introduction); the error starts with the line
+    /// number.
+    pub fn parse_obj(text: &str) -> Result<Mesh, String> {
+        let mut mesh = Mesh::default();
+        let mut faces: Vec<(usize, Vec<i64>, i64)> = Vec::new();
+        for (n, line) in text.lines().enumerate() {
+            let n = n + 1;
+            let mut words = line.split_whitespace();
+            match words.next() {
+                Some("v") => {
+                    let xyz: Vec<f32> = words
+                        .take(3)
+                        .map(|w| w.parse::<f32>())
+                        .collect::<Result<_, _>>()
+                        .map_err(|_| format!("{n}: a vertex needs three numbers"))?;
+                    if xyz.len() != 3 || !xyz.iter().all(|x| x.is_finite()) {
+                        return Err(format!("{n}: a vertex needs three finite numbers"));
+                    }
+                    mesh.positions.push(Vec3::new(xyz[0], xyz[1], xyz[2]));
+                }
+                Some("f") => {
+                    let corners: Vec<i64> = words
+                        .map(|w| w.split('/').next().unwrap_or("").parse::<i64>())
+                        .collect::<Result<_, _>>()
+                        .map_err(|_| format!("{n}: a face's corners are vertex numbers"))?;
+                    if corners.len() < 3 {
+                        return Err(format!("{n}: a face needs at least three corners"));
+                    }
+                    faces.push((n, corners, mesh.positions.len() as i64));
+                }
+                _ => {}
+            }
+        }
+        let count = mesh.positions.len() as i64;
+        for (n, corners, so_far) in faces {
+            // A negative index counts back from the last vertex before the face.
+            let index = |i: i64| -> Result<u32, String> {
+                let k = if i < 0 { so_far + i } else { i - 1 };
+                if i == 0 || !(0..count).contains(&k) {
+                    return Err(format!(
+                        "{n}: vertex {i} does not exist (the file has {count} vertices)"
+                    ));
+                }
+                Ok(k as u32)
+            };
+            let first = index(corners[0])?;
+            for pair in corners[1..].windows(2) {
+                mesh.triangles
+                    .push([first, index(pair[0])?, index(pair[1])?]);
+            }
+        }
+        if mesh.triangles.is_empty() {
+            return Err("1: the file has no faces".to_string());
+        }
+        Ok(mesh)
+    }
+}

@@ -1,0 +1,426 @@
+//! Chapter 8: the tree must change how fast the answer comes, never the answer.
+//!
+//! The oracle for the tree is the list itself: the same scene searched object by object
+//! (chapters 1–7's loop) must give the same object and the same `t`, bit for bit. The
+//! oracle for watertightness is geometry: a ray aimed at a point of a closed mesh's shared
+//! edge or corner passes through the surface there, so some triangle must report it.
+
+mod common;
+
+use common::{IMAGE_TOLERANCE, References, Rng, render_chapter, run_into, scratch_dir};
+use glam::Vec3;
+use whitted::bvh::BvhKind;
+use whitted::intersection::triangle::moller_trumbore;
+use whitted::intersection::{Aabb, Shape, Triangle};
+use whitted::mesh::Mesh;
+use whitted::ray::{Ray, TRange};
+use whitted::scene::Scene;
+use whitted::scenes;
+
+const EXE: &str = env!("CARGO_BIN_EXE_ch08_acceleration");
+
+fn ray(o: Vec3, d: Vec3) -> Ray {
+    Ray::new(o, d).expect("a finite ray with a direction")
+}
+
+fn random_point(rng: &mut Rng, lo: Vec3, hi: Vec3) -> Vec3 {
+    let f = |a: f32, b: f32, rng: &mut Rng| a + (b - a) * rng.unit() as f32;
+    Vec3::new(f(lo.x, hi.x, rng), f(lo.y, hi.y, rng), f(lo.z, hi.z, rng))
+}
+
+/// `count` random rays through the scene's region, with the tree's answers compared with
+/// the list's, for closest hits and for shadow rays (any hit up to a random distance).
+fn tree_equals_list(list: &Scene, kind: BvhKind, count: usize, seed: u64) {
+    let tree = list.clone().with_bvh(kind);
+    let (lo, hi) = (Vec3::new(-12.0, -1.0, -14.0), Vec3::new(12.0, 4.0, 10.0));
+    let mut rng = Rng(seed);
+    for n in 0..count {
+        let o = random_point(&mut rng, lo, hi);
+        let d = random_point(&mut rng, lo, hi) - o;
+        let Ok(r) = Ray::new(o, d) else {
+            continue;
+        };
+        let (a, b) = (
+            list.closest_hit(&r, TRange::FORWARD),
+            tree.closest_hit(&r, TRange::FORWARD),
+        );
+        assert_eq!(
+            a.map(|h| (h.object, h.t.to_bits())),
+            b.map(|h| (h.object, h.t.to_bits())),
+            "ray {n} ({o} → {d}): the {} tree's closest hit differs from the list's; \
+             the tree must find exactly what testing every object finds",
+            kind.name()
+        );
+        let range = TRange::new(1e-4, 30.0 * rng.unit() as f32);
+        assert_eq!(
+            list.any_hit(&r, range).is_some(),
+            tree.any_hit(&r, range).is_some(),
+            "shadow ray {n}: the {} tree and the list disagree on whether it is blocked",
+            kind.name()
+        );
+    }
+}
+
+#[test]
+fn the_tree_finds_the_same_object_and_t_as_testing_every_object() {
+    // 100 000 rays per scene and tree; spheres of many sizes, and a mesh whose triangles
+    // tie at their shared edges (where the tie rule decides).
+    for kind in [BvhKind::Sah, BvhKind::Midpoint] {
+        tree_equals_list(&scenes::spheres(2000), kind, 100_000, 7);
+        tree_equals_list(&scenes::glass_mesh(), kind, 100_000, 8);
+        tree_equals_list(&scenes::glass(), kind, 100_000, 9);
+    }
+}
+
+#[test]
+fn rays_along_shared_edges_pick_the_same_triangle_as_the_list() {
+    // A ray through a shared corner hits every triangle around it at the same t: the tie
+    // goes to the earliest object, as in the list's loop.
+    let list = scenes::glass_mesh();
+    let tree = list.clone().with_bvh(BvhKind::Sah);
+    let mesh = Mesh::icosphere(3).transformed(1.0, Vec3::new(0.0, 1.0, 0.0));
+    let eye = Vec3::new(0.3, 2.7, 4.1);
+    let mut ties = 0;
+    for &p in &mesh.positions {
+        let r = ray(eye, p - eye);
+        let a = list
+            .closest_hit(&r, TRange::FORWARD)
+            .map(|h| (h.object, h.t));
+        let b = tree
+            .closest_hit(&r, TRange::FORWARD)
+            .map(|h| (h.object, h.t));
+        assert_eq!(
+            a, b,
+            "ray at corner {p}: the tree and the list pick different hits"
+        );
+        ties += usize::from(a.is_some());
+    }
+    assert!(
+        ties > 200,
+        "most corners should be hit from this eye; {ties} were"
+    );
+}
+
+#[test]
+fn the_slab_test_loses_no_grazing_hit_and_loses_some_without_its_factor() {
+    // Rays aimed exactly at points on a box's edges meet the box in one point: entry and
+    // exit are equal in exact arithmetic, and rounding may put the entry past the exit.
+    // Widened by 1 + 2γ₃ the exit is never before the entry (Ize 2013); without it some
+    // rays miss a box they touch.
+    let b = Aabb {
+        min: Vec3::new(-1.3, 0.2, -2.1),
+        max: Vec3::new(0.7, 1.9, 0.4),
+    };
+    let mut rng = Rng(21);
+    let (mut robust_lost, mut naive_lost) = (0, 0);
+    let n = 100_000;
+    for _ in 0..n {
+        // A point on one of the twelve edges: two coordinates at a face, one free.
+        let free = (rng.next_u64() % 3) as usize;
+        let mut p = Vec3::ZERO;
+        for axis in 0..3 {
+            p[axis] = if axis == free {
+                b.min[axis] + (b.max[axis] - b.min[axis]) * rng.unit() as f32
+            } else if rng.next_u64() % 2 == 0 {
+                b.min[axis]
+            } else {
+                b.max[axis]
+            };
+        }
+        let o = p + Vec3::new(5.0, 3.0, 4.0) * (rng.unit_vector().as_vec3() * 2.0);
+        let r = ray(o, p - o);
+        let inv = r.dir.recip();
+        let inside = |q: Vec3| q.cmpge(b.min).all() && q.cmple(b.max).all();
+        if inside(o) {
+            continue;
+        }
+        robust_lost += usize::from(b.enter::<true>(&r, inv, 0.0, f32::INFINITY).is_none());
+        naive_lost += usize::from(b.enter::<false>(&r, inv, 0.0, f32::INFINITY).is_none());
+    }
+    assert_eq!(
+        robust_lost, 0,
+        "the widened slab test must lose no ray that touches the box"
+    );
+    assert!(
+        naive_lost > 0,
+        "without the 1 + 2γ₃ factor some edge rays should be lost to rounding; none were \
+         (so this test could not tell the factor matters)"
+    );
+}
+
+/// Rays from outside at points on the shared edges and corners of a closed mesh: how many
+/// find no triangle with the watertight test and with Möller–Trumbore. Each ray comes from
+/// the side every triangle around its point faces (so it crosses the surface there, and
+/// does not just graze a silhouette, where missing is right: an earlier version of this
+/// test counted such grazes near a corner as holes).
+fn holes(mesh: &Mesh, rays: usize) -> (usize, usize) {
+    let triangles: Vec<Triangle> = (0..mesh.triangles.len())
+        .map(|i| {
+            let [a, b, c] = mesh.corners(i);
+            Triangle::new(a, b, c).expect("the icosphere has no degenerate triangle")
+        })
+        .collect();
+    // The triangles around each edge and each corner.
+    let mut edges = std::collections::BTreeMap::<(u32, u32), Vec<usize>>::new();
+    let mut corners = vec![Vec::new(); mesh.positions.len()];
+    for (i, t) in mesh.triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            edges.entry((a.min(b), a.max(b))).or_default().push(i);
+            corners[a as usize].push(i);
+        }
+    }
+    let edges: Vec<_> = edges.into_iter().collect();
+    let mut rng = Rng(99);
+    let (mut watertight, mut textbook, mut traced) = (0, 0, 0);
+    while traced < rays {
+        let ((a, b), around) = &edges[traced % edges.len()];
+        let (pa, pb) = (mesh.positions[*a as usize], mesh.positions[*b as usize]);
+        // Every tenth ray at a corner, the others at a point along an edge.
+        // (Around an edge: the triangles at both its ends, since a point near one end
+        // rounds as a point near that corner.)
+        let ends: Vec<usize> = [*a, *b]
+            .iter()
+            .flat_map(|&k| corners[k as usize].iter().copied())
+            .chain(around.iter().copied())
+            .collect();
+        let (p, around) = if traced % 10 == 0 {
+            (pa, &corners[*a as usize])
+        } else {
+            (pa + (pb - pa) * rng.unit() as f32, &ends)
+        };
+        let toward = rng.unit_vector().as_vec3();
+        if around
+            .iter()
+            .any(|&i| toward.dot(triangles[i].normal()) < 0.05)
+        {
+            continue; // not in front of every triangle there: draw another
+        }
+        let o = p + toward * 3.0;
+        let r = ray(o, p - o);
+        let range = TRange::FORWARD;
+        watertight += usize::from(!triangles.iter().any(|t| t.hit(&r, range).is_some()));
+        textbook += usize::from(
+            !triangles
+                .iter()
+                .any(|t| moller_trumbore(t, &r, range).is_some()),
+        );
+        traced += 1;
+    }
+    (watertight, textbook)
+}
+
+#[test]
+fn a_closed_mesh_has_no_holes_along_its_edges() {
+    // 100 000 rays at edges and corners of a closed icosphere (320 triangles) 1000 units
+    // from the origin, where f32's spacing is 6e-5: each ray meets the surface at the
+    // point it is aimed at, so a miss of every triangle is a hole.
+    let far = Mesh::icosphere(2).transformed(1.0, Vec3::splat(1000.0));
+    let (watertight, textbook) = holes(&far, 100_000);
+    assert_eq!(
+        watertight, 0,
+        "the watertight test must close every seam: {watertight} of 100000 rays at edges \
+         found no triangle"
+    );
+    insta::assert_snapshot!(
+        "holes_along_edges",
+        format!(
+            "rays at the edges and corners of a 320-triangle icosphere 1000 units out: 100000\n\
+             holes, watertight test: {watertight}\n\
+             holes, Möller–Trumbore: {textbook}\n"
+        )
+    );
+}
+
+#[test]
+fn the_watertight_test_gives_known_barycentrics_and_t() {
+    // Triangle (0,0,0), (2,0,0), (0,2,0) in the plane z = 0; a ray straight down from
+    // (0.5, 0.5, 3) hits (0.5, 0.5, 0) at t = 3, where b = (1 − 0.25 − 0.25, 0.25, 0.25).
+    let t = Triangle::new(
+        Vec3::ZERO,
+        Vec3::new(2.0, 0.0, 0.0),
+        Vec3::new(0.0, 2.0, 0.0),
+    )
+    .unwrap();
+    let h = t
+        .hit(&ray(Vec3::new(0.5, 0.5, 3.0), -Vec3::Z), TRange::FORWARD)
+        .expect("the ray passes through the triangle's inside");
+    assert!((h.t - 3.0).abs() < 1e-6, "t = {}", h.t);
+    for (got, want) in h.b.iter().zip([0.5, 0.25, 0.25]) {
+        assert!(
+            (got - want).abs() < 1e-6,
+            "barycentrics {:?}, want (0.5, 0.25, 0.25)",
+            h.b
+        );
+    }
+    assert!(
+        t.hit(&ray(Vec3::new(1.5, 1.5, 3.0), -Vec3::Z), TRange::FORWARD)
+            .is_none(),
+        "(1.5, 1.5) is outside (x + y > 2)"
+    );
+    assert_eq!(
+        Triangle::new(Vec3::ZERO, Vec3::X, Vec3::X * 2.0),
+        Err(whitted::ray::GeometryError::NoArea),
+        "corners on a line must be refused"
+    );
+}
+
+#[test]
+fn the_shipped_obj_reads_back_as_the_mesh_that_wrote_it() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/meshes/torus.obj");
+    let read = Mesh::read_obj(std::path::Path::new(path)).expect("read the shipped OBJ");
+    assert_eq!(
+        read,
+        Mesh::torus(1.0, 0.4, 24, 12),
+        "assets/meshes/torus.obj must be what `cargo run --example write_torus_obj` writes"
+    );
+    // A quad is split into a fan; negative indices count back from the last vertex.
+    let quad = Mesh::parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf -4 -3/1 -2//1 -1/1/1\n");
+    assert_eq!(quad.unwrap().triangles, vec![[0, 1, 2], [0, 2, 3]]);
+}
+
+#[test]
+fn bad_meshes_and_counts_get_one_line_exit_2_and_no_file() {
+    let dir = scratch_dir("ch08_bad_input");
+    let write = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_string_lossy().into_owned()
+    };
+    let malformed = write("malformed.obj", "v 0 0 0\nv 1 zero 0\n");
+    let out_of_range = write("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+    let nan = write("nan.obj", "v 0 0 0\nv NaN 0 0\nv 0 1 0\nf 1 2 3\n");
+    let missing = dir.join("missing.obj").to_string_lossy().into_owned();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["--scene", "mesh", "--mesh", &malformed],
+            "malformed.obj:2: a vertex needs three",
+        ),
+        (
+            vec!["--scene", "mesh", "--mesh", &out_of_range],
+            "range.obj:4: vertex 9 does not exist",
+        ),
+        (
+            vec!["--scene", "mesh", "--mesh", &nan],
+            "nan.obj:2: a vertex needs three finite",
+        ),
+        (vec!["--scene", "mesh", "--mesh", &missing], "missing.obj"),
+        (
+            vec!["--count", "0"],
+            "--count expects a whole number from 1 to 1000000, got 0",
+        ),
+        (
+            vec!["--count", "20000000"],
+            "--count expects a whole number from 1 to 1000000",
+        ),
+        (
+            vec!["--bvh", "octree"],
+            "--bvh expects sah, midpoint or none",
+        ),
+        (
+            vec!["--mesh", "bunny.ply"],
+            "--mesh expects a file name ending in .obj",
+        ),
+    ];
+    for (args, want) in cases {
+        let run = run_into(EXE, &dir, &args);
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(
+            run.status.code(),
+            Some(2),
+            "{args:?}: exit 2 expected, got {err}"
+        );
+        assert!(
+            err.contains(want),
+            "{args:?}: the message should say {want:?}: {err}"
+        );
+        assert_eq!(err.lines().count(), 1, "{args:?}: one line, got {err}");
+        assert!(
+            !dir.join("image.png").exists(),
+            "{args:?}: nothing may be written"
+        );
+    }
+    let ch06 = env!("CARGO_BIN_EXE_ch06_refraction");
+    let run = common::run_chapter(ch06, &["--bvh", "sah"]);
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(2));
+    assert!(err.contains("arrives in ch08_acceleration"), "{err}");
+}
+
+#[test]
+fn the_summary_reports_the_tree_and_the_tree_changes_no_pixel() {
+    // The same scene rendered through the tree and through the list: the same bytes.
+    let dir = scratch_dir("ch08_same_pixels");
+    let image = |bvh: &str| {
+        let out = dir.join(format!("{bvh}.png"));
+        let diagram = dir.join(format!("{bvh}-d.png"));
+        let run = common::run_chapter(
+            EXE,
+            &[
+                "--quiet",
+                "--json",
+                "--width",
+                "160",
+                "--height",
+                "120",
+                "--bvh",
+                bvh,
+                "--out",
+                out.to_str().unwrap(),
+                "--diagram",
+                diagram.to_str().unwrap(),
+            ],
+        );
+        assert!(run.status.success());
+        (
+            std::fs::read(&out).unwrap(),
+            String::from_utf8_lossy(&run.stdout).into_owned(),
+        )
+    };
+    let (sah, json) = image("sah");
+    let (none, json_none) = image("none");
+    assert!(sah == none, "the tree must not change a pixel");
+    for key in [
+        "\"accel\":{\"kind\":\"sah\"",
+        "\"nodes\":",
+        "\"depth\":",
+        "\"build_seconds\":",
+        "\"nodes_per_ray\":",
+        "\"tests_per_ray\":",
+    ] {
+        assert!(
+            json.contains(key),
+            "the JSON summary should have {key}: {json}"
+        );
+    }
+    assert!(json_none.contains("\"kind\":\"none\""), "{json_none}");
+}
+
+#[test]
+fn image_diagram_and_heat_map_match_the_references() {
+    let (out, diagram, _) = render_chapter(EXE, "ch08_images", &[]);
+    let mut refs = References::default();
+    refs.check(&out, "ch08_acceleration", IMAGE_TOLERANCE);
+    refs.check(&diagram, "ch08_acceleration-diagram", IMAGE_TOLERANCE);
+    let nodes = out.with_file_name("image-nodes.png");
+    refs.check(&nodes, "ch08_acceleration-nodes", IMAGE_TOLERANCE);
+    let (out, _, _) = render_chapter(EXE, "ch08_images_mesh", &["--scene", "mesh"]);
+    refs.check(&out, "ch08_acceleration-mesh", IMAGE_TOLERANCE);
+    refs.finish();
+}
+
+#[test]
+fn bounds_hold_every_shape() {
+    // A sphere's box holds the sphere (centre ± r, widened); a plane has none.
+    let s = Shape::sphere(Vec3::new(1.0, 2.0, 3.0), 0.5).unwrap();
+    let b = s.bounds().unwrap();
+    assert!(
+        b.min.cmple(Vec3::new(0.5, 1.5, 2.5)).all() && b.max.cmpge(Vec3::new(1.5, 2.5, 3.5)).all()
+    );
+    assert!(
+        Shape::plane(Vec3::ZERO, Vec3::Y)
+            .unwrap()
+            .bounds()
+            .is_none()
+    );
+}
