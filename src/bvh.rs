@@ -87,8 +87,11 @@ const STACK: usize = 128;
 const MAX_DEPTH: u32 = 48;
 /// Objects in a leaf that the midpoint split stops at.
 const LEAF: usize = 4;
-/// The SAH's cost of visiting a node, against 1 for testing an object.
-const NODE_COST: f32 = 1.0;
+/// The SAH's cost of visiting a node (two box tests and a stack step), against 1 for
+/// testing an object. On the spheres scene at 320×240, one thread, median of 5: 1.0 made
+/// 2.4–2.5× the nodes of 2.0 and ran 1.05–1.13× slower at 10⁴–10⁵ spheres; 4.0 ran within 3 %
+/// of 2.0 with larger leaves.
+const NODE_COST: f32 = 2.0;
 const BINS: usize = 12;
 /// Up to this many bounded objects no tree is built: at 320×240 on one thread, 10 spheres
 /// took 120 ns per ray through a SAH tree against 98 ns tested one by one, and chapter 6's

@@ -424,3 +424,74 @@ fn bounds_hold_every_shape() {
             .is_none()
     );
 }
+
+#[test]
+fn a_ray_leaving_a_triangle_never_meets_it_again() {
+    // A triangle 10³ units out, hit by 100 000 rays from in front; from each hit, a ray is
+    // spawned (error-bound offset, chapter 4) towards a random point in front. A plane meets
+    // a line once, so the triangle must never block it.
+    use whitted::offset::{OffsetPolicy, spawn_ray_to};
+    let far = Vec3::new(1e3, -3e2, 7e2);
+    let (a, b, c) = (
+        far,
+        far + Vec3::new(3.0, 0.5, 0.2),
+        far + Vec3::new(0.4, 2.5, -1.0),
+    );
+    let scene = Scene::new(
+        whitted::camera::CameraSettings::look_at(Vec3::ZERO, Vec3::Z, 45.0),
+        Vec3::ONE,
+    )
+    .with(
+        "triangle",
+        Shape::triangle(a, b, c),
+        whitted::scene::Material::matte(Vec3::ONE),
+    );
+    let tri = Triangle::new(a, b, c).unwrap();
+    let n = tri.normal();
+    let mut rng = Rng(5);
+    let mut self_hits = 0;
+    for _ in 0..100_000 {
+        let (u, v) = (rng.unit() as f32, rng.unit() as f32);
+        let (u, v) = if u + v > 1.0 {
+            (1.0 - u, 1.0 - v)
+        } else {
+            (u, v)
+        };
+        let target = a + (b - a) * u + (c - a) * v;
+        let side = if rng.next_u64() % 2 == 0 { 1.0 } else { -1.0 };
+        let eye = target + (n * side + rng.unit_vector().as_vec3() * 0.9) * 5.0;
+        let r = ray(eye, target - eye);
+        let Some(hit) = scene.closest_hit(&r, TRange::FORWARD) else {
+            continue;
+        };
+        // Towards a point in front, often nearly along the surface (grazing rays are the
+        // ones rounding can turn back into the triangle).
+        let along = (rng.unit_vector().as_vec3()).reject_from(n) * 3.0;
+        // (At least 16 ulps of the coordinates above the plane, so that the target itself
+        // does not round to the far side.)
+        let lift = 10f32.powf(-3.0 * rng.unit() as f32);
+        let away = hit.point + along + hit.facing_normal() * lift;
+        let (shadow, range) = spawn_ray_to(&hit, away, OffsetPolicy::ErrorBound);
+        self_hits += usize::from(tri.hit(&shadow, range).is_some());
+    }
+    assert_eq!(
+        self_hits, 0,
+        "rays leaving a triangle met it again: the hit point's error bound or the test's \
+         t-error bound is too small"
+    );
+}
+
+#[test]
+fn the_glass_mesh_has_no_shadow_acne() {
+    // Rays leave the glass icosphere's triangles from both sides, at every angle. Before
+    // the triangle test refused a t below its own rounding error (`t_error`), 2 pixels at
+    // 640×480 had a shadow ray blocked by the triangle it started on.
+    let dir = scratch_dir("ch08_mesh_acne");
+    let run = run_into(EXE, &dir, &["--quiet", "--json", "--scene", "mesh"]);
+    let json = String::from_utf8_lossy(&run.stdout);
+    assert!(run.status.success());
+    assert!(
+        json.contains("\"acne_pixels\":0,"),
+        "the glass mesh shows shadow acne: {json}"
+    );
+}

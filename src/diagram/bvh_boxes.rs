@@ -73,8 +73,17 @@ pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
     let (min, max) = view(&section, &cut, primary.ray.origin, hit.point);
     canvas.set_view(min, max, PLOT);
     let deepest = cut.iter().map(|c| c.1).max().unwrap_or(0);
+    // Boxes under 4 pixels across would only blur together (and with 10⁵ objects, drawing
+    // them all took a second): they are counted but not drawn.
+    let scale = canvas.scale();
+    let big = |b: &Aabb| (b.max.x - b.min.x).min(b.max.z - b.min.z) * scale >= 4.0;
+    let mut hidden = 0;
     for (b, depth, _) in cut.iter().rev() {
-        outline(&mut canvas, rect(&section, b), depth_pen(*depth, deepest));
+        if big(b) {
+            outline(&mut canvas, rect(&section, b), depth_pen(*depth, deepest));
+        } else {
+            hidden += 1;
+        }
     }
     draw_objects(&mut canvas, scene, &section);
     let entered = bvh.boxes_entered(&primary.ray, TRange::new(primary.range.min, hit.t));
@@ -105,7 +114,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
         &mut canvas,
         scene,
         bvh,
-        (cut.len(), entered.len(), height),
+        (cut.len(), hidden, entered.len(), height),
         cost,
     );
     canvas.into_figure()
@@ -154,15 +163,19 @@ fn side_panel(
     canvas: &mut Canvas,
     scene: &Scene,
     bvh: &Bvh,
-    (cut, entered, height): (usize, usize, f32),
+    (cut, hidden, entered, height): (usize, usize, usize, f32),
     (visited, tested): (u64, u64),
 ) {
+    let hidden = match hidden {
+        0 => String::new(),
+        n => format!("({n} under 4 px not drawn)"),
+    };
     let lines = [
         format!("{} tree, {} objects", bvh.kind.name(), scene.objects.len()),
         format!("{} nodes, {} levels", bvh.node_count(), bvh.depth + 1),
         format!("cut at y = {height:.3}, the hit's"),
         format!("height: {cut} boxes reach it"),
-        String::new(),
+        hidden,
         "the probe ray's search:".to_string(),
         format!("  entered {entered} boxes before the hit"),
         format!("  visited {visited} nodes"),

@@ -104,9 +104,13 @@ impl Triangle {
         if !inside || det == 0.0 {
             return None;
         }
-        // t, interpolated from the corners' distances along the ray.
+        // t, interpolated from the corners' distances along the ray; a hit only where t is
+        // larger than its own rounding error (so a ray leaving the surface never meets it).
         let t = (e[0] * a.z + e[1] * b.z + e[2] * c.z) / det;
-        range.surrounds(t).then(|| TriangleHit {
+        if !(range.surrounds(t) && t > t_error(&[a, b, c], e, det)) {
+            return None;
+        }
+        Some(TriangleHit {
             t,
             b: e.map(|ei| ei / det),
         })
@@ -135,6 +139,21 @@ impl Triangle {
             error: gamma(7) * sum,
         }
     }
+}
+
+/// A bound on the rounding error of the `t` the test computes from the sheared corners
+/// `p` and edge functions `e` (pbrt-v4 §6.5.3, from the error of each step): a `t` below
+/// it may really be zero or negative, as for a ray that starts on the triangle and leaves
+/// it.
+fn t_error(p: &[Vec3; 3], e: [f32; 3], det: f32) -> f32 {
+    let max = |f: fn(Vec3) -> f32| p.iter().map(|&v| f(v).abs()).fold(0.0, f32::max);
+    let (max_x, max_y, max_z) = (max(|v| v.x), max(|v| v.y), max(|v| v.z));
+    let delta_z = gamma(3) * max_z;
+    let delta_x = gamma(5) * (max_x + max_z);
+    let delta_y = gamma(5) * (max_y + max_z);
+    let delta_e = 2.0 * (gamma(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
+    let max_e = e.iter().fold(0.0f32, |m, v| m.max(v.abs()));
+    3.0 * (gamma(3) * max_e * max_z + delta_e * max_z + delta_z * max_e) / det.abs()
 }
 
 /// The edge function of the projected corners `p`, `q`: `pₓq_y − p_yqₓ`, twice the signed

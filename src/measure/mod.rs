@@ -24,6 +24,9 @@ pub struct Sample {
     pub image: Rgb8,
     /// Pixels with shadow acne (chapter 4).
     pub acne: u64,
+    /// Chapter 8: tree nodes visited and objects tested per ray (0 without a tree).
+    pub nodes_per_ray: f64,
+    pub tests_per_ray: f64,
 }
 
 /// Renders `scene` at `width × height` with `spp` rays per pixel and the chapter's `trace`
@@ -51,7 +54,10 @@ pub fn measure(
         times.push(start.elapsed().as_secs_f64());
     }
     let r = render.expect("at least one run");
+    let rays = r.counts.total().max(1) as f64;
     Sample {
+        nodes_per_ray: r.nodes_visited as f64 / rays,
+        tests_per_ray: r.object_tests as f64 / rays,
         seconds: median(&mut times),
         rays_per_pixel: r.counts.total() as f64 / f64::from(width * height),
         image: to_srgb8(r.width, r.height, &r.pixels),
