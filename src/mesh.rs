@@ -11,7 +11,8 @@
 //! `i`, `i/t`, `i//n`, `i/t/n`; a face of more than three corners is split into a fan.
 //! Every other line (`vn`, `vt`, `o`, `g`, `usemtl`, `s`, comments) is skipped. Errors
 //! name the file and the line. A small reader costs nothing to build; the `tobj` crate
-//! would add a dependency for features (materials, texture coordinates) no chapter uses
+//! would add a dependency (0.26 s of clean build without its default features, 3.3 s with
+//! them) for features, materials and texture coordinates, no chapter uses
 //! (`docs/ch08_acceleration.md` has the measurement).
 
 use std::fmt::Write as _;

@@ -127,6 +127,14 @@ impl Shape {
     }
 }
 
+/// A list of shapes is what a tree is built over ([`crate::bvh::Bvh::build`]), as a list
+/// of the scene's objects is.
+impl AsRef<Shape> for Shape {
+    fn as_ref(&self) -> &Shape {
+        self
+    }
+}
+
 /// A shape already built is a shape that was not refused: so that `Scene::with` takes a
 /// `Shape` as well as what `Shape::sphere` and `Shape::plane` return.
 impl From<Shape> for Result<Shape, GeometryError> {
