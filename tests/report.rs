@@ -18,6 +18,7 @@ fn the_quick_report_covers_every_knob() {
         "## Ray–sphere: stable against textbook",
         "## Where spawned rays start",
         "## Fresnel: exact against Schlick",
+        "## A tree of boxes (chapter 8)",
         "## f32 against f64",
         "## What each chapter uses, and why",
     ] {
@@ -25,6 +26,18 @@ fn the_quick_report_covers_every_knob() {
             report.markdown.contains(section),
             "the report lacks {section:?}"
         );
+    }
+    // A tree must change no pixel: every row of the chapter 8 table ends in 0.
+    let trees = report
+        .markdown
+        .split("## A tree of boxes (chapter 8)")
+        .nth(1)
+        .and_then(|t| t.split("\n## ").next())
+        .expect("the chapter 8 section");
+    let rows: Vec<&str> = trees.lines().filter(|l| l.starts_with("| 3")).collect();
+    assert_eq!(rows.len(), 6, "two counts × three trees: {trees}");
+    for row in rows {
+        assert!(row.ends_with("| 0 |"), "a tree changed pixels: {row}");
     }
     // One plot per termination scene and one for rays per pixel, each a real picture.
     assert_eq!(

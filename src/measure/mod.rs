@@ -2,6 +2,7 @@
 //! its image ([`measure`]), the speed-against-error report ([`report`]) and its plots
 //! ([`plot`]). The report binary, the depth-sweep example and the benches share them.
 
+mod accel;
 pub mod plot;
 pub mod report;
 mod rows;

@@ -34,6 +34,7 @@ pub fn run(size: Size) -> Report {
     let formulas = sphere_formulas(&mut md, size);
     let offsets = offsets(&mut md, size);
     let fresnel = fresnel(&mut md, size);
+    let tree_speedup = super::accel::trees(&mut md, size);
     let _ = writeln!(
         md,
         "\n## f32 against f64\n\nThe tracer works in f32, with f64 where f32 would lose the answer: \
@@ -44,6 +45,12 @@ pub fn run(size: Size) -> Report {
          2, 4, 6, and `tests/robustness.rs`).\n"
     );
     defaults(&mut md, &chosen, spp, &formulas, &offsets, &fresnel);
+    let _ = writeln!(
+        md,
+        "- **A SAH tree from chapter 8 on** (for scenes of more than 16 bounded objects): it \
+         changes no pixel, and on the largest field of spheres above it was {tree_speedup:.0}× \
+         as fast as testing every sphere."
+    );
     Report {
         markdown: md,
         figures,
