@@ -9,7 +9,7 @@
 //! The `spheres` scene at 160×120, one ray per pixel, on one thread. Every setting of a
 //! count is rendered once per round, for 5 rounds, so that a slow spell of a shared machine
 //! falls on all of them alike; times are the medians. `none` stops at 10⁴ spheres (10⁵
-//! would take about 15 s a render).
+//! would take about 25 s a render).
 
 use whitted::bvh::BvhKind;
 use whitted::measure::plot::{COLORS, Plot, Series, draw};

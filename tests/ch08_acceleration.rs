@@ -153,7 +153,7 @@ fn the_slab_test_loses_no_grazing_hit_and_loses_some_without_its_factor() {
 /// the side every triangle around its point faces (so it crosses the surface there, and
 /// does not just graze a silhouette, where missing is right: an earlier version of this
 /// test counted such grazes near a corner as holes).
-fn holes(mesh: &Mesh, rays: usize) -> (usize, usize) {
+fn holes(mesh: &Mesh, rays: usize, midpoints: bool) -> (usize, usize) {
     let triangles: Vec<Triangle> = (0..mesh.triangles.len())
         .map(|i| {
             let [a, b, c] = mesh.corners(i);
@@ -170,11 +170,19 @@ fn holes(mesh: &Mesh, rays: usize) -> (usize, usize) {
             corners[a as usize].push(i);
         }
     }
-    let edges: Vec<_> = edges.into_iter().collect();
+    // Edges with a triangle on each side (an open mesh's border has one), and the corners
+    // on the border, where a ray may rightly pass just outside.
+    let border: std::collections::BTreeSet<u32> = (edges.iter())
+        .filter(|(_, t)| t.len() == 1)
+        .flat_map(|((a, b), _)| [*a, *b])
+        .collect();
+    let edges: Vec<_> = edges.into_iter().filter(|(_, t)| t.len() == 2).collect();
     let mut rng = Rng(99);
-    let (mut watertight, mut textbook, mut traced) = (0, 0, 0);
+    let (mut watertight, mut textbook, mut traced, mut n) = (0, 0, 0, 0usize);
     while traced < rays {
-        let ((a, b), around) = &edges[traced % edges.len()];
+        n += 1;
+        let corner = n % 10 == 0;
+        let ((a, b), around) = &edges[n % edges.len()];
         let (pa, pb) = (mesh.positions[*a as usize], mesh.positions[*b as usize]);
         // Every tenth ray at a corner, the others at a point along an edge.
         // (Around an edge: the triangles at both its ends, since a point near one end
@@ -184,10 +192,14 @@ fn holes(mesh: &Mesh, rays: usize) -> (usize, usize) {
             .flat_map(|&k| corners[k as usize].iter().copied())
             .chain(around.iter().copied())
             .collect();
-        let (p, around) = if traced % 10 == 0 {
+        if corner && border.contains(a) {
+            continue; // a corner on the border is not a seam
+        }
+        let (p, around) = if corner {
             (pa, &corners[*a as usize])
         } else {
-            (pa + (pb - pa) * rng.unit() as f32, &ends)
+            let s = if midpoints { 0.5 } else { rng.unit() as f32 };
+            (pa + (pb - pa) * s, &ends)
         };
         let toward = rng.unit_vector().as_vec3();
         if around
@@ -211,23 +223,34 @@ fn holes(mesh: &Mesh, rays: usize) -> (usize, usize) {
 }
 
 #[test]
-fn a_closed_mesh_has_no_holes_along_its_edges() {
-    // 100 000 rays at edges and corners of a closed icosphere (320 triangles) 1000 units
-    // from the origin, where f32's spacing is 6e-5: each ray meets the surface at the
-    // point it is aimed at, so a miss of every triangle is a hole.
+fn meshes_have_no_holes_along_their_edges() {
+    // 100 000 rays at the shared edges and corners of each mesh, from the side every
+    // triangle around the point faces: each ray crosses the surface at the point it is aimed
+    // at, so a miss of every triangle is a hole. A closed icosphere (320 triangles) 1000
+    // units out, where f32's spacing is 6e-5, at random points along its edges; and a flat
+    // 64 × 64 grid (8192 triangles) at the exact midpoints of its edges, which f32 holds
+    // exactly, so the ray passes exactly through the seam.
     let far = Mesh::icosphere(2).transformed(1.0, Vec3::splat(1000.0));
-    let (watertight, textbook) = holes(&far, 100_000);
+    let (sphere_wt, sphere_mt) = holes(&far, 100_000, false);
+    let grid = Mesh::heightfield(32, |_, _| 0.0);
+    let (grid_wt, grid_mt) = holes(&grid, 100_000, true);
     assert_eq!(
-        watertight, 0,
-        "the watertight test must close every seam: {watertight} of 100000 rays at edges \
-         found no triangle"
+        (sphere_wt, grid_wt),
+        (0, 0),
+        "the watertight test must close every seam (holes in the icosphere, in the grid)"
+    );
+    assert!(
+        grid_mt > 0,
+        "Möller–Trumbore should leak through some exact seams of the grid; it did not"
     );
     insta::assert_snapshot!(
         "holes_along_edges",
         format!(
-            "rays at the edges and corners of a 320-triangle icosphere 1000 units out: 100000\n\
-             holes, watertight test: {watertight}\n\
-             holes, Möller–Trumbore: {textbook}\n"
+            "rays at each mesh's shared edges and corners: 100000\n\
+             icosphere 1000 units out, random points on edges: watertight {sphere_wt}, \
+             Möller–Trumbore {sphere_mt}\n\
+             flat 32 × 32 grid, exact edge midpoints: watertight {grid_wt}, \
+             Möller–Trumbore {grid_mt}\n"
         )
     );
 }

@@ -337,6 +337,17 @@ fn exercises() -> Vec<Exercise> {
                 ],
             ),
         },
+        Exercise {
+            page: "ch08_acceleration.md",
+            number: 2,
+            file: "src/bvh.rs",
+            from: "                        stack[top] = far;\n                        top += 1;\n",
+            to: "                        let _ = far;\n",
+            outcome: Outcome::Fails(
+                "ch08_acceleration",
+                &["the_tree_finds_the_same_object_and_t_as_testing_every_object"],
+            ),
+        },
     ]
 }
 
@@ -390,7 +401,6 @@ const NOT_CARRIED_OUT: &[(&str, u32, &str)] = &[
     ),
     ("ch07_termination.md", 4, "a question about cost"),
     ("ch08_acceleration.md", 1, "command-line runs to compare"),
-    ("ch08_acceleration.md", 2, "a question: which test fails"),
     ("your_scene.md", 1, "open-ended play with one's own scene"),
     ("your_scene.md", 2, "open-ended play with one's own scene"),
     ("your_scene.md", 3, "open-ended play with one's own scene"),
