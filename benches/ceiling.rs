@@ -248,6 +248,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
             t,
             point,
             normal,
+            geometric: normal,
             error: Vec3::ZERO,
             front_face: ray.dir.dot(normal) < 0.0,
             object,

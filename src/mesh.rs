@@ -19,17 +19,43 @@ use std::fmt::Write as _;
 
 use glam::Vec3;
 
-/// Corner positions and triangles (indices into `positions`).
+/// Corner positions and triangles (indices into `positions`), and optionally a normal at
+/// each corner (empty: flat triangles).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
     pub positions: Vec<Vec3>,
     pub triangles: Vec<[u32; 3]>,
+    /// One per position, or none. Smooth triangles shade with them
+    /// ([`crate::intersection::Triangle::smooth`]).
+    pub normals: Vec<Vec3>,
 }
 
 impl Mesh {
     /// The three corners of triangle `i`.
     pub fn corners(&self, i: usize) -> [Vec3; 3] {
         self.triangles[i].map(|k| self.positions[k as usize])
+    }
+
+    /// The same mesh with a normal at each corner: the sum of the normals of the triangles
+    /// around it, each weighted by its area (the cross product's length), made unit length.
+    /// Shaded with them, a mesh of flat triangles looks like the smooth surface it stands for.
+    pub fn with_smooth_normals(mut self) -> Mesh {
+        let mut sums = vec![Vec3::ZERO; self.positions.len()];
+        for t in &self.triangles {
+            let [a, b, c] = t.map(|k| self.positions[k as usize]);
+            let area_normal = (b - a).cross(c - a);
+            for &k in t {
+                sums[k as usize] += area_normal;
+            }
+        }
+        self.normals = sums.into_iter().map(|n| n.normalize_or_zero()).collect();
+        self
+    }
+
+    /// The corner normals of triangle `i`, when the mesh has them.
+    pub fn corner_normals(&self, i: usize) -> Option<[Vec3; 3]> {
+        (self.normals.len() == self.positions.len())
+            .then(|| self.triangles[i].map(|k| self.normals[k as usize]))
     }
 
     /// The mesh scaled about the origin by `scale`, then moved by `offset`.
@@ -86,6 +112,7 @@ impl Mesh {
                 [8, 6, 7],
                 [9, 8, 1],
             ],
+            normals: Vec::new(),
         };
         for _ in 0..subdivisions {
             mesh = mesh.subdivided();
@@ -113,6 +140,7 @@ impl Mesh {
         Mesh {
             positions,
             triangles,
+            normals: Vec::new(),
         }
     }
 
@@ -140,6 +168,7 @@ impl Mesh {
         Mesh {
             positions,
             triangles,
+            normals: Vec::new(),
         }
     }
 
@@ -167,6 +196,7 @@ impl Mesh {
         Mesh {
             positions,
             triangles,
+            normals: Vec::new(),
         }
     }
 

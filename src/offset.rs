@@ -56,10 +56,10 @@ pub const SHADOW_T_MAX_FRACTION: f32 = 1.0 - 1e-4;
 
 // ANCHOR: offset_ray_origin
 /// The origin for a ray leaving `hit` in direction `dir`: the hit point pushed along the
-/// normal, to the side `dir` goes, by the point's error bound projected on the normal
+/// surface's normal (its geometric one), to the side `dir` goes, by the point's error bound projected on the normal
 /// (`Σ |nᵢ|·errorᵢ`), then each coordinate rounded one ulp further away (pbrt-v4 §6.8.6).
 pub fn offset_ray_origin(hit: &Hit, dir: Vec3) -> Vec3 {
-    let n = hit.normal;
+    let n = hit.geometric;
     let d = n.abs().dot(hit.error);
     // Push to the side the new ray leaves.
     let offset = if dir.dot(n) < 0.0 { -d * n } else { d * n };

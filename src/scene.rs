@@ -5,7 +5,7 @@ use glam::Vec3;
 
 use crate::bvh::{Bvh, BvhKind};
 use crate::camera::CameraSettings;
-use crate::intersection::{Hit, Shape, SphereFormula};
+use crate::intersection::{Hit, Shape, SphereFormula, Triangle};
 use crate::mesh::Mesh;
 use crate::ray::{GeometryError, Ray, TRange};
 use crate::refraction::{Fresnel, Split, index, interface, split};
@@ -384,14 +384,19 @@ impl Scene {
     }
     // ANCHOR_END: any_hit
 
-    /// Adds each triangle of `mesh` as an object named `name` (chapter 8). A triangle with
+    /// Adds each triangle of `mesh` as an object named `name` (chapter 8), smooth when the
+    /// mesh has normals at its corners. A triangle with
     /// no area (its corners on a line, common in files) is left out and counted in the
     /// returned number; one with a corner that is not finite is refused like any shape.
     pub fn with_mesh(mut self, name: &str, mesh: &Mesh, material: Material) -> (Scene, usize) {
         let mut no_area = 0;
         for i in 0..mesh.triangles.len() {
             let [a, b, c] = mesh.corners(i);
-            match Shape::triangle(a, b, c) {
+            let shape = match mesh.corner_normals(i) {
+                Some(n) => Triangle::smooth([a, b, c], n).map(Shape::Triangle),
+                None => Shape::triangle(a, b, c),
+            };
+            match shape {
                 Err(GeometryError::NoArea) => no_area += 1,
                 shape => self = self.with(name, shape, material),
             }
@@ -420,7 +425,8 @@ impl Scene {
         Hit {
             t,
             point: surface.point,
-            normal: surface.normal,
+            normal: surface.shading,
+            geometric: surface.normal,
             error: surface.error,
             front_face: ray.dir.dot(surface.normal) < 0.0,
             object,

@@ -295,7 +295,8 @@ fn hash01(k: u32) -> f32 {
 /// Chapter 8: a glass icosphere (1280 triangles) over the checkered floor, with a torus
 /// behind it to be seen through the glass.
 pub fn glass_mesh() -> Scene {
-    mesh_scene(&crate::mesh::Mesh::icosphere(3).transformed(1.0, Vec3::new(0.0, 1.0, 0.0)))
+    let ball = crate::mesh::Mesh::icosphere(3).with_smooth_normals();
+    mesh_scene(&ball.transformed(1.0, Vec3::new(0.0, 1.0, 0.0)))
 }
 
 /// Chapter 8's mesh scene around any mesh (`--mesh FILE.obj`), already placed: glass over
@@ -310,7 +311,8 @@ pub fn mesh_scene(mesh: &crate::mesh::Mesh) -> Scene {
         Material::matte(Vec3::splat(0.8)).checkered(Vec3::new(0.55, 0.12, 0.10), 0.5),
     );
     let (scene, _) = scene.with_mesh("glass mesh", mesh, Material::dielectric(index::GLASS));
-    let torus = Mesh::torus(1.0, 0.3, 48, 16).transformed(1.0, Vec3::new(0.8, 0.3, -2.5));
+    let torus = Mesh::torus(1.0, 0.3, 48, 16).with_smooth_normals();
+    let torus = torus.transformed(1.0, Vec3::new(0.8, 0.3, -2.5));
     let (scene, _) = scene.with_mesh(
         "torus",
         &torus,
@@ -328,7 +330,9 @@ pub fn acceleration(name: &str, args: &crate::cli::SceneArgs) -> Result<Scene, S
         "spheres" => Ok(spheres(args.count.unwrap_or(SPHERES))),
         "mesh" => match &args.mesh {
             None => Ok(glass_mesh()),
-            Some(path) => Ok(mesh_scene(&fitted(Mesh::read_obj(path)?))),
+            Some(path) => Ok(mesh_scene(
+                &fitted(Mesh::read_obj(path)?).with_smooth_normals(),
+            )),
         },
         _ => Ok(glass()),
     }

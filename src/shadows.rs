@@ -51,12 +51,21 @@ impl Tracer<'_> {
         // Whether the ray's own surface is in its way, asked of that surface itself: which
         // blocker `any_hit` reports first depends on the order it tries objects in (a
         // BVH's differs from the list's), and the acne count must not.
+        // (A ray that heads into its own surface, as a shadow ray from a smooth triangle
+        // can, towards a light the shading normal faces and the surface does not, really
+        // is blocked by it: not acne.)
         if blocker.is_some() {
             let own = &self.scene.objects[hit.object].shape;
-            let impossible = match own {
-                Shape::Plane(_) | Shape::Triangle(_) => true,
-                Shape::Sphere(_) => hit.front_face,
+            let outward = if hit.front_face {
+                hit.geometric
+            } else {
+                -hit.geometric
             };
+            let impossible = ray.dir.dot(outward) > 0.0
+                && match own {
+                    Shape::Plane(_) | Shape::Triangle(_) => true,
+                    Shape::Sphere(_) => hit.front_face,
+                };
             let formula = self.scene.sphere_formula;
             let self_hit = impossible && own.hit_t(ray, range, formula).is_some();
             self.log.self_occluded += u64::from(self_hit);

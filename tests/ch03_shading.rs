@@ -42,6 +42,7 @@ fn shade(scene: &Scene, eye: Vec3) -> Vec3 {
         t: 1.0,
         point: Vec3::ZERO,
         normal: -Vec3::Z,
+        geometric: -Vec3::Z,
         error: Vec3::ZERO,
         front_face: true,
         object: 0,

@@ -441,6 +441,7 @@ fn a_ray_leaving_exactly_along_the_tangent_starts_outside() {
         t,
         point: s.point,
         normal: s.normal,
+        geometric: s.normal,
         error: s.error,
         front_face: true,
         object: 0,

@@ -518,3 +518,45 @@ fn the_glass_mesh_has_no_shadow_acne() {
         "the glass mesh shows shadow acne: {json}"
     );
 }
+
+#[test]
+fn smooth_triangles_shade_with_the_surface_they_stand_for() {
+    // The icosphere's corners lie on the unit sphere, so the true normal at a hit point p is
+    // p/|p|. A flat triangle's normal is off by up to about the angle between its centre
+    // and its corners (5.3° here, with 1280 triangles); the normals interpolated from the
+    // corners (each the area-weighted mean of the faces around it) follow the sphere much
+    // more closely (0.67° here). At a corner the interpolated normal is that corner's.
+    let mesh = Mesh::icosphere(3).with_smooth_normals();
+    let tris: Vec<Triangle> = (0..mesh.triangles.len())
+        .map(|i| Triangle::smooth(mesh.corners(i), mesh.corner_normals(i).unwrap()).unwrap())
+        .collect();
+    let mut rng = Rng(17);
+    let (mut flat, mut smooth) = (0.0f32, 0.0f32);
+    for _ in 0..20_000 {
+        let o = rng.unit_vector().as_vec3() * 4.0;
+        let r = ray(o, -o + rng.unit_vector().as_vec3() * 0.5);
+        let Some((tri, h)) = tris
+            .iter()
+            .filter_map(|t| t.hit(&r, TRange::FORWARD).map(|h| (t, h)))
+            .min_by(|a, b| a.1.t.total_cmp(&b.1.t))
+        else {
+            continue;
+        };
+        let p = r.at(h.t);
+        let truth = p.normalize();
+        flat = flat.max(tri.normal().angle_between(truth).to_degrees());
+        smooth = smooth.max(tri.shading_normal(h.b).angle_between(truth).to_degrees());
+    }
+    assert!(
+        flat > 2.0,
+        "a flat triangle's normal should be off by degrees: {flat}°"
+    );
+    assert!(
+        smooth < flat / 3.0,
+        "the interpolated normal should follow the sphere far better than the flat one: \
+         {smooth}° against {flat}°"
+    );
+    let t = &tris[0];
+    let n = t.corner_normals().unwrap();
+    assert!((t.shading_normal([1.0, 0.0, 0.0]) - n[0]).length() < 1e-6);
+}

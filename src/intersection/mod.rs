@@ -47,8 +47,11 @@ pub enum Shape {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SurfacePoint {
     pub point: Vec3,
-    /// Outward unit normal.
+    /// Outward unit normal of the surface itself (the geometric normal).
     pub normal: Vec3,
+    /// The outward unit normal to shade with: the same, except on a smooth triangle
+    /// (chapter 8), where it is interpolated from the corners' normals.
+    pub shading: Vec3,
     /// A bound on the absolute rounding error of each coordinate of `point`: the true
     /// surface point lies within `point ± error`. Chapter 4 offsets new rays by it.
     pub error: Vec3,
@@ -151,8 +154,13 @@ pub struct Hit {
     /// The hit point, computed on the primitive (not just `o + t·d`; see
     /// [`Shape::surface_at`]).
     pub point: Vec3,
-    /// The shape's **outward** unit normal, whichever side the ray came from.
+    /// The shape's **outward** unit normal, whichever side the ray came from: the one to
+    /// shade, reflect and refract with. On a smooth triangle (chapter 8) it is interpolated
+    /// from the corners' normals, and differs a little from [`Hit::geometric`].
     pub normal: Vec3,
+    /// The outward normal of the surface itself: which side was hit, and where spawned rays
+    /// start (chapter 4), go by it. The same as `normal` except on a smooth triangle.
+    pub geometric: Vec3,
     /// Bound on the rounding error of each coordinate of `point`.
     pub error: Vec3,
     /// `true` when the ray hit the outside of the surface (`d·n < 0`), `false` when it hit

@@ -68,6 +68,7 @@ impl Plane {
         SurfacePoint {
             point,
             normal: self.normal,
+            shading: self.normal,
             error: Vec3::splat(gamma(7) * size),
         }
     }

@@ -136,9 +136,11 @@ impl Sphere {
             -dir * self.radius
         };
         let point = self.center + local;
+        let normal = local / self.radius;
         SurfacePoint {
             point,
-            normal: local / self.radius,
+            normal,
+            shading: normal,
             error: gamma(5) * local.abs() + gamma(1) * point.abs(),
         }
     }

@@ -30,11 +30,15 @@ use super::{SurfacePoint, gamma};
 use crate::ray::{GeometryError, Ray, TRange};
 
 /// A triangle with corners `p[0]`, `p[1]`, `p[2]`; its outward side is the one from which
-/// the corners run anticlockwise (`(p₁ − p₀) × (p₂ − p₀)` points out).
+/// the corners run anticlockwise (`(p₁ − p₀) × (p₂ − p₀)` points out). A *smooth* triangle
+/// also has a normal at each corner, which [`Triangle::surface_at`] interpolates with the
+/// barycentrics for shading: a mesh of flat triangles then shades as the curved surface
+/// it stands for.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Triangle {
     p: [Vec3; 3],
     normal: Vec3,
+    corner_normals: Option<[Vec3; 3]>,
 }
 
 /// Where a ray meets a triangle: `t` and the barycentric coordinates, the weights of the
@@ -57,7 +61,25 @@ impl Triangle {
         Ok(Triangle {
             p: [p0, p1, p2],
             normal,
+            corner_normals: None,
         })
+    }
+
+    /// A smooth triangle: these corners, and these normals at them (made unit length),
+    /// refused when a normal has no direction.
+    pub fn smooth(p: [Vec3; 3], normals: [Vec3; 3]) -> Result<Triangle, GeometryError> {
+        let mut t = Triangle::new(p[0], p[1], p[2])?;
+        let mut unit = [Vec3::ZERO; 3];
+        for (u, n) in unit.iter_mut().zip(normals) {
+            *u = crate::ray::unit(n).ok_or(GeometryError::BadDirection)?;
+        }
+        t.corner_normals = Some(unit);
+        Ok(t)
+    }
+
+    /// The corners' normals of a smooth triangle.
+    pub fn corner_normals(&self) -> Option<[Vec3; 3]> {
+        self.corner_normals
     }
 
     /// The three corners.
@@ -72,8 +94,11 @@ impl Triangle {
 
     /// The same triangle scaled about the origin and moved by `offset`.
     pub fn scaled_and_moved(&self, scale: f32, offset: Vec3) -> Result<Triangle, GeometryError> {
-        let [a, b, c] = self.p.map(|p| p * scale + offset);
-        Triangle::new(a, b, c)
+        let p = self.p.map(|p| p * scale + offset);
+        match self.corner_normals {
+            None => Triangle::new(p[0], p[1], p[2]),
+            Some(n) => Triangle::smooth(p, n),
+        }
     }
 
     // ANCHOR: triangle_hit
@@ -126,6 +151,7 @@ impl Triangle {
             return SurfacePoint {
                 point,
                 normal: self.normal,
+                shading: self.normal,
                 error: Vec3::splat(gamma(16) * point.abs().max_element().max(1.0)),
             };
         };
@@ -136,8 +162,22 @@ impl Triangle {
         SurfacePoint {
             point,
             normal: self.normal,
+            shading: self.shading_normal(h.b),
             error: gamma(7) * sum,
         }
+    }
+
+    /// The normal to shade with at barycentrics `b`: the corners' normals weighted by `b`,
+    /// turned to the outward side if the interpolation crossed over; the triangle's own
+    /// normal for a flat triangle.
+    pub fn shading_normal(&self, b: [f32; 3]) -> Vec3 {
+        let Some(n) = self.corner_normals else {
+            return self.normal;
+        };
+        let s = (b[0] * n[0] + b[1] * n[1] + b[2] * n[2])
+            .try_normalize()
+            .unwrap_or(self.normal);
+        if s.dot(self.normal) < 0.0 { -s } else { s }
     }
 }
 
