@@ -1,6 +1,6 @@
 //! Chapter 8 — a spatial data structure: boxes, a BVH, triangle meshes.
 //!
-//! Read `docs/ch08_acceleration.md`, `src/bvh.rs`, `src/intersection/aabb.rs` and
+//! Read `docs/ch08_acceleration.md`, `src/bvh/mod.rs`, `src/intersection/aabb.rs` and
 //! `src/intersection/triangle.rs`. The image is a field of spheres (or, with `--scene`, a
 //! glass mesh, or chapter 6's scene); beside it, a heat map of the tree nodes each pixel's
 //! rays visited; the diagram shows the tree's boxes where the probe pixel's ray hits.

@@ -1,7 +1,7 @@
 //! Chapter 8's scaling: time per ray, nodes visited and objects tested per ray, and build
 //! time, against the number of spheres, for no tree, the midpoint tree and the SAH tree.
 //! Prints a Markdown table and draws `docs/images/ch08_scaling.png` and
-//! `docs/images/ch08_build.png` (log–log). Up to 16 spheres no tree is built (`src/bvh.rs`),
+//! `docs/images/ch08_build.png` (log–log). Up to 16 spheres no tree is built (`src/bvh/mod.rs`),
 //! so there every kind tests every sphere.
 //!
 //!     cargo run --release --example bvh_scaling

@@ -20,7 +20,8 @@
 //!   such hit wins.
 //! - **Normals**: [`intersection::Hit::normal`] is the shape's *outward* unit normal, whatever
 //!   side the ray came from; [`intersection::Hit::front_face`] says whether the ray hit the
-//!   outside (`d·n < 0`).
+//!   outside (`d·n < 0`). On a smooth triangle (chapter 8) `normal` is interpolated for
+//!   shading and [`intersection::Hit::geometric`] is the surface's own.
 //! - **Colour**: linear RGB in `f32` inside; converted to sRGB only when a PNG is written
 //!   ([`output`]). A pixel that is not finite is counted and painted magenta, never written
 //!   as a silent black.
@@ -32,7 +33,7 @@
 //! |---|---|---|
 //! | [`camera`] | camera basis, field of view, primary rays through pixel centres | ch01 |
 //! | [`ray`] | `r(t) = o + t·d`, the interval in which hits count, the kinds of ray | ch01 |
-//! | [`intersection`] | ray–sphere and ray–plane, front/back face, error bounds | ch02 |
+//! | [`intersection`] | ray–sphere and ray–plane, front/back face, error bounds; boxes and watertight triangles (ch08) | ch02 |
 //! | [`scene`] | objects, materials, lights, sky; the closest hit and any hit | ch02 |
 //! | [`shading`] | `direct_illumination`: ambient + Phong diffuse and specular per light | ch03 |
 //! | [`shadows`] | `in_shadow`, and what counts as shadow acne | ch04 |
@@ -40,6 +41,8 @@
 //! | [`reflection`] | the recursive `trace`: reflected and refracted rays, weights, depth | ch05 |
 //! | [`refraction`] | `refract` (Snell), total internal reflection, Fresnel, the index table | ch06 |
 //! | [`tracer`] | the [`Tracer`](tracer::Tracer) that carries scene, settings and log; the stopping rules | ch01–ch07 |
+//! | [`bvh`] | a tree of boxes over the objects: SAH and midpoint builds, closest- and any-hit search | ch08 |
+//! | [`mesh`] | triangle meshes: icosphere, torus, heightfield, OBJ files, smooth normals | ch08 |
 //! | [`render`] | `compute_image`: one or more rays per pixel, in parallel | all |
 //! | [`scenes`] | the chapters' scenes | all |
 //!
@@ -67,6 +70,7 @@ pub mod cli;
 pub mod diagram;
 pub mod intersection;
 pub mod light;
+pub mod material;
 pub mod measure;
 pub mod mesh;
 pub mod metrics;

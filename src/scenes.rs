@@ -323,8 +323,17 @@ pub fn mesh_scene(mesh: &crate::mesh::Mesh) -> Scene {
         .with_light(Vec3::new(5.0, 5.0, 2.0), Vec3::splat(0.35))
 }
 
+/// What chapter 8's scenes are built from besides their name (`--count`, `--mesh`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SceneArgs {
+    /// `--count N`: spheres in the spheres scene; `None` for the chapter's default.
+    pub count: Option<u32>,
+    /// `--mesh FILE.obj`: the mesh scene's object.
+    pub mesh: Option<std::path::PathBuf>,
+}
+
 /// Chapter 8's scenes by name, built with the command line's `--count` and `--mesh`.
-pub fn acceleration(name: &str, args: &crate::cli::SceneArgs) -> Result<Scene, String> {
+pub fn acceleration(name: &str, args: &SceneArgs) -> Result<Scene, String> {
     use crate::mesh::Mesh;
     match name {
         "spheres" => Ok(spheres(args.count.unwrap_or(SPHERES))),

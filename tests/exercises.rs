@@ -340,7 +340,7 @@ fn exercises() -> Vec<Exercise> {
         Exercise {
             page: "ch08_acceleration.md",
             number: 2,
-            file: "src/bvh.rs",
+            file: "src/bvh/mod.rs",
             from: "                        stack[top] = far;\n                        top += 1;\n",
             to: "                        let _ = far;\n",
             outcome: Outcome::Fails(

@@ -1,6 +1,12 @@
 //! The options that arrive after chapter 1, in one table: what `--help` says of each, its
 //! default, and the chapter that brings it (for the "arrives in" message).
 
+use std::path::PathBuf;
+
+use super::{MAX_COUNT, MAX_DEPTH, Options, choice, in_range, number};
+use crate::bvh::BvhKind;
+use crate::offset::{FIXED_T_MIN, OffsetPolicy};
+use crate::refraction::Fresnel;
 use crate::tracer::TraceSettings;
 
 /// An option that arrives in a later chapter. A chapter lists those it accepts; the
@@ -112,4 +118,68 @@ impl Later {
             Opt::Mesh => "an icosphere of 1280 triangles".to_string(),
         }
     }
+}
+
+/// Sets what a later option (`name`, with `value`) asks for in `o`: its settings, or (for
+/// chapter 8's `--count` and `--mesh`) what its scene is built from.
+pub(super) fn apply(o: &mut Options, name: &str, value: String) -> Result<(), String> {
+    let s = &mut o.settings;
+    match name {
+        "--offset" => {
+            s.offset = choice(
+                name,
+                &value,
+                &[
+                    ("bound", OffsetPolicy::ErrorBound),
+                    ("fixed", OffsetPolicy::FixedTMin(FIXED_T_MIN)),
+                    ("none", OffsetPolicy::None),
+                ],
+            )?
+        }
+        "--max-depth" => s.max_depth = in_range(name, &value, 0, u64::from(MAX_DEPTH))? as u32,
+        "--fresnel" => {
+            s.fresnel = choice(
+                name,
+                &value,
+                &[("exact", Fresnel::Exact), ("schlick", Fresnel::Schlick)],
+            )?
+        }
+        "--material-stop" => {
+            s.material_stop = choice(name, &value, &[("on", true), ("off", false)])?
+        }
+        "--bvh" => {
+            s.bvh = Some(choice(
+                name,
+                &value,
+                &[
+                    ("sah", BvhKind::Sah),
+                    ("midpoint", BvhKind::Midpoint),
+                    ("none", BvhKind::None),
+                ],
+            )?)
+        }
+        "--count" => {
+            o.scene_args.count = Some(in_range(name, &value, 1, u64::from(MAX_COUNT))? as u32)
+        }
+        "--mesh" => {
+            let path = PathBuf::from(&value);
+            if !path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("obj"))
+            {
+                return Err(format!(
+                    "{name} expects a file name ending in .obj, got \"{value}\""
+                ));
+            }
+            o.scene_args.mesh = Some(path);
+        }
+        _ => {
+            let w: f32 = number(name, &value, "a number from 0 to 1")?;
+            if !(0.0..=1.0).contains(&w) {
+                return Err(format!("{name} expects a number from 0 to 1, got {value}"));
+            }
+            s.min_weight = w;
+        }
+    }
+    Ok(())
 }

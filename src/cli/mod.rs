@@ -11,13 +11,11 @@ use std::path::PathBuf;
 mod later;
 mod paths;
 
+pub use crate::scenes::SceneArgs;
 pub use later::{LATER, Later, Opt};
 pub use paths::beside;
 use paths::name_suffix;
 
-use crate::bvh::BvhKind;
-use crate::offset::{FIXED_T_MIN, OffsetPolicy};
-use crate::refraction::Fresnel;
 use crate::tracer::TraceSettings;
 
 /// The largest image side accepted: 16384 pixels.
@@ -65,15 +63,6 @@ pub struct Options {
     pub quiet: bool,
     /// Chapter 8: `--count N` and `--mesh FILE.obj`, for the scene to be built with.
     pub scene_args: SceneArgs,
-}
-
-/// What chapter 8's scenes are built from besides their name.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct SceneArgs {
-    /// `--count N`: spheres in the spheres scene; `None` for the chapter's default.
-    pub count: Option<u32>,
-    /// `--mesh FILE.obj`: the mesh scene's object.
-    pub mesh: Option<PathBuf>,
 }
 
 /// The most spheres `--count` accepts: a million (about 0.3 GB with their tree).
@@ -215,7 +204,6 @@ fn apply(
     value: String,
 ) -> Result<(), String> {
     let side = |v: &str| in_range(name, v, 1, u64::from(MAX_SIDE)).map(|n| n as u32);
-    let s = &mut o.settings;
     match name {
         "--width" => o.width = side(&value)?,
         "--height" => o.height = side(&value)?,
@@ -234,61 +222,7 @@ fn apply(
                 .to_string(),
             )
         }
-        "--offset" => {
-            s.offset = choice(
-                name,
-                &value,
-                &[
-                    ("bound", OffsetPolicy::ErrorBound),
-                    ("fixed", OffsetPolicy::FixedTMin(FIXED_T_MIN)),
-                    ("none", OffsetPolicy::None),
-                ],
-            )?
-        }
-        "--max-depth" => s.max_depth = in_range(name, &value, 0, u64::from(MAX_DEPTH))? as u32,
-        "--fresnel" => {
-            s.fresnel = choice(
-                name,
-                &value,
-                &[("exact", Fresnel::Exact), ("schlick", Fresnel::Schlick)],
-            )?
-        }
-        "--material-stop" => {
-            s.material_stop = choice(name, &value, &[("on", true), ("off", false)])?
-        }
-        "--bvh" => {
-            s.bvh = Some(choice(
-                name,
-                &value,
-                &[
-                    ("sah", BvhKind::Sah),
-                    ("midpoint", BvhKind::Midpoint),
-                    ("none", BvhKind::None),
-                ],
-            )?)
-        }
-        "--count" => {
-            o.scene_args.count = Some(in_range(name, &value, 1, u64::from(MAX_COUNT))? as u32)
-        }
-        "--mesh" => {
-            let path = PathBuf::from(&value);
-            if !path
-                .extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("obj"))
-            {
-                return Err(format!(
-                    "{name} expects a file name ending in .obj, got \"{value}\""
-                ));
-            }
-            o.scene_args.mesh = Some(path);
-        }
-        _ => {
-            let w: f32 = number(name, &value, "a number from 0 to 1")?;
-            if !(0.0..=1.0).contains(&w) {
-                return Err(format!("{name} expects a number from 0 to 1, got {value}"));
-            }
-            s.min_weight = w;
-        }
+        _ => later::apply(o, name, value)?,
     }
     Ok(())
 }

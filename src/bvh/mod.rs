@@ -30,8 +30,6 @@
 
 use std::cell::Cell;
 
-use glam::Vec3;
-
 use crate::intersection::{Aabb, Shape, SphereFormula, gamma};
 use crate::ray::{Ray, TRange};
 
@@ -118,111 +116,12 @@ pub(crate) fn count(nodes: u64, tests: u64) {
     });
 }
 
-/// A box and centre for each bounded object; `None` for the unbounded.
-struct Item {
-    index: u32,
-    bounds: Aabb,
-    center: Vec3,
-}
+mod build;
 
 impl Bvh {
-    /// Builds the tree of `kind` over `shapes` (the scene's objects, in order). With
-    /// [`BvhKind::None`] there is no tree: every object is tested in order, as chapters 1–7
-    /// do, but counted like the tree's tests.
-    pub fn build<S: AsRef<Shape>>(kind: BvhKind, shapes: &[S]) -> Bvh {
-        let start = std::time::Instant::now();
-        let mut unbounded = Vec::new();
-        let mut items = Vec::new();
-        let bounded = shapes
-            .iter()
-            .filter(|s| s.as_ref().bounds().is_some())
-            .count();
-        for (i, s) in shapes.iter().enumerate() {
-            let bounds = match kind {
-                BvhKind::None => None,
-                // A few objects are tested faster one by one than through boxes.
-                _ if bounded <= SMALL => None,
-                BvhKind::Sah | BvhKind::Midpoint => s.as_ref().bounds(),
-            };
-            match bounds {
-                Some(b) => items.push(Item {
-                    index: i as u32,
-                    bounds: b,
-                    center: b.center(),
-                }),
-                None => unbounded.push(i as u32),
-            }
-        }
-        let mut bvh = Bvh {
-            kind,
-            nodes: Vec::with_capacity(2 * items.len().max(1)),
-            items: Vec::new(),
-            unbounded,
-            objects: shapes.len(),
-            depth: 0,
-            build_seconds: 0.0,
-        };
-        if !items.is_empty() {
-            bvh.nodes.push(Node {
-                bounds: Aabb::EMPTY,
-                first: 0,
-                count: 0,
-            });
-            let n = items.len();
-            bvh.split(0, &mut items, 0, n, 0);
-        }
-        bvh.items = items.iter().map(|i| i.index).collect();
-        bvh.build_seconds = start.elapsed().as_secs_f64();
-        bvh
-    }
-
     /// Nodes in the tree.
     pub fn node_count(&self) -> usize {
         self.nodes.len()
-    }
-
-    /// Makes `node` hold `items[lo..hi]`: a leaf, or two children split as `kind` says.
-    fn split(&mut self, node: usize, items: &mut [Item], lo: usize, hi: usize, depth: u32) {
-        self.depth = self.depth.max(depth);
-        let here = &mut items[lo..hi];
-        let bounds = here.iter().fold(Aabb::EMPTY, |b, i| b.union(i.bounds));
-        let centers = here.iter().fold(Aabb::EMPTY, |b, i| b.grow(i.center));
-        self.nodes[node] = Node {
-            bounds,
-            first: lo as u32,
-            count: (hi - lo) as u32,
-        };
-        let extent = centers.max - centers.min;
-        let axis = extent.max_position();
-        if hi - lo <= 1 || extent[axis] <= 0.0 {
-            return; // one object, or all centres at one point: nothing to split
-        }
-        let mid = if depth >= MAX_DEPTH {
-            median(here, axis)
-        } else {
-            match self.kind {
-                BvhKind::Midpoint if hi - lo <= LEAF => return,
-                BvhKind::Midpoint | BvhKind::None => midpoint(here, axis, centers),
-                BvhKind::Sah => match sah(here, bounds, centers) {
-                    Some(m) => m,
-                    None => return, // no split beats a leaf
-                },
-            }
-        };
-        let children = self.nodes.len();
-        let empty = Node {
-            bounds: Aabb::EMPTY,
-            first: 0,
-            count: 0,
-        };
-        self.nodes.extend([empty, empty]);
-        self.nodes[node] = Node {
-            bounds,
-            first: children as u32,
-            count: 0,
-        };
-        self.split(children, items, lo, lo + mid, depth + 1);
-        self.split(children + 1, items, lo + mid, hi, depth + 1);
     }
 
     // ANCHOR: closest
@@ -416,84 +315,4 @@ impl Bvh {
         }
         out
     }
-}
-
-/// Sorts `items` by their centre along `axis` about the middle and returns the split.
-fn median(items: &mut [Item], axis: usize) -> usize {
-    let mid = items.len() / 2;
-    items.select_nth_unstable_by(mid, |a, b| a.center[axis].total_cmp(&b.center[axis]));
-    mid
-}
-
-/// Splits at the middle of the centres' box along `axis`; halves the list when every
-/// centre falls on one side.
-fn midpoint(items: &mut [Item], axis: usize, centers: Aabb) -> usize {
-    let middle = centers.center()[axis];
-    let mut left = 0;
-    for i in 0..items.len() {
-        if items[i].center[axis] < middle {
-            items.swap(i, left);
-            left += 1;
-        }
-    }
-    if left == 0 || left == items.len() {
-        median(items, axis)
-    } else {
-        left
-    }
-}
-
-/// The binned SAH split: the place to split, or `None` when a leaf is cheaper.
-fn sah(items: &mut [Item], bounds: Aabb, centers: Aabb) -> Option<usize> {
-    let parent = bounds.half_area();
-    let mut best: Option<(f32, usize, usize)> = None; // (cost, axis, boundary)
-    for axis in 0..3 {
-        let (lo, extent) = (centers.min[axis], centers.max[axis] - centers.min[axis]);
-        if extent <= 0.0 {
-            continue;
-        }
-        let bin = |c: Vec3| (((c[axis] - lo) / extent * BINS as f32) as usize).min(BINS - 1);
-        let mut boxes = [Aabb::EMPTY; BINS];
-        let mut counts = [0usize; BINS];
-        for item in items.iter() {
-            let b = bin(item.center);
-            boxes[b] = boxes[b].union(item.bounds);
-            counts[b] += 1;
-        }
-        // Sweep from the right, then from the left, costing each of the 11 boundaries.
-        let mut right = [(0.0f32, 0usize); BINS];
-        let (mut acc, mut n) = (Aabb::EMPTY, 0);
-        for b in (1..BINS).rev() {
-            acc = acc.union(boxes[b]);
-            n += counts[b];
-            right[b] = (acc.half_area(), n);
-        }
-        let (mut acc, mut n) = (Aabb::EMPTY, 0);
-        for b in 0..BINS - 1 {
-            acc = acc.union(boxes[b]);
-            n += counts[b];
-            let (ra, rn) = right[b + 1];
-            if n == 0 || rn == 0 {
-                continue;
-            }
-            let cost = NODE_COST + (acc.half_area() * n as f32 + ra * rn as f32) / parent;
-            if best.is_none_or(|(c, ..)| cost < c) {
-                best = Some((cost, axis, b));
-            }
-        }
-    }
-    let (cost, axis, boundary) = best?;
-    if cost >= items.len() as f32 && items.len() <= 2 * LEAF {
-        return None;
-    }
-    let (lo, extent) = (centers.min[axis], centers.max[axis] - centers.min[axis]);
-    let bin = |c: Vec3| (((c[axis] - lo) / extent * BINS as f32) as usize).min(BINS - 1);
-    let mut left = 0;
-    for i in 0..items.len() {
-        if bin(items[i].center) <= boundary {
-            items.swap(i, left);
-            left += 1;
-        }
-    }
-    Some(left)
 }
