@@ -158,16 +158,9 @@ impl Mesh {
             }
         }
         let at = |i: u32, j: u32| (i % around) * tube + (j % tube);
-        let mut triangles = Vec::new();
-        for i in 0..around {
-            for j in 0..tube {
-                let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-                triangles.extend([[a, c, b], [a, d, c]]);
-            }
-        }
         Mesh {
             positions,
-            triangles,
+            triangles: quads(around, tube, at, false),
             normals: Vec::new(),
         }
     }
@@ -186,16 +179,9 @@ impl Mesh {
             }
         }
         let at = |i: u32, j: u32| i * (n + 1) + j;
-        let mut triangles = Vec::new();
-        for i in 0..n {
-            for j in 0..n {
-                let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-                triangles.extend([[a, d, c], [a, c, b]]);
-            }
-        }
         Mesh {
             positions,
-            triangles,
+            triangles: quads(n, n, at, true),
             normals: Vec::new(),
         }
     }
@@ -279,4 +265,21 @@ impl Mesh {
         }
         Ok(mesh)
     }
+}
+
+/// Two triangles for each of the `rows × cols` quads of a grid whose corner `(i, j)` is
+/// vertex `at(i, j)`; `flip` turns them over (the other side outward).
+fn quads(rows: u32, cols: u32, at: impl Fn(u32, u32) -> u32, flip: bool) -> Vec<[u32; 3]> {
+    let mut triangles = Vec::with_capacity(2 * (rows * cols) as usize);
+    for i in 0..rows {
+        for j in 0..cols {
+            let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+            if flip {
+                triangles.extend([[a, d, c], [a, c, b]]);
+            } else {
+                triangles.extend([[a, c, b], [a, d, c]]);
+            }
+        }
+    }
+    triangles
 }

@@ -280,33 +280,26 @@ impl Bvh {
     /// depth and whether each is a leaf, root first (for the diagram).
     pub fn boxes_entered(&self, ray: &Ray, range: TRange) -> Vec<(Aabb, u32, bool)> {
         let inv = ray.dir.recip();
-        let enters = |b: &Aabb| b.enter::<true>(ray, inv, range.min, range.max).is_some();
-        let mut out = Vec::new();
-        let mut stack = vec![(0u32, 0u32)];
-        while let Some((n, depth)) = stack.pop() {
-            let Some(node) = self.nodes.get(n as usize) else {
-                break;
-            };
-            if !enters(&node.bounds) {
-                continue;
-            }
-            out.push((node.bounds, depth, node.count > 0));
-            if node.count == 0 {
-                stack.push((node.first + 1, depth + 1));
-                stack.push((node.first, depth + 1));
-            }
-        }
-        out
+        self.walk(|b| b.enter::<true>(ray, inv, range.min, range.max).is_some())
     }
 
     /// The boxes of the tree with their depth, root first (for the diagram).
     pub fn boxes(&self) -> Vec<(Aabb, u32, bool)> {
+        self.walk(|_| true)
+    }
+
+    /// The boxes that pass `keep`, below boxes that passed it, with their depth and whether
+    /// each is a leaf, root first.
+    fn walk(&self, keep: impl Fn(&Aabb) -> bool) -> Vec<(Aabb, u32, bool)> {
         let mut out = Vec::new();
         let mut stack = vec![(0u32, 0u32)];
         while let Some((n, depth)) = stack.pop() {
             let Some(node) = self.nodes.get(n as usize) else {
                 break;
             };
+            if !keep(&node.bounds) {
+                continue;
+            }
             out.push((node.bounds, depth, node.count > 0));
             if node.count == 0 {
                 stack.push((node.first + 1, depth + 1));

@@ -13,6 +13,7 @@ use glam::{Vec3, Vec3A};
 use obvhs::BvhBuildParams;
 use obvhs::bvh2::builder::build_bvh2_from_tris;
 use obvhs::cwbvh::builder::build_cwbvh_from_tris;
+use obvhs::ray::{Ray as ObvhsRay, RayHit};
 use whitted::bvh::{Bvh, BvhKind};
 use whitted::camera::Camera;
 use whitted::intersection::{Shape, SphereFormula, Triangle};
@@ -24,6 +25,32 @@ const ROUNDS: usize = 7;
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
+}
+
+/// Each ray's closest hit through one of obvhs's trees (`traverse`, which reports a hit of
+/// primitive `id` by calling the test it is given), with the workbook's own ray and
+/// triangle test in obvhs's current range: `(triangle, t's bits)`.
+fn through_obvhs(
+    rays: &[whitted::ray::Ray],
+    tris: &[Triangle],
+    indices: &[u32],
+    traverse: impl Fn(ObvhsRay, &mut RayHit, &mut dyn FnMut(&ObvhsRay, usize) -> f32) -> bool,
+) -> Vec<Option<(usize, u32)>> {
+    rays.iter()
+        .map(|r| {
+            let ray = ObvhsRay::new_inf(r.origin.into(), r.dir.into());
+            let mut hit = RayHit::none();
+            let mut test = |ray: &ObvhsRay, id: usize| {
+                let tri = &tris[indices[id] as usize];
+                let range = TRange::new(ray.tmin, ray.tmax);
+                tri.hit(r, range).map_or(f32::INFINITY, |h| h.t)
+            };
+            traverse(ray, &mut hit, &mut test).then(|| {
+                let i = indices[hit.primitive_id as usize] as usize;
+                (i, hit.t.to_bits())
+            })
+        })
+        .collect()
 }
 
 fn main() {
@@ -88,23 +115,9 @@ fn main() {
         );
         builds[2].push(start.elapsed().as_secs_f64());
         let start = Instant::now();
-        let found: Vec<_> = rays
-            .iter()
-            .map(|r| {
-                let ray = obvhs::ray::Ray::new_inf(r.origin.into(), r.dir.into());
-                let mut hit = obvhs::ray::RayHit::none();
-                let any = bvh2.ray_traverse(ray, &mut hit, |ray, id| {
-                    // The workbook's own ray and triangle test, in obvhs's current range.
-                    let tri = &tris[bvh2.primitive_indices[id] as usize];
-                    let range = TRange::new(ray.tmin, ray.tmax);
-                    tri.hit(r, range).map_or(f32::INFINITY, |h| h.t)
-                });
-                any.then(|| {
-                    let i = bvh2.primitive_indices[hit.primitive_id as usize] as usize;
-                    (i, hit.t.to_bits())
-                })
-            })
-            .collect();
+        let found = through_obvhs(&rays, &tris, &bvh2.primitive_indices, |ray, hit, test| {
+            bvh2.ray_traverse(ray, hit, test)
+        });
         times[2].push(start.elapsed().as_secs_f64());
         hits[2] = found.iter().flatten().count();
         answers.push(found);
@@ -116,22 +129,9 @@ fn main() {
         );
         builds[3].push(start.elapsed().as_secs_f64());
         let start = Instant::now();
-        let found: Vec<_> = rays
-            .iter()
-            .map(|r| {
-                let ray = obvhs::ray::Ray::new_inf(r.origin.into(), r.dir.into());
-                let mut hit = obvhs::ray::RayHit::none();
-                let any = cw.ray_traverse(ray, &mut hit, |ray, id| {
-                    let tri = &tris[cw.primitive_indices[id] as usize];
-                    let range = TRange::new(ray.tmin, ray.tmax);
-                    tri.hit(r, range).map_or(f32::INFINITY, |h| h.t)
-                });
-                any.then(|| {
-                    let i = cw.primitive_indices[hit.primitive_id as usize] as usize;
-                    (i, hit.t.to_bits())
-                })
-            })
-            .collect();
+        let found = through_obvhs(&rays, &tris, &cw.primitive_indices, |ray, hit, test| {
+            cw.ray_traverse(ray, hit, test)
+        });
         times[3].push(start.elapsed().as_secs_f64());
         hits[3] = found.iter().flatten().count();
         answers.push(found);
