@@ -54,7 +54,7 @@ fn pen_for(kind: RayKind, probe: bool, miss: bool) -> Pen {
 }
 
 /// Draws the cut through the probe pixel's row or column (`probes[0]` is the probe).
-pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Figure {
+pub fn draw(d: &Drawing, labels: Labels, shadow_rays: bool, title: &str) -> Figure {
     let mut canvas = Canvas::new();
     let Some((probe, probe_ray)) = super::probe_and_ray(d.probes) else {
         return canvas.into_figure();
@@ -66,11 +66,70 @@ pub fn draw(d: &Drawing, labels: Labels, title: &str) -> Figure {
     frame_view(&mut canvas, d, &section, &cuts, &rays, labels);
     draw_objects(&mut canvas, d.scene, &section, &cuts);
     draw_rays(&mut canvas, &section, &rays);
+    // The probe's shadow rays, in chapter 5's ray tree: the tree `--explain` prints has
+    // them, so the picture shows them too.
+    let shadows = match shadow_rays {
+        true => draw_shadow_rays(&mut canvas, d.scene, &section, probe),
+        false => (false, false),
+    };
     let noted = hit_labels::draw_hits(&mut canvas, d.scene, &section, &rays, labels);
     canvas.scale_bar();
     canvas.frame(PLOT);
-    legend(&mut canvas, probe, &rays, (labels, noted));
+    legend(&mut canvas, probe, &rays, (labels, noted, shadows));
     canvas.into_figure()
+}
+
+/// A shadow ray that reaches its light, and one that something blocks.
+const SHADOW_CLEAR: Pen = Pen::dashed(palette::GREEN, 1.5);
+const SHADOW_BLOCKED: Pen = Pen::solid(palette::GREY, 1.5);
+
+/// The probe's shadow rays from the hits drawn (sample 0; from a ray too weak to be drawn,
+/// none), projected into the plane (they mostly leave it): to the light when it is clear,
+/// to the blocker's hit point, marked, when not. Returns whether any clear and any blocked
+/// ray was drawn.
+fn draw_shadow_rays(
+    canvas: &mut Canvas,
+    scene: &Scene,
+    section: &Section,
+    probe: &PixelLog,
+) -> (bool, bool) {
+    let (mut clear, mut blocked) = (false, false);
+    let nodes = &probe.log.nodes;
+    let drawn = |i: usize| nodes[i].weight.max_element() >= MIN_DRAWN_WEIGHT;
+    let shadow = (nodes.iter())
+        .filter(|n| n.sample == 0 && n.kind == RayKind::Shadow)
+        .filter(|n| n.parent.is_some_and(drawn));
+    for node in shadow {
+        let o = section.project(node.ray.origin);
+        let light = section.project(node.ray.at(node.range.max));
+        match &node.hit {
+            None => {
+                canvas.line(o, light, SHADOW_CLEAR);
+                clear = true;
+            }
+            Some(h) => {
+                let at = section.project(h.point);
+                canvas.line(o, at, SHADOW_BLOCKED);
+                canvas.dot(at, 4.0, palette::VERMILION);
+                blocked = true;
+            }
+        }
+    }
+    // Where the lights are, as the plane sees them (each shadow ray ends at its light).
+    for (k, light) in scene.lights.iter().enumerate() {
+        let light = section.project(light.position());
+        let around = [
+            (Vec2::new(10.0, -10.0), Anchor::Left),
+            (Vec2::new(-10.0, -10.0), Anchor::Right),
+            (Vec2::new(10.0, 12.0), Anchor::Left),
+            (Vec2::new(-10.0, 12.0), Anchor::Right),
+            (Vec2::new(0.0, -16.0), Anchor::Center),
+            (Vec2::new(0.0, 18.0), Anchor::Center),
+        ];
+        canvas.dot(light, 6.0, palette::ORANGE);
+        canvas.label(&format!("light {k}"), light, &around, palette::BLACK);
+    }
+    (clear, blocked)
 }
 
 /// The plane of the cut: through the eye, along the camera's right and the probe ray's
@@ -288,7 +347,12 @@ fn draw_rays(canvas: &mut Canvas, section: &Section, rays: &[Drawn]) {
 }
 
 /// The legend: the styles drawn, and what the labels mean.
-fn legend(canvas: &mut Canvas, probe: &PixelLog, rays: &[Drawn], (labels, noted): (Labels, Noted)) {
+fn legend(
+    canvas: &mut Canvas,
+    probe: &PixelLog,
+    rays: &[Drawn],
+    (labels, noted, (clear, blocked)): (Labels, Noted, (bool, bool)),
+) {
     let line = |kind, probe, miss| Swatch::Line(pen_for(kind, probe, miss));
     // The other pixels' primary rays, as drawn: to a hit, or missing everything.
     let other_primary = |miss: bool| {
@@ -325,6 +389,20 @@ fn legend(canvas: &mut Canvas, probe: &PixelLog, rays: &[Drawn], (labels, noted)
         Labels::HitDistances => "hit point, with its t",
         Labels::Weights => "hit point",
     };
+    if clear || blocked {
+        legend.push((
+            Swatch::Dot(palette::ORANGE),
+            "light (projected)".to_string(),
+        ));
+    }
+    if clear {
+        let text = "shadow ray to a light";
+        legend.push((Swatch::Line(SHADOW_CLEAR), text.to_string()));
+    }
+    if blocked {
+        let text = "shadow ray, blocked";
+        legend.push((Swatch::Line(SHADOW_BLOCKED), text.to_string()));
+    }
     legend.push((Swatch::Dot(palette::BLACK), hit_text.to_string()));
     let normal = Swatch::Arrow(Pen::solid(palette::GREEN, 2.0));
     legend.push((normal, "outward normal N".to_string()));

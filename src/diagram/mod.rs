@@ -113,7 +113,7 @@ pub const ROW_HITS: Diagram = Diagram {
             d.heading(),
             d.probe().1
         );
-        cross_section::draw(d, cross_section::Labels::HitDistances, &title)
+        cross_section::draw(d, cross_section::Labels::HitDistances, false, &title)
     },
 };
 
@@ -152,7 +152,7 @@ pub const REFLECTION_PATH: Diagram = Diagram {
             "{} — the ray tree of pixel ({x}, {y}), bounce by bounce",
             d.heading()
         );
-        cross_section::draw(d, cross_section::Labels::Weights, &title)
+        cross_section::draw(d, cross_section::Labels::Weights, true, &title)
     },
 };
 
@@ -171,7 +171,7 @@ pub const REFRACTION_BUNDLE: Diagram = Diagram {
                 d.heading()
             ),
         };
-        cross_section::draw(d, cross_section::Labels::Weights, &title)
+        cross_section::draw(d, cross_section::Labels::Weights, false, &title)
     },
 };
 
