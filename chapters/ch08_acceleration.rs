@@ -38,6 +38,8 @@ fn main() -> ExitCode {
             Opt::Offset,
             Opt::MaxDepth,
             Opt::Fresnel,
+            Opt::MinWeight,
+            Opt::MaterialStop,
             Opt::Bvh,
             Opt::Count,
             Opt::Mesh,

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use common::{run_chapter, run_into, scratch_dir};
 
-const CHAPTERS: [&str; 7] = [
+const CHAPTERS: [&str; 8] = [
     env!("CARGO_BIN_EXE_ch01_rays"),
     env!("CARGO_BIN_EXE_ch02_intersection"),
     env!("CARGO_BIN_EXE_ch03_shading"),
@@ -16,6 +16,7 @@ const CHAPTERS: [&str; 7] = [
     env!("CARGO_BIN_EXE_ch05_reflection"),
     env!("CARGO_BIN_EXE_ch06_refraction"),
     env!("CARGO_BIN_EXE_ch07_termination"),
+    env!("CARGO_BIN_EXE_ch08_acceleration"),
 ];
 
 /// Runs with outputs in `dir` plus `args`; returns (status, stdout, stderr).
@@ -97,8 +98,8 @@ fn bad_arguments_get_one_line_exit_2_and_no_file() {
 
 #[test]
 fn an_option_a_chapter_does_not_use_is_rejected_not_ignored() {
-    // --offset arrives in chapter 4, --max-depth in 5, --fresnel in 6, --min-weight in 7;
-    // before that each is an error naming where it arrives. --scene only where a chapter
+    // --offset arrives in chapter 4, --max-depth in 5, --fresnel in 6, --min-weight in 7,
+    // --bvh and --count in 8; before that each is an error naming where it arrives. --scene only where a chapter
     // has more than one scene (chapter 6).
     for (k, exe) in CHAPTERS.iter().enumerate() {
         let chapter = k + 1;
@@ -108,6 +109,8 @@ fn an_option_a_chapter_does_not_use_is_rejected_not_ignored() {
             (&["--fresnel", "exact"], 6),
             (&["--min-weight", "0.01"], 7),
             (&["--material-stop", "off"], 7),
+            (&["--bvh", "midpoint"], 8),
+            (&["--count", "5"], 8),
         ] {
             let dir = scratch_dir("unused_option");
             let (code, _, stderr) = run_in(
@@ -518,8 +521,9 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
     // Labels are placed when a diagram is finished, clear of every label, reserved area,
     // dot and line drawn (docs: src/diagram/labels.rs). A label on another label or on a dot
     // is unreadable, so there must be none; a line through a label is drawn under its white
-    // halo and allowed, but counted, and the counts are a snapshot so a change shows.
-    let runs: [(&str, usize, &[&str]); 10] = [
+    // halo and allowed, but counted, and the counts are a snapshot so a change shows. And
+    // every legend entry names something the diagram drew (its colour and dash).
+    let runs: [(&str, usize, &[&str]); 12] = [
         ("ch01_rays", 0, &[]),
         ("ch02_intersection", 1, &[]),
         ("ch03_shading", 2, &[]),
@@ -533,6 +537,8 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
         ),
         ("ch07_termination", 6, &[]),
         ("ch07_termination --scene closed", 6, &["--scene", "closed"]),
+        ("ch08_acceleration", 7, &[]),
+        ("ch08_acceleration --scene mesh", 7, &["--scene", "mesh"]),
         (
             "ch07_termination --scene nested_glass",
             6,
@@ -566,6 +572,15 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
              src/diagram/labels.rs found no clear spot among the offsets its caller gave"
         );
         table.push_str(&format!("{name}: {}\n", count("on_lines")));
+        let undrawn = stdout
+            .split("\"diagram_legend_undrawn\":[")
+            .nth(1)
+            .and_then(|s| s.split(']').next())
+            .expect("diagram_legend_undrawn in the summary");
+        assert_eq!(
+            undrawn, "",
+            "{name}: the diagram's legend explains styles it never drew: {undrawn}"
+        );
     }
     insta::assert_snapshot!("diagram_labels_on_lines", table);
 }

@@ -230,6 +230,8 @@ struct Written {
     /// Labels of the diagram on another label or a dot, and with a line through them.
     labels_on_marks: usize,
     labels_on_lines: usize,
+    /// Legend entries naming a style the diagram never drew.
+    legend_undrawn: Vec<String>,
     heat_maps: Vec<PathBuf>,
 }
 
@@ -262,7 +264,7 @@ fn write_outputs(
     let figure = draw(&render);
     diagram::write(&figure.pixmap, &options.diagram).map_err(failed(&options.diagram))?;
     let (labels_on_marks, labels_on_lines) = (figure.labels_on_marks, figure.labels_on_lines);
-    drop(figure);
+    let legend_undrawn = figure.legend_undrawn;
     let mut heat_maps = Vec::new();
     type Field = fn(&PixelStats) -> u32;
     let mut maps: Vec<(&str, Field, &str, &str)> = Vec::new();
@@ -299,6 +301,7 @@ fn write_outputs(
         nonfinite_pixels,
         labels_on_marks,
         labels_on_lines,
+        legend_undrawn,
         heat_maps,
     })
 }

@@ -113,7 +113,7 @@ pub(super) fn summary_json(
     format!(
         "{{\"chapter\":{},\"width\":{},\"height\":{},\"spp\":{},\"threads\":{},\"seconds\":{:.6},\
          \"rays\":{{\"primary\":{},\"shadow\":{},\"reflection\":{},\"refraction\":{},\"total\":{}}},\
-         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{}}}{accel}}}",
+         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{}}},\"diagram_legend_undrawn\":[{}]{accel}}}",
         json_string(chapter),
         render.width,
         render.height,
@@ -133,5 +133,10 @@ pub(super) fn summary_json(
         render.acne_pixels,
         w.labels_on_marks,
         w.labels_on_lines,
+        w.legend_undrawn
+            .iter()
+            .map(|t| json_string(t))
+            .collect::<Vec<_>>()
+            .join(","),
     )
 }

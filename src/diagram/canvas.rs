@@ -8,7 +8,7 @@ use tiny_skia::{
     StrokeDash, Transform,
 };
 
-use super::kit::{Anchor, Area, Pen, SIZE};
+use super::kit::{Anchor, Area, Pen, SIZE, Swatch};
 
 /// A diagram being drawn: the pixmap, the current mapping from section coordinates to
 /// pixels, and the boxes of the labels placed so far (so new labels avoid them).
@@ -27,6 +27,12 @@ pub struct Canvas {
     pub(super) marks: Vec<Area>,
     /// Labels asked for, placed when the drawing is finished and every line is known.
     pub(super) requests: Vec<LabelRequest>,
+    /// The styles drawn in the plot (not in the legend), and the legend's entries: so that
+    /// a finished figure can say which legend entries name something never drawn.
+    pub(super) drawn: Vec<Swatch>,
+    pub(super) legend_entries: Vec<(Swatch, String)>,
+    /// While the legend draws its swatches (which are not marks of the drawing).
+    pub(super) in_legend: bool,
 }
 
 /// A label asked for: its text and colour, the pixel point it belongs to, where it may go
@@ -47,6 +53,10 @@ pub struct Figure {
     pub labels_on_marks: usize,
     /// Labels with a line through them (their white halo keeps the letters readable).
     pub labels_on_lines: usize,
+    /// Legend entries whose style (line or arrow colour and dash, dot colour) appears
+    /// nowhere in the drawing: a legend that explains what is not there. Fills (which stand
+    /// for objects of any colour) and text-only notes are not checked.
+    pub legend_undrawn: Vec<String>,
 }
 
 fn paint(color: Color) -> Paint<'static> {
@@ -100,6 +110,9 @@ impl Canvas {
             strokes: Vec::new(),
             marks: Vec::new(),
             requests: Vec::new(),
+            drawn: Vec::new(),
+            legend_entries: Vec::new(),
+            in_legend: false,
         }
     }
 
@@ -170,6 +183,9 @@ impl Canvas {
 
     /// A polyline through pixel points.
     pub fn polyline_px(&mut self, points: &[Vec2], pen: Pen, clipped: bool) {
+        if !self.in_legend {
+            self.drawn.push(Swatch::Line(pen));
+        }
         self.strokes
             .extend(points.windows(2).map(|pair| (pair[0], pair[1])));
         let mut pb = PathBuilder::new();
@@ -202,6 +218,9 @@ impl Canvas {
         let dir = (b - a).normalize_or_zero();
         if dir == Vec2::ZERO {
             return;
+        }
+        if !self.in_legend {
+            self.drawn.push(Swatch::Arrow(pen));
         }
         let head = 4.0 * pen.width + 6.0;
         let base = b - dir * head;
@@ -251,6 +270,9 @@ impl Canvas {
     /// A dot of `radius` pixels at a pixel point, with a white rim.
     pub fn dot_px(&mut self, p: Vec2, radius: f32, color: Color, clipped: bool) {
         let r = radius + 1.5;
+        if !self.in_legend {
+            self.drawn.push(Swatch::Dot(color));
+        }
         self.marks.push((p.x - r, p.y - r, p.x + r, p.y + r));
         if let Some(path) = PathBuilder::from_circle(p.x, p.y, radius + 1.5) {
             self.fill_px(&path, Color::WHITE, clipped);
@@ -303,10 +325,15 @@ impl Canvas {
     /// found no clear spot.
     pub fn into_figure(mut self) -> Figure {
         let (labels_on_marks, labels_on_lines) = self.place_labels();
+        let legend_undrawn = (self.legend_entries.iter())
+            .filter(|(swatch, _)| !self.drawn.iter().any(|d| same_style(swatch, d)))
+            .map(|(_, text)| text.clone())
+            .collect();
         Figure {
             pixmap: self.pixmap,
             labels_on_marks,
             labels_on_lines,
+            legend_undrawn,
         }
     }
 }
@@ -314,5 +341,21 @@ impl Canvas {
 impl Default for Canvas {
     fn default() -> Self {
         Canvas::new()
+    }
+}
+
+/// Does drawn style `d` show legend entry `entry`? The same colour, and for a line the same
+/// dash (a legend line's width may differ from the drawn one's; an arrow's shaft counts as a
+/// line). Fills and text-only notes (a pen under half a pixel) always pass.
+fn same_style(entry: &Swatch, d: &Swatch) -> bool {
+    match (entry, d) {
+        (Swatch::Fill(_), _) => true,
+        (Swatch::Line(p), _) if p.width < 0.5 => true,
+        (Swatch::Line(p), Swatch::Line(q) | Swatch::Arrow(q)) => {
+            p.color == q.color && p.dashed == q.dashed
+        }
+        (Swatch::Arrow(p), Swatch::Arrow(q)) => p.color == q.color && p.dashed == q.dashed,
+        (Swatch::Dot(a), Swatch::Dot(b)) => a == b,
+        _ => false,
     }
 }

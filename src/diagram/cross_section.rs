@@ -380,9 +380,11 @@ fn legend(
             legend.push((line(kind, false, false), text.to_string()));
         }
     }
-    // A reflected or refracted ray that meets nothing is drawn dashed in its own colour.
-    if (rays.iter()).any(|(_, n)| n.kind != RayKind::Primary && n.hit.is_none()) {
-        let dashed = Swatch::Line(Pen::dashed(palette::GREY, 1.8));
+    // A reflected or refracted ray that meets nothing is drawn dashed in its own colour:
+    // the swatch shows the first such ray's.
+    let missing = (rays.iter()).find(|(_, n)| n.kind != RayKind::Primary && n.hit.is_none());
+    if let Some((i, n)) = missing {
+        let dashed = Swatch::Line(pen_for(n.kind, *i == 0, true));
         legend.push((dashed, "dashed: meets nothing".to_string()));
     }
     let hit_text = match labels {

@@ -162,6 +162,8 @@ impl Canvas {
             self.stroke_px(&path, &Pen::solid(palette::LIGHT_GREY, 1.5), false);
         }
         self.reserve(area);
+        (self.legend_entries).extend(entries.iter().map(|(s, t)| (s.clone(), t.to_string())));
+        self.in_legend = true;
         for (i, (swatch, label)) in entries.iter().enumerate() {
             let y = corner.y + 8.0 + row * (i as f32 + 0.5);
             let (a, b) = (
@@ -188,6 +190,7 @@ impl Canvas {
                 palette::BLACK,
             );
         }
+        self.in_legend = false;
     }
 
     /// A frame around a pixel area.
