@@ -335,6 +335,17 @@ pub struct SceneArgs {
 /// Chapter 8's scenes by name, built with the command line's `--count` and `--mesh`.
 pub fn acceleration(name: &str, args: &SceneArgs) -> Result<Scene, String> {
     use crate::mesh::Mesh;
+    // An option the scene does not use is refused, not ignored.
+    if name != "spheres" && args.count.is_some() {
+        return Err(format!(
+            "--count is used by the spheres scene only, not by {name}"
+        ));
+    }
+    if name != "mesh" && args.mesh.is_some() {
+        return Err(format!(
+            "--mesh is used by the mesh scene only, not by {name}"
+        ));
+    }
     match name {
         "spheres" => Ok(spheres(args.count.unwrap_or(SPHERES))),
         "mesh" => match &args.mesh {

@@ -344,6 +344,15 @@ fn bad_meshes_and_counts_get_one_line_exit_2_and_no_file() {
             vec!["--mesh", "bunny.ply"],
             "--mesh expects a file name ending in .obj",
         ),
+        // An option the scene does not use is refused, not ignored.
+        (
+            vec!["--mesh", &malformed],
+            "--mesh is used by the mesh scene only, not by spheres",
+        ),
+        (
+            vec!["--scene", "glass", "--count", "5"],
+            "--count is used by the spheres scene only",
+        ),
     ];
     for (args, want) in cases {
         let run = run_into(EXE, &dir, &args);
