@@ -250,3 +250,37 @@ fn image_and_diagram_match_the_references() {
     refs.check(&diagram, "ch03_shading-diagram", IMAGE_TOLERANCE);
     refs.finish();
 }
+
+#[test]
+fn the_ambient_term_takes_the_ambient_lights_colour() {
+    // Ambient alone is k_a·C·A: the surface's colour times the scene's ambient light, per
+    // channel. With C = (1, 0.5, 0.25), A = (0.5, 1, 0.8) and no lights:
+    // 0.1·(0.5, 0.5, 0.2) = (0.05, 0.05, 0.02). (Every chapter's ambient light is white,
+    // where a wrong operation on A, A's inverse or A itself, changes nothing.)
+    let mut s = scene(Material::plastic(Vec3::new(1.0, 0.5, 0.25)), &[]);
+    s.ambient = Vec3::new(0.5, 1.0, 0.8);
+    let got = shade(&s, -Vec3::Z);
+    let want = Vec3::new(0.05, 0.05, 0.02);
+    assert!(
+        (got - want).abs().max_element() < 1e-6,
+        "ambient k_a·C·A should be {want}, got {got}: is the ambient light multiplied in?"
+    );
+}
+
+#[test]
+fn a_light_in_the_plane_of_the_surface_adds_nothing() {
+    // The light exactly in the tangent plane of the point (z = 0 for the normal −z): n·l is
+    // 0, so no diffuse light, and it must add no highlight either, although its mirror
+    // direction r = 2(n·l)n − l = −l is seen by an eye on the other side (r·v = 0.8 > 0).
+    // Shininess 1, so that such a highlight would be 0.9·0.8 = 0.72, not 0.8²⁰⁰ ≈ 0.
+    let m = Material::plastic(Vec3::ONE).with_shininess(1.0);
+    let eye = Vec3::new(0.8, 0.0, -0.6);
+    let got = shade(&scene(m, &[Vec3::new(-10.0, 0.0, 0.0)]), eye);
+    assert_grey(
+        got,
+        0.1,
+        1e-6,
+        "a light exactly in the tangent plane (n·l = 0) counts as behind the surface: \
+         ambient only",
+    );
+}
