@@ -28,10 +28,18 @@ fn random_point(rng: &mut Rng, lo: Vec3, hi: Vec3) -> Vec3 {
     Vec3::new(f(lo.x, hi.x, rng), f(lo.y, hi.y, rng), f(lo.z, hi.z, rng))
 }
 
-/// `count` random rays through the scene's region, with the tree's answers compared with
-/// the list's, for closest hits and for shadow rays (any hit up to a random distance).
-fn tree_equals_list(list: &Scene, kind: BvhKind, count: usize, seed: u64) {
-    let tree = list.clone().with_bvh(kind);
+/// `count` random rays through the scene's region, with each tree's answers compared with
+/// the list's (found once), for closest hits and for shadow rays (any hit up to a random
+/// distance).
+fn trees_equal_list(list: &Scene, count: usize, seed: u64) {
+    let trees = [BvhKind::Sah, BvhKind::Midpoint].map(|k| (k, list.clone().with_bvh(k)));
+    for (kind, tree) in &trees {
+        assert!(
+            tree.bvh.as_ref().is_some_and(|b| b.node_count() > 1),
+            "the {} test scene must be large enough to get a tree",
+            kind.name()
+        );
+    }
     let (lo, hi) = (Vec3::new(-12.0, -1.0, -14.0), Vec3::new(12.0, 4.0, 10.0));
     let mut rng = Rng(seed);
     for n in 0..count {
@@ -40,36 +48,53 @@ fn tree_equals_list(list: &Scene, kind: BvhKind, count: usize, seed: u64) {
         let Ok(r) = Ray::new(o, d) else {
             continue;
         };
-        let (a, b) = (
-            list.closest_hit(&r, TRange::FORWARD),
-            tree.closest_hit(&r, TRange::FORWARD),
-        );
-        assert_eq!(
-            a.map(|h| (h.object, h.t.to_bits())),
-            b.map(|h| (h.object, h.t.to_bits())),
-            "ray {n} ({o} → {d}): the {} tree's closest hit differs from the list's; \
-             the tree must find exactly what testing every object finds",
-            kind.name()
-        );
+        let closest = list
+            .closest_hit(&r, TRange::FORWARD)
+            .map(|h| (h.object, h.t.to_bits()));
         let range = TRange::new(1e-4, 30.0 * rng.unit() as f32);
-        assert_eq!(
-            list.any_hit(&r, range).is_some(),
-            tree.any_hit(&r, range).is_some(),
-            "shadow ray {n}: the {} tree and the list disagree on whether it is blocked",
-            kind.name()
-        );
+        let blocked = list.any_hit(&r, range).is_some();
+        for (kind, tree) in &trees {
+            assert_eq!(
+                closest,
+                tree.closest_hit(&r, TRange::FORWARD)
+                    .map(|h| (h.object, h.t.to_bits())),
+                "ray {n} ({o} → {d}): the {} tree's closest hit differs from the list's; \
+                 the tree must find exactly what testing every object finds",
+                kind.name()
+            );
+            assert_eq!(
+                blocked,
+                tree.any_hit(&r, range).is_some(),
+                "shadow ray {n}: the {} tree and the list disagree on whether it is blocked",
+                kind.name()
+            );
+        }
     }
 }
 
 #[test]
 fn the_tree_finds_the_same_object_and_t_as_testing_every_object() {
-    // 100 000 rays per scene and tree; spheres of many sizes, and a mesh whose triangles
-    // tie at their shared edges (where the tie rule decides).
-    for kind in [BvhKind::Sah, BvhKind::Midpoint] {
-        tree_equals_list(&scenes::spheres(2000), kind, 100_000, 7);
-        tree_equals_list(&scenes::glass_mesh(), kind, 100_000, 8);
-        tree_equals_list(&scenes::glass(), kind, 100_000, 9);
-    }
+    // 100 000 rays per scene, each through both trees: spheres of many sizes (300, and 40
+    // for a small tree), and meshes whose triangles tie at their shared edges (where the
+    // tie rule decides): a glass icosphere of 320 smooth triangles and a torus of 576.
+    let meshes = Scene::new(
+        whitted::camera::CameraSettings::look_at(Vec3::new(0.0, 2.0, 6.0), Vec3::ZERO, 45.0),
+        Vec3::ONE,
+    )
+    .with(
+        "floor",
+        Shape::plane(Vec3::ZERO, Vec3::Y),
+        whitted::scene::Material::matte(Vec3::ONE),
+    );
+    let ball = Mesh::icosphere(2).with_smooth_normals();
+    let ball = ball.transformed(1.0, Vec3::new(0.0, 1.0, 0.0));
+    let glass = whitted::scene::Material::dielectric(1.5);
+    let (meshes, _) = meshes.with_mesh("ball", &ball, glass);
+    let torus = Mesh::torus(1.0, 0.3, 24, 12).transformed(1.0, Vec3::new(1.5, 0.3, -1.0));
+    let (meshes, _) = meshes.with_mesh("torus", &torus, glass);
+    trees_equal_list(&scenes::spheres(300), 100_000, 7);
+    trees_equal_list(&scenes::spheres(40), 100_000, 9);
+    trees_equal_list(&meshes, 100_000, 8);
 }
 
 #[test]
