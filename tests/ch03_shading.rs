@@ -284,3 +284,22 @@ fn a_light_in_the_plane_of_the_surface_adds_nothing() {
          ambient only",
     );
 }
+
+#[test]
+fn no_highlight_when_the_mirror_direction_points_away_from_the_eye() {
+    // A light at 45° (n·l = √½) and an eye on the same side as the light, far from the
+    // mirror direction: r = (√½, 0, −√½), v ≈ (−0.990, 0, −0.141), so r·v ≈ −0.6. Phong's
+    // (r·v)ˢ is only taken for r·v > 0; with an even exponent (2 here) a negative r·v
+    // would otherwise light a highlight of 0.9·0.36 on the wrong side. Expected:
+    // ambient + diffuse = 0.1 + 0.9·√½ = 0.7364.
+    let m = Material::plastic(Vec3::ONE).with_shininess(2.0);
+    let eye = Vec3::new(-0.99, 0.0, -0.141).normalize();
+    let got = shade(&scene(m, &[Vec3::new(-10.0, 0.0, -10.0)]), eye);
+    assert_grey(
+        got,
+        0.1 + 0.9 * S,
+        1e-5,
+        "r·v < 0: the highlight must be 0, not (r·v)ˢ (an even power of a negative number is \
+         positive)",
+    );
+}
