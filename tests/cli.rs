@@ -546,6 +546,7 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
         ),
     ];
     let mut table = String::from("run: labels with a line through them\n");
+    let mut styles = String::from("run: ray-coloured styles drawn but not in the legend\n");
     for (name, k, args) in runs {
         let dir = scratch_dir("diagram_labels");
         let (code, stdout, stderr) = run_in(
@@ -581,6 +582,18 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
             undrawn, "",
             "{name}: the diagram's legend explains styles it never drew: {undrawn}"
         );
+        let unexplained = stdout
+            .split("\"diagram_unexplained\":[")
+            .nth(1)
+            .and_then(|s| s.split(']').next())
+            .expect("diagram_unexplained in the summary");
+        styles.push_str(&format!("{name}: [{unexplained}]\n"));
     }
     insta::assert_snapshot!("diagram_labels_on_lines", table);
+    // The other way round, ray-coloured styles drawn that the legend does not show: each
+    // reviewed, and each is labelled where it is drawn instead (ch01: the field-of-view arc
+    // and the probe's pixel centre; ch03: light 1's L1 and R1; ch07: the tree's edges,
+    // drawn in the colour of the node they lead to, whose dot the legend shows, and dashed
+    // where the × entry says the branch was cut). A new one shows here.
+    insta::assert_snapshot!("diagram_styles_not_in_the_legend", styles);
 }

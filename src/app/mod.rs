@@ -230,8 +230,10 @@ struct Written {
     /// Labels of the diagram on another label or a dot, and with a line through them.
     labels_on_marks: usize,
     labels_on_lines: usize,
-    /// Legend entries naming a style the diagram never drew.
+    /// Legend entries naming a style the diagram never drew, and ray-coloured styles drawn
+    /// that the legend does not show.
     legend_undrawn: Vec<String>,
+    unexplained: Vec<String>,
     heat_maps: Vec<PathBuf>,
 }
 
@@ -264,7 +266,7 @@ fn write_outputs(
     let figure = draw(&render);
     diagram::write(&figure.pixmap, &options.diagram).map_err(failed(&options.diagram))?;
     let (labels_on_marks, labels_on_lines) = (figure.labels_on_marks, figure.labels_on_lines);
-    let legend_undrawn = figure.legend_undrawn;
+    let (legend_undrawn, unexplained) = (figure.legend_undrawn, figure.unexplained);
     let mut heat_maps = Vec::new();
     type Field = fn(&PixelStats) -> u32;
     let mut maps: Vec<(&str, Field, &str, &str)> = Vec::new();
@@ -302,6 +304,7 @@ fn write_outputs(
         labels_on_marks,
         labels_on_lines,
         legend_undrawn,
+        unexplained,
         heat_maps,
     })
 }

@@ -60,6 +60,14 @@ fn json_string(s: &str) -> String {
     out
 }
 
+fn json_list(items: &[String]) -> String {
+    items
+        .iter()
+        .map(|t| json_string(t))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
 fn json_path(p: &Path) -> String {
     json_string(&p.to_string_lossy())
 }
@@ -113,7 +121,7 @@ pub(super) fn summary_json(
     format!(
         "{{\"chapter\":{},\"width\":{},\"height\":{},\"spp\":{},\"threads\":{},\"seconds\":{:.6},\
          \"rays\":{{\"primary\":{},\"shadow\":{},\"reflection\":{},\"refraction\":{},\"total\":{}}},\
-         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{}}},\"diagram_legend_undrawn\":[{}]{accel}}}",
+         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{}}},\"diagram_legend_undrawn\":[{}],\"diagram_unexplained\":[{}]{accel}}}",
         json_string(chapter),
         render.width,
         render.height,
@@ -133,10 +141,7 @@ pub(super) fn summary_json(
         render.acne_pixels,
         w.labels_on_marks,
         w.labels_on_lines,
-        w.legend_undrawn
-            .iter()
-            .map(|t| json_string(t))
-            .collect::<Vec<_>>()
-            .join(","),
+        json_list(&w.legend_undrawn),
+        json_list(&w.unexplained),
     )
 }

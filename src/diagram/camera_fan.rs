@@ -211,10 +211,7 @@ fn draw_legend(canvas: &mut Canvas) {
                 Swatch::Arrow(Pen::solid(palette::GREEN, 2.5)),
                 "camera axes w, v",
             ),
-            (
-                Swatch::Dot(palette::VERMILION),
-                "pixel centre on image plane",
-            ),
+            (Swatch::Dot(palette::BLUE), "pixel centre on image plane"),
         ],
     );
 }

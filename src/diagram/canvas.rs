@@ -57,6 +57,9 @@ pub struct Figure {
     /// nowhere in the drawing: a legend that explains what is not there. Fills (which stand
     /// for objects of any colour) and text-only notes are not checked.
     pub legend_undrawn: Vec<String>,
+    /// Styles drawn in one of the palette's ray colours (vermilion, blue, purple, sky
+    /// blue, green, orange) that no legend entry shows, when the figure has a legend.
+    pub unexplained: Vec<String>,
 }
 
 fn paint(color: Color) -> Paint<'static> {
@@ -329,11 +332,29 @@ impl Canvas {
             .filter(|(swatch, _)| !self.drawn.iter().any(|d| same_style(swatch, d)))
             .map(|(_, text)| text.clone())
             .collect();
+        let mut unexplained: Vec<String> = Vec::new();
+        if !self.legend_entries.is_empty() {
+            for d in self.drawn.iter().filter(|d| in_ray_colour(d)) {
+                // An arrow's shaft is drawn as a line: a legend arrow shows it.
+                let shaft = |e: &Swatch| match (e, d) {
+                    (Swatch::Arrow(p), Swatch::Line(q)) => {
+                        p.color == q.color && p.dashed == q.dashed
+                    }
+                    _ => false,
+                };
+                let shown = (self.legend_entries.iter()).any(|(e, _)| same_style(e, d) || shaft(e));
+                let name = describe(d);
+                if !shown && !unexplained.contains(&name) {
+                    unexplained.push(name);
+                }
+            }
+        }
         Figure {
             pixmap: self.pixmap,
             labels_on_marks,
             labels_on_lines,
             legend_undrawn,
+            unexplained,
         }
     }
 }
@@ -357,5 +378,33 @@ fn same_style(entry: &Swatch, d: &Swatch) -> bool {
         (Swatch::Arrow(p), Swatch::Arrow(q)) => p.color == q.color && p.dashed == q.dashed,
         (Swatch::Dot(a), Swatch::Dot(b)) => a == b,
         _ => false,
+    }
+}
+
+/// Is a drawn style in one of the palette's ray colours?
+fn in_ray_colour(d: &Swatch) -> bool {
+    use super::kit::palette::{BLUE, GREEN, ORANGE, PURPLE, SKY_BLUE, VERMILION};
+    let color = match d {
+        Swatch::Line(p) | Swatch::Arrow(p) => p.color,
+        Swatch::Dot(c) | Swatch::Fill(c) => *c,
+    };
+    [VERMILION, BLUE, PURPLE, SKY_BLUE, GREEN, ORANGE].contains(&color)
+}
+
+/// A drawn style in words, for a test's message.
+fn describe(d: &Swatch) -> String {
+    let rgb = |c: Color| {
+        let u = c.to_color_u8();
+        format!("#{:02x}{:02x}{:02x}", u.red(), u.green(), u.blue())
+    };
+    match d {
+        Swatch::Line(p) => format!(
+            "{} line {}",
+            if p.dashed { "dashed" } else { "solid" },
+            rgb(p.color)
+        ),
+        Swatch::Arrow(p) => format!("arrow {}", rgb(p.color)),
+        Swatch::Dot(c) => format!("dot {}", rgb(*c)),
+        Swatch::Fill(c) => format!("fill {}", rgb(*c)),
     }
 }

@@ -235,14 +235,18 @@ fn draw_summary(canvas: &mut Canvas, scene: &Scene, hit: &Hit, notes: &[&LightNo
     ] {
         canvas.text_px(&text, 15.0, Vec2::new(x0, y), Anchor::Left, palette::GREY);
     }
-    canvas.legend(
-        Vec2::new(x0, 60.0),
-        &[
-            (Swatch::Line(LIT), "shadow ray, clear"),
-            (Swatch::Line(BLOCKED), "shadow ray, blocked"),
-            (Swatch::Line(BEYOND), "past the blocker"),
-            (Swatch::Dot(palette::ORANGE), "light, at t_max"),
-            (Swatch::Arrow(Pen::solid(palette::GREEN, 2.0)), "normal N"),
-        ],
-    );
+    // One dot per light, in its own colour (as drawn).
+    let lights: Vec<String> = (notes.iter())
+        .map(|n| format!("light {}, at t_max", n.light))
+        .collect();
+    let mut entries = vec![
+        (Swatch::Line(LIT), "shadow ray, clear"),
+        (Swatch::Line(BLOCKED), "shadow ray, blocked"),
+        (Swatch::Line(BEYOND), "past the blocker"),
+    ];
+    for (note, text) in notes.iter().zip(&lights) {
+        entries.push((Swatch::Dot(light_color(note.light)), text.as_str()));
+    }
+    entries.push((Swatch::Arrow(Pen::solid(palette::GREEN, 2.0)), "normal N"));
+    canvas.legend(Vec2::new(x0, 60.0), &entries);
 }
