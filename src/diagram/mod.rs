@@ -16,6 +16,7 @@
 //! - [`tree`]: chapter 7, one pixel's ray tree, with weights and the branches each rule cut;
 //! - [`heatmap`]: chapter 7, a per-pixel count (depth reached, rays traced) as a heat map.
 
+mod audit;
 pub mod bvh_boxes;
 pub mod camera_fan;
 pub mod canvas;
