@@ -544,3 +544,19 @@ fn images_and_diagrams_match_the_references() {
     );
     refs.finish();
 }
+
+#[test]
+fn an_index_ratio_that_is_not_a_positive_finite_number_refracts_nothing() {
+    // η = η₁/η₂ of real media is positive and finite. Zero, a negative ratio, infinity and
+    // NaN must give no refracted ray, not a number: at η = 0 the radicand would be
+    // exactly 1 (a ray "refracted" straight along the normal), at η < 0 a real-looking
+    // answer for a medium that cannot exist.
+    use whitted::refraction::cos_transmitted;
+    for eta in [0.0, -0.0, -1.5, f32::INFINITY, f32::NEG_INFINITY, f32::NAN] {
+        assert_eq!(
+            cos_transmitted(0.5, eta),
+            None,
+            "η = {eta} is no ratio of two media's indices: cos_transmitted must refuse it"
+        );
+    }
+}
