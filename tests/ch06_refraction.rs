@@ -560,3 +560,50 @@ fn an_index_ratio_that_is_not_a_positive_finite_number_refracts_nothing() {
         );
     }
 }
+
+#[test]
+fn schlick_leaving_glass_uses_the_angle_outside() {
+    // Glass to air (η = 1.5), cos θᵢ = 0.9: Schlick's θ is on the lower-index side, the
+    // transmitted angle, cos θₜ = √(1 − 2.25·(1 − 0.81)) = √0.5725 = 0.756637. With
+    // R₀ = 0.04: R = 0.04 + 0.96·(1 − 0.756637)⁵ = 0.0408194. (Using θᵢ instead would give
+    // 0.04 + 0.96·0.1⁵ = 0.0400096.)
+    let want = 0.04 + 0.96 * (1.0f64 - 0.5725f64.sqrt()).powi(5);
+    let got = f64::from(schlick(0.9, 1.5));
+    assert!(
+        (got - want).abs() < 1e-6,
+        "Schlick leaving glass: R = {got}, want {want} (from the transmitted angle)"
+    );
+}
+
+#[test]
+fn an_index_ratio_outside_the_domain_reflects_everything() {
+    // Both Fresnel formulas answer 1 (all reflected, nothing refracted) for a ratio that no
+    // two media have, as they do on total internal reflection.
+    for eta in [-1.5, f32::INFINITY, f32::NAN] {
+        assert_eq!(fresnel_exact(0.5, eta), 1.0, "exact Fresnel at η = {eta}");
+        assert_eq!(schlick(0.5, eta), 1.0, "Schlick at η = {eta}");
+    }
+}
+
+#[test]
+fn tinted_glass_filters_both_rays_by_its_colour() {
+    // Normal incidence from air into glass (η = 1/1.5): R = ((1 − 1.5)/(1 + 1.5))² = 0.04.
+    // With transmission T = (0.5, 1, 1) and no mirror colour, the reflected ray carries
+    // R·T = (0.02, 0.04, 0.04) and the refracted one (1 − R)·T = (0.48, 0.96, 0.96).
+    use whitted::refraction::{Fresnel, split};
+    let t = Vec3::new(0.5, 1.0, 1.0);
+    let s = split(
+        Vec3::ZERO,
+        t,
+        -Vec3::Y,
+        (Vec3::Y, 1.0 / 1.5),
+        Fresnel::Exact,
+    );
+    let (want_r, want_t) = (Vec3::new(0.02, 0.04, 0.04), Vec3::new(0.48, 0.96, 0.96));
+    assert!(
+        (s.k_r - want_r).abs().max_element() < 1e-6 && (s.k_t - want_t).abs().max_element() < 1e-6,
+        "split of tinted glass: k_r {} (want {want_r}), k_t {} (want {want_t})",
+        s.k_r,
+        s.k_t
+    );
+}

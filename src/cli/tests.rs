@@ -109,3 +109,33 @@ fn help_shows_each_later_option_with_the_chapters_default() {
         "--help must not list an option the chapter does not accept:\n{text}"
     );
 }
+
+#[test]
+fn a_changed_fresnel_names_the_default_files_and_help_shows_the_default() {
+    // The default image name carries every changed setting by its name, so `--fresnel
+    // schlick` must not overwrite the exact render; `--help` names the chapter's default.
+    let settings = TraceSettings {
+        max_depth: 6,
+        ..TraceSettings::DEFAULT
+    };
+    let chapter = ChapterCli {
+        name: "ch06_refraction",
+        title: "refraction",
+        accepts: &[Opt::MaxDepth, Opt::Fresnel],
+        scenes: &["glass", "underwater"],
+        settings: &settings,
+    };
+    let args = ["--fresnel", "schlick"].map(std::ffi::OsString::from);
+    let Ok(Command::Run(o)) = parse(&chapter, args) else {
+        panic!("--fresnel schlick should parse");
+    };
+    assert_eq!(
+        o.out,
+        std::path::PathBuf::from("out/ch06_refraction-schlick.png")
+    );
+    assert!(
+        help(&chapter).contains("exact, schlick (default exact)"),
+        "{}",
+        help(&chapter)
+    );
+}
