@@ -54,7 +54,7 @@ impl Tracer<'_> {
         // (A ray that heads into its own surface, as a shadow ray from a smooth triangle
         // can, towards a light the shading normal faces and the surface does not, really
         // is blocked by it: not acne.)
-        if blocker.is_some() {
+        if let Some((blocker, _)) = blocker {
             let own = &self.scene.objects[hit.object].shape;
             let outward = if hit.front_face {
                 hit.geometric
@@ -67,7 +67,9 @@ impl Tracer<'_> {
                     Shape::Sphere(_) => hit.front_face,
                 };
             let formula = self.scene.sphere_formula;
-            let self_hit = impossible && own.hit_t(ray, range, formula).is_some();
+            // When the blocker found is the surface itself, that is the answer already.
+            let self_hit =
+                impossible && (blocker == hit.object || own.hit_t(ray, range, formula).is_some());
             self.log.self_occluded += u64::from(self_hit);
         }
         let scene = self.scene;

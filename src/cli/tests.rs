@@ -78,21 +78,26 @@ fn an_option_followed_by_another_option_is_missing_its_value() {
     );
 }
 
-#[test]
-fn help_shows_each_later_option_with_the_chapters_default() {
-    // The defaults come from the chapter's settings, so a chapter that changes its depth
-    // shows its own depth, not a global one.
-    let settings = TraceSettings {
+/// Chapter 6's command line as its binary declares it (depth 6, two scenes).
+fn ch06() -> ChapterCli<'static> {
+    const SETTINGS: TraceSettings = TraceSettings {
         max_depth: 6,
         ..TraceSettings::DEFAULT
     };
-    let chapter = ChapterCli {
+    ChapterCli {
         name: "ch06_refraction",
         title: "refraction",
         accepts: &[Opt::MaxDepth, Opt::Fresnel],
         scenes: &["glass", "underwater"],
-        settings: &settings,
-    };
+        settings: &SETTINGS,
+    }
+}
+
+#[test]
+fn help_shows_each_later_option_with_the_chapters_default() {
+    // The defaults come from the chapter's settings, so a chapter that changes its depth
+    // shows its own depth, not a global one.
+    let chapter = ch06();
     let text = help(&chapter);
     for line in [
         "--max-depth N      deepest recursion (reflections and refractions) (default 6)",
@@ -111,20 +116,10 @@ fn help_shows_each_later_option_with_the_chapters_default() {
 }
 
 #[test]
-fn a_changed_fresnel_names_the_default_files_and_help_shows_the_default() {
+fn a_changed_fresnel_names_the_default_files() {
     // The default image name carries every changed setting by its name, so `--fresnel
-    // schlick` must not overwrite the exact render; `--help` names the chapter's default.
-    let settings = TraceSettings {
-        max_depth: 6,
-        ..TraceSettings::DEFAULT
-    };
-    let chapter = ChapterCli {
-        name: "ch06_refraction",
-        title: "refraction",
-        accepts: &[Opt::MaxDepth, Opt::Fresnel],
-        scenes: &["glass", "underwater"],
-        settings: &settings,
-    };
+    // schlick` must not overwrite the exact render.
+    let chapter = ch06();
     let args = ["--fresnel", "schlick"].map(std::ffi::OsString::from);
     let Ok(Command::Run(o)) = parse(&chapter, args) else {
         panic!("--fresnel schlick should parse");
@@ -132,10 +127,5 @@ fn a_changed_fresnel_names_the_default_files_and_help_shows_the_default() {
     assert_eq!(
         o.out,
         std::path::PathBuf::from("out/ch06_refraction-schlick.png")
-    );
-    assert!(
-        help(&chapter).contains("exact, schlick (default exact)"),
-        "{}",
-        help(&chapter)
     );
 }
