@@ -9,7 +9,7 @@
 
 mod common;
 
-use glam::Vec3;
+use glam::{DVec2, Vec3};
 use whitted::camera::{Camera, CameraSettings};
 use whitted::intersection::Shape;
 use whitted::light::{Light, SphereLight};
@@ -44,7 +44,12 @@ fn every_sampler_gives_points_of_the_unit_square_the_same_every_time() {
         }
     }
     // A seed changes the random samplers' points, and the lens dimensions of every one.
-    for sampler in [Sampler::Jitter, Sampler::Random, Sampler::Halton] {
+    for sampler in [
+        Sampler::Jitter,
+        Sampler::Random,
+        Sampler::Halton,
+        Sampler::Sobol,
+    ] {
         let a = sampler.point(index((3, 7), 5, 16, 1), 0);
         let b = sampler.point(index((3, 7), 5, 16, 2), 0);
         assert_ne!(a, b, "{}: --seed must change the points", sampler.name());
@@ -462,6 +467,7 @@ fn error_falls_as_the_inverse_square_root_for_random_points_and_faster_when_stra
         (Sampler::Jitter, -2.0..-0.65),
         (Sampler::R2, -2.0..-0.65),
         (Sampler::Halton, -2.0..-0.65),
+        (Sampler::Sobol, -2.0..-0.65),
     ] {
         let points: Vec<(f64, f64)> = [4, 16, 64, 256]
             .iter()
@@ -524,7 +530,7 @@ fn bad_sampling_arguments_get_one_line_exit_2_and_no_file() {
         (&["--aperture", "NaN"], "--aperture"),
         (&["--focus-distance", "0"], "--focus-distance"),
         (&["--focus-distance", "-3"], "--focus-distance"),
-        (&["--sampler", "sobol"], "--sampler expects"),
+        (&["--sampler", "owen"], "--sampler expects"),
     ];
     for (args, says) in cases {
         common::assert_refused(EXE, &out, args, says);
@@ -677,4 +683,146 @@ fn the_fast_halton_is_the_halton_sequence_exactly() {
             "point {k}"
         );
     }
+}
+
+#[test]
+fn sobols_direction_numbers_follow_the_recurrence_from_its_polynomial() {
+    use whitted::sampling::sobol::sobol;
+    // Dimension 0: v_i = 1/2^i, so point k is k's bits mirrored (6 = 110₂ → 0.011₂).
+    assert_eq!(sobol(6, 0), 3 << 29);
+    // Dimension 1 (Joe and Kuo's s = 1, polynomial x + 1, m_1 = 1): m_i = 2·m_(i−1) ⊕
+    // m_(i−1), so m = 1, 3, 5, 15 and v = 1/2, 3/4, 5/8, 15/16. Points 1 to 4: 1/2, 3/4,
+    // 1/2 ⊕ 3/4 = 0.10₂ ⊕ 0.11₂ = 0.01₂ = 1/4, and 5/8.
+    let unit = |x: u32| f64::from(x) / 2f64.powi(32);
+    let d1: Vec<f64> = (1..=4).map(|k| unit(sobol(k, 1))).collect();
+    assert_eq!(d1, [0.5, 0.75, 0.25, 0.625]);
+    assert_eq!(unit(sobol(8, 1)), 15.0 / 16.0);
+    // Dimension 2 (s = 2, x² + x + 1, m = 1, 3): m_3 = 2·m_2 ⊕ 4·m_1 ⊕ m_1 = 6 ⊕ 4 ⊕ 1 = 3,
+    // so v_3 = 3/8 and point 4 is 3/8.
+    assert_eq!(unit(sobol(4, 2)), 0.375);
+}
+
+#[test]
+fn sobols_fast_pairs_are_the_plain_points_scrambled() {
+    use whitted::sampling::sobol::{PAIRS, nested_scramble, scrambled_pair, sobol};
+    // The sampler's table, reversed bits and single reversal must give the plain
+    // definition's numbers exactly, past the table's six bits too.
+    for p in 0..PAIRS {
+        for k in (0..3000).chain([u32::MAX]) {
+            let seeds = (k.wrapping_mul(2_654_435_761), 77 + p as u32);
+            let plain = (
+                nested_scramble(sobol(k, 2 * p), seeds.0),
+                nested_scramble(sobol(k, 2 * p + 1), seeds.1),
+            );
+            assert_eq!(scrambled_pair(k, p, seeds), plain, "pair {p}, point {k}");
+        }
+    }
+}
+
+#[test]
+fn the_scramble_keeps_every_half_quarter_and_eighth_together() {
+    use whitted::sampling::sobol::nested_scramble;
+    // A nested permutation: two numbers that agree in their top b bits (lie in the same
+    // box of side 2^(−b)) still agree in them after it, so boxes move onto boxes, whole.
+    // And it is a permutation: no two numbers meet (checked on 2^16 of them that differ
+    // only in their top 16 bits, where a collision would show).
+    let mut h = 0x1234_5678u64;
+    let mut next = || {
+        h = whitted::random::mix(h);
+        h as u32
+    };
+    for _ in 0..2000 {
+        let (x, seed, b) = (next(), next(), next() % 32 + 1);
+        let below = (1u32 << (32 - b)) - 1;
+        let y = (x & !below) | (next() & below);
+        let (sx, sy) = (nested_scramble(x, seed), nested_scramble(y, seed));
+        assert_eq!(sx & !below, sy & !below, "x {x:#x}, y {y:#x}, top {b} bits");
+    }
+    let seed = next();
+    let mut seen = std::collections::HashSet::new();
+    for top in 0..1u32 << 16 {
+        assert!(seen.insert(nested_scramble(top << 16 | 0x5a5a, seed)));
+    }
+    // Each bit of a scrambled number is 1 about half the time over the seeds: the top bit
+    // of the scrambled 0 over 4000 seeds has mean 1/2 and standard error 1/√16000 ≈ 0.008.
+    let ones = (0..4000)
+        .filter(|_| nested_scramble(0, next()) >> 31 == 1)
+        .count();
+    assert!((1800..=2200).contains(&ones), "top bit 1 in {ones} of 4000");
+}
+
+#[test]
+fn sobol_puts_one_point_in_every_box_of_every_shape() {
+    // Dimensions 0 and 1 of Sobol's sequence are a (0, 2)-sequence: its first n = 2^m
+    // points put exactly one point in each of the n boxes of size 2^(−a) × 2^(−b) with
+    // a + b = m, for every such shape, from m columns to m rows. The nested scramble moves
+    // boxes onto boxes, so each pixel's scrambled points keep that. (Halton's first 2^m
+    // points stratify x alone this way: y's base is 3.)
+    for m in 0..=8u32 {
+        let n = 1u32 << m;
+        for pixel in [(0, 0), (17, 3), (511, 511)] {
+            let points: Vec<DVec2> = (0..n)
+                .map(|k| Sampler::Sobol.point(index(pixel, k, n, 5), 0))
+                .collect();
+            for a in 0..=m {
+                let (cols, rows) = (1u32 << a, 1u32 << (m - a));
+                let mut boxes = vec![0u32; n as usize];
+                for p in &points {
+                    let (i, j) = (
+                        (p.x * f64::from(cols)) as u32,
+                        (p.y * f64::from(rows)) as u32,
+                    );
+                    boxes[(j * cols + i) as usize] += 1;
+                }
+                assert!(
+                    boxes.iter().all(|&c| c == 1),
+                    "{n} points, {cols} × {rows} boxes, pixel {pixel:?}: {boxes:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn sobol_stratifies_the_pixel_and_the_lens_together_and_padded_halton_does_not() {
+    // The mean of f = [pixel.x + lens.x < 1] over the sample's pixel point and lens point
+    // is 1/2, but f is not a sum of a function of each: its interaction (ANOVA) part has
+    // variance Var f − Var(1/2 − u) − Var(1/2 − v) = 1/4 − 1/12 − 1/12 = 1/12. Halton
+    // stratifies each dimension alone and pairs them by a random shuffle, so that part is
+    // sampled like random points: RMSE ≈ √(1/12)/√n, slope −1/2 on log–log axes. Sobol's
+    // points are one sequence in both pairs of dimensions, stratified together, and the
+    // error on such an edge falls about as n^(−3/4). RMSE over 400 pixels at n = 16 … 256.
+    let error = |sampler: Sampler, n: u32| {
+        let mut sum2 = 0.0;
+        for pixel in 0..400 {
+            let hits = (0..n)
+                .filter(|&k| {
+                    let s = index((pixel, 7), k, n, 2);
+                    sampler.point(s, 0).x + sampler.point(s, 1).x < 1.0
+                })
+                .count();
+            sum2 += (hits as f64 / f64::from(n) - 0.5).powi(2);
+        }
+        (sum2 / 400.0).sqrt()
+    };
+    let fit = |sampler: Sampler| {
+        let points: Vec<(f64, f64)> = [16, 64, 256]
+            .iter()
+            .map(|&n| (f64::from(n), error(sampler, n)))
+            .collect();
+        (slope(&points), points)
+    };
+    let (halton, hp) = fit(Sampler::Halton);
+    let (sobol, sp) = fit(Sampler::Sobol);
+    eprintln!("halton {halton:.3} {hp:?}\nsobol {sobol:.3} {sp:?}");
+    assert!(
+        (-0.65..-0.35).contains(&halton),
+        "padded Halton: slope {halton:.3}, expected about −1/2 {hp:?}"
+    );
+    // At n = 16 the random pairing's RMSE is √(1/12)/4 ≈ 0.072 (±10 % for 400 pixels).
+    assert!((0.062..0.082).contains(&hp[0].1), "{hp:?}");
+    assert!(
+        sobol < -0.65,
+        "Sobol: slope {sobol:.3}, expected below −0.65 {sp:?}"
+    );
 }

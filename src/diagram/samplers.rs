@@ -1,6 +1,6 @@
 //! Chapter 10's diagram, in three parts, all about the probe pixel:
 //!
-//! 1. where each sampler puts the pixel's rays: six squares, one per sampler, each the
+//! 1. where each sampler puts the pixel's rays: seven squares, one per sampler, each the
 //!    pixel with the sampler's first 64 points, and on the sampler the run used the points
 //!    of the rays it really traced for that pixel ([`draw`], below);
 //! 2. the lens, the plane of focus and a bundle of rays through the pixel ([`super::lens`]);
@@ -18,9 +18,9 @@ pub const SIZE: (u32, u32) = (1500, 1240);
 /// Points each sampler's square shows (a sampler's first 64).
 const SHOWN: u32 = 64;
 /// A square's side, in pixels, where the first one's top-left corner is, and the step.
-const SIDE: f32 = 190.0;
+const SIDE: f32 = 170.0;
 const ORIGIN: Vec2 = Vec2::new(40.0, 122.0);
-const STEP: f32 = 240.0;
+const STEP: f32 = 205.0;
 /// Where parts 2 and 3 go: the lens across the figure, the lights below it.
 const LENS: Area = (30.0, 380.0, 1470.0, 712.0);
 const LIGHTS_TOP: f32 = 790.0;
@@ -64,7 +64,7 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
     canvas.into_figure()
 }
 
-/// Part 1: the six squares. Returns how many rays the run traced for the pixel.
+/// Part 1: the seven squares. Returns how many rays the run traced for the pixel.
 fn draw_samplers(canvas: &mut Canvas, d: &Drawing) -> usize {
     let (x, y) = d.probe();
     let used = d.settings.sampling.sampler;

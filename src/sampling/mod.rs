@@ -16,6 +16,7 @@
 //! | `random` | independent random points | `n^(−1/2)` |
 //! | `r2` | Roberts' R2 low-discrepancy sequence ([`crate::camera::sample_offset`], chapter 1's), the same in every pixel | close to `1/n` |
 //! | `halton` | the Halton sequence in bases 2 and 3, shifted by a random offset per pixel (Cranley–Patterson rotation) | close to `1/n` |
+//! | `sobol` | Sobol's sequence, its first eight dimensions (four pairs) taken together, each scrambled per pixel by a nested (Owen) permutation ([`sobol`]) | close to `1/n`, and about `n^(−3/4)` where the pixel, lens and light meet in one edge |
 //!
 //! Every point is a function of the pixel, the sample index, the dimension and the seed
 //! (`--seed`) only, through a hash ([`hash`]): the same command gives the same image,
@@ -24,11 +25,17 @@
 //! and 3), but each dimension deals the `n` points out to the samples in its own order, a
 //! permutation drawn per pixel from the hash ([`shuffle`]), so that where a ray falls in the
 //! pixel does not decide where it falls on the lens or a light; the other samplers take
-//! those dimensions from the hash. (Halton in higher bases instead, a common first choice,
+//! those dimensions from the hash. That stratifies each dimension alone, and pairs them at
+//! random: a pixel whose colour depends on where the ray left the lens *and* where its
+//! shadow ray aimed at the light (a blurred soft shadow) gets no more from them, on that
+//! joint part, than from random points. `sobol` takes its first four dimensions from one
+//! sequence, sample `k` for sample `k`, so they are stratified together too. (Halton in higher bases instead, a common first choice,
 //! puts its first points on a line: in bases 17 and 19, point `k < 17` is `(k/17, k/19)`.
 //! Chapter 10's diagram showed sixteen light samples doing exactly that.)
 
 use glam::DVec2;
+
+pub mod sobol;
 
 pub use crate::random::{concentric_disk, mix, unit};
 
@@ -46,16 +53,18 @@ pub enum Sampler {
     #[default]
     R2,
     Halton,
+    Sobol,
 }
 
 /// Every sampler, in the order `--help` lists them.
-pub const SAMPLERS: [Sampler; 6] = [
+pub const SAMPLERS: [Sampler; 7] = [
     Sampler::Center,
     Sampler::Grid,
     Sampler::Jitter,
     Sampler::Random,
     Sampler::R2,
     Sampler::Halton,
+    Sampler::Sobol,
 ];
 
 /// Which sample of which pixel: what a sampler's points depend on.
@@ -89,6 +98,7 @@ impl Sampler {
             Sampler::Random => "random",
             Sampler::R2 => "r2",
             Sampler::Halton => "halton",
+            Sampler::Sobol => "sobol",
         }
     }
 
@@ -106,6 +116,7 @@ impl Sampler {
             (Sampler::Halton, 0) => rotate(halton_2_3(s.k), s, dim),
             (Sampler::R2, _) => rotate(crate::camera::sample_offset(shuffle(s, dim)), s, dim),
             (Sampler::Halton, _) => rotate(halton_2_3(shuffle(s, dim)), s, dim),
+            (Sampler::Sobol, _) => owen_sobol(s, dim),
             _ => random(),
         }
     }
@@ -141,6 +152,23 @@ pub fn shuffle(s: SampleIndex, dim: u32) -> u32 {
     }
 }
 // ANCHOR_END: shuffle
+
+/// The `sobol` sampler's point: dimensions `2·dim` and `2·dim + 1` of Sobol's sequence,
+/// each scrambled by the pixel's own nested permutation, while the table lasts; past it,
+/// dimensions 0 and 1, with the samples dealt out in the dimension's own order.
+fn owen_sobol(s: SampleIndex, dim: u32) -> DVec2 {
+    // The pixel's own two seeds for the pair: two rounds of the hash where [`hash`] takes
+    // four (the seed and the dimension in one word, then the pixel), since this sampler
+    // asks for a key with every point.
+    let pixel = u64::from(s.pixel.0) << 32 | u64::from(s.pixel.1);
+    let key = mix(pixel ^ mix(s.seed ^ (u64::from(dim) << 32 | 5)));
+    let (p, k) = match dim as usize {
+        p if p < sobol::PAIRS => (p, s.k),
+        _ => (0, shuffle(s, dim)),
+    };
+    let (x, y) = sobol::scrambled_pair(k, p, ((key >> 32) as u32, key as u32));
+    DVec2::new(sobol::fraction(x), sobol::fraction(y))
+}
 
 /// The columns and rows of the grid `n` samples are placed on: `m = ⌈√n⌉` columns and
 /// `⌈n/m⌉` rows (so `n = 2` is two cells side by side, `n = 4` a 2 × 2 grid).
