@@ -23,7 +23,7 @@ fn main() -> ExitCode {
         name: "ch11_card",
         title: "the business card: Kensler's ray tracer from the workbook's parts",
         scenes: &[("card", card)],
-        // No limit on depth, a SAH tree over the 49 spheres, Halton's points, and a round
+        // No limit on depth, a SAH tree over the 49 spheres, Sobol's points, and a round
         // lens of the card's square lens's area, focused where the card's is.
         settings: card::settings(),
         #[rustfmt::skip]

@@ -1,7 +1,7 @@
 //! Chapter 11: how many of the chapter's rays per pixel give the card's own noise. The
 //! faithful card at 64 rays per pixel against a faithful 1024-ray reference, and the
-//! chapter's card (Halton's points) at fewer rays against its own 1024-ray reference: RMSE
-//! in 8-bit levels, and the render's time on one thread (median of three at 128×128, one
+//! chapter's card (Sobol's points, and Halton's) at fewer rays against its own 1024-ray
+//! reference, each reference made with other numbers (seed 1): RMSE in 8-bit levels, and the render's time on one thread (median of three at 128×128, one
 //! run at larger sizes; the references use every core).
 //!
 //!     cargo run --release --example card_equal_noise          # 128×128, about a minute
@@ -12,9 +12,17 @@ use whitted::card;
 use whitted::measure::{Sample, measure_render};
 use whitted::metrics::image_error;
 use whitted::render::{PixelFn, RenderOptions};
+use whitted::sampling::Sampler;
 use whitted::scenes::card::card;
 
-fn render(side: u32, own: Option<PixelFn>, spp: u32, threads: usize, runs: usize) -> Sample {
+fn render(
+    side: u32,
+    own: Option<PixelFn>,
+    (sampler, seed): (Sampler, u64),
+    spp: u32,
+    threads: usize,
+    runs: usize,
+) -> Sample {
     let scene = card().with_bvh(BvhKind::Sah);
     let options = RenderOptions {
         spp,
@@ -22,14 +30,10 @@ fn render(side: u32, own: Option<PixelFn>, spp: u32, threads: usize, runs: usize
         own_pixel: own,
         ..RenderOptions::default()
     };
-    measure_render(
-        card::trace,
-        &scene,
-        &card::settings(),
-        (side, side),
-        runs,
-        &options,
-    )
+    let mut settings = card::settings();
+    settings.sampling.sampler = sampler;
+    settings.sampling.seed = seed;
+    measure_render(card::trace, &scene, &settings, (side, side), runs, &options)
 }
 
 fn main() {
@@ -47,12 +51,14 @@ fn main() {
     };
     let runs = if side <= 128 { 3 } else { 1 };
     let faithful: Option<PixelFn> = Some(card::faithful_pixel);
-    let reference = render(side, None, 1024, 0, 1).image;
-    let faithful_reference = render(side, faithful, 1024, 0, 1).image;
+    // The references draw other numbers (seed 1) than the renders (seed 0): a reference
+    // that shared a render's first samples would agree with it more than chance allows.
+    let reference = render(side, None, (Sampler::Sobol, 1), 1024, 0, 1).image;
+    let faithful_reference = render(side, faithful, (Sampler::Sobol, 1), 1024, 0, 1).image;
     println!("{side}×{side}, one thread, {runs} run(s) each\n");
     println!("| made | rays per pixel (primary) | ms (1 thread) | RMSE | max |");
     println!("|---|---:|---:|---:|---:|");
-    let f = render(side, faithful, 64, 1, runs);
+    let f = render(side, faithful, (Sampler::Sobol, 0), 64, 1, runs);
     let e = image_error(&f.image, &faithful_reference).expect("same size");
     println!(
         "| --faithful | 64 | {:.0} | {:.2} | {} |",
@@ -60,14 +66,17 @@ fn main() {
         e.rmse,
         e.max
     );
-    for spp in [16, 20, 24, 28, 32, 36, 40, 48, 64] {
-        let row = render(side, None, spp, 1, runs);
-        let e = image_error(&row.image, &reference).expect("same size");
-        println!(
-            "| the chapter's (Halton) | {spp} | {:.0} | {:.2} | {} |",
-            row.seconds * 1e3,
-            e.rmse,
-            e.max
-        );
+    for sampler in [Sampler::Sobol, Sampler::Halton] {
+        for spp in [16, 20, 22, 24, 26, 28, 32, 36, 48, 64] {
+            let row = render(side, None, (sampler, 0), spp, 1, runs);
+            let e = image_error(&row.image, &reference).expect("same size");
+            println!(
+                "| the chapter's ({}) | {spp} | {:.0} | {:.2} | {} |",
+                sampler.name(),
+                row.seconds * 1e3,
+                e.rmse,
+                e.max
+            );
+        }
     }
 }

@@ -44,40 +44,55 @@ fn render(s: TraceSettings, own: Option<PixelFn>, spp: u32, threads: usize, runs
 }
 
 fn main() {
-    let halton = settings(Sampler::Halton, Some(BvhKind::Sah));
+    let chapter = settings(Sampler::Sobol, Some(BvhKind::Sah));
     let faithful: Option<PixelFn> = Some(card::faithful_pixel);
-    let reference = render(halton, None, 1024, 0, 1).image;
-    let faithful_reference = render(halton, faithful, 1024, 0, 1).image;
+    // The references draw other numbers (seed 1) than the rows (seed 0): a reference that
+    // shared a row's first samples would agree with it more than chance allows.
+    let seeded = TraceSettings {
+        sampling: whitted::sampling::Sampling {
+            seed: 1,
+            ..chapter.sampling
+        },
+        ..chapter
+    };
+    let reference = render(seeded, None, 1024, 0, 1).image;
+    let faithful_reference = render(seeded, faithful, 1024, 0, 1).image;
     println!("| made | rays per pixel | ms (1 thread) | RMSE | max |");
     println!("|---|---:|---:|---:|---:|");
-    let rows: [(&str, TraceSettings, Option<PixelFn>, &_); 5] = [
+    let rows: [(&str, TraceSettings, Option<PixelFn>, &_); 6] = [
         (
-            "the chapter's: Halton, a SAH tree",
-            halton,
+            "the chapter's: Sobol, a SAH tree",
+            chapter,
             None,
             &reference,
         ),
         (
-            "random points in place of Halton's",
+            "Halton in place of Sobol's",
+            settings(Sampler::Halton, Some(BvhKind::Sah)),
+            None,
+            &reference,
+        ),
+        (
+            "random points in place of Sobol's",
             settings(Sampler::Random, Some(BvhKind::Sah)),
             None,
             &reference,
         ),
         (
-            "R2 in place of Halton's",
+            "R2 in place of Sobol's",
             settings(Sampler::R2, Some(BvhKind::Sah)),
             None,
             &reference,
         ),
         (
             "no tree: every sphere tested",
-            settings(Sampler::Halton, None),
+            settings(Sampler::Sobol, None),
             None,
             &reference,
         ),
         (
             "--faithful (against a faithful reference)",
-            halton,
+            chapter,
             faithful,
             &faithful_reference,
         ),
@@ -95,7 +110,8 @@ fn main() {
     }
     // The random numbers alone: as many as `--faithful` draws at 512×512, four per sample
     // and two per hit (95 160 706, counted once with a counter in `CRand::next_f32`: 14.0
-    // million hits), from C's rand() and from the chapter's Halton points.
+    // million hits), from C's rand() and, half as many points of two numbers, from Sobol's
+    // and Halton's points.
     let draws: u64 = 95_160_706;
     let start = Instant::now();
     let mut g = CRand::new(1);
@@ -104,20 +120,24 @@ fn main() {
         sum += f64::from(g.next_f32());
     }
     let crand = start.elapsed().as_secs_f64();
-    let start = Instant::now();
-    let mut sum2 = 0.0f64;
-    for i in 0..draws / 2 {
-        let s = SampleIndex {
-            pixel: ((i / 64 % 512) as u32, (i / 32768) as u32),
-            k: (i % 64) as u32,
-            n: 64,
-            seed: 0,
-        };
-        sum2 += Sampler::Halton.point(s, 2 + (i % 3) as u32).x;
-    }
-    let halton_time = start.elapsed().as_secs_f64();
+    let points = |sampler: Sampler| {
+        let start = Instant::now();
+        let mut sum = 0.0f64;
+        for i in 0..draws / 2 {
+            let s = SampleIndex {
+                pixel: ((i / 64 % 512) as u32, (i / 32768) as u32),
+                k: (i % 64) as u32,
+                n: 64,
+                seed: 0,
+            };
+            sum += sampler.point(s, 1 + (i % 3) as u32).x;
+        }
+        (start.elapsed().as_secs_f64(), sum)
+    };
+    let (sobol, sum_s) = points(Sampler::Sobol);
+    let (halton, sum_h) = points(Sampler::Halton);
     println!(
-        "\n{draws} numbers: C's rand() {crand:.2} s, Halton's points (two numbers each) \
-         {halton_time:.2} s (sums {sum:.0}, {sum2:.0})"
+        "\n{draws} numbers: C's rand() {crand:.2} s; as points of two: Sobol's {sobol:.2} s, \
+         Halton's {halton:.2} s (sums {sum:.0}, {sum_s:.0}, {sum_h:.0})"
     );
 }

@@ -37,15 +37,16 @@ use crate::tracer::{MAX_DEPTH, TraceFn, TraceSettings, Tracer};
 pub const CARD_T_MIN: f32 = 0.01;
 
 /// Chapter 11's settings: no limit on depth (the card has none; its deepest path is 14
-/// bounces, and 1000 stands for none), its 49 spheres in chapter 8's SAH tree, Halton's
-/// points, and a round lens of the card's square lens's area (`2 · 0.198 / √π` across),
+/// bounces, and 1000 stands for none), its 49 spheres in chapter 8's SAH tree, Sobol's
+/// points (the pixel, the lens and the first two hits' light points stratified together),
+/// and a round lens of the card's square lens's area (`2 · 0.198 / √π` across),
 /// focused where the card's is.
 pub fn settings() -> TraceSettings {
     TraceSettings {
         max_depth: MAX_DEPTH,
         bvh: Some(BvhKind::Sah),
         sampling: Sampling {
-            sampler: Sampler::Halton,
+            sampler: Sampler::Sobol,
             seed: 0,
             lens: Lens {
                 aperture: 2.0 * LENS_SIDE / std::f32::consts::PI.sqrt(),
@@ -173,7 +174,9 @@ pub fn display_to_linear(c: Vec3) -> Vec3 {
 /// card writes it, `13 + 3.5·Σ colour` over 64 samples (`224/n` each for `n`), cut to a
 /// byte by dropping all but its low 8 bits, as C's `(int)` and `%c` do: past 255 it wraps.
 /// One generator per pixel, seeded by its index, so that any number of threads gives the
-/// same bytes (the card runs one through the whole image).
+/// same bytes (the card runs one through the whole image). A render whose sampling seed is
+/// not 0 (a reference that must not share the card's numbers; the command line takes no
+/// `--seed` with `--faithful`) seeds each pixel's generator from a hash of both instead.
 pub fn faithful_pixel(
     tracer: &mut Tracer,
     camera: &Camera,
@@ -181,7 +184,11 @@ pub fn faithful_pixel(
     (x, y): (u32, u32),
     spp: u32,
 ) -> Vec3 {
-    let mut rand = CRand::new(y * camera.width + x + 1);
+    let index = y * camera.width + x + 1;
+    let mut rand = match tracer.settings.sampling.seed {
+        0 => CRand::new(index),
+        seed => CRand::new(crate::random::mix(seed ^ u64::from(index) << 32) as u32),
+    };
     tracer.settings.offset = OffsetPolicy::FixedTMin(CARD_T_MIN);
     let mut sum = Vec3::splat(13.0);
     for k in 0..spp {
