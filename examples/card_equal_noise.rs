@@ -1,8 +1,9 @@
 //! Chapter 11: how many of the chapter's rays per pixel give the card's own noise. The
 //! faithful card at 64 rays per pixel against a faithful 1024-ray reference, and the
 //! chapter's card (Sobol's points, and Halton's) at fewer rays against its own 1024-ray
-//! reference, each reference made with other numbers (seed 1): RMSE in 8-bit levels, and the render's time on one thread (median of three at 128×128, one
-//! run at larger sizes; the references use every core).
+//! reference, each reference made with other numbers (seed 1): RMSE in 8-bit levels, and
+//! the render's time on one thread (median of three at 128×128, one run at larger sizes;
+//! the references use every core).
 //!
 //!     cargo run --release --example card_equal_noise          # 128×128, about a minute
 //!     cargo run --release --example card_equal_noise -- 512   # the card's size, minutes

@@ -13,7 +13,7 @@ use whitted::measure::{Sample, measure_render};
 use whitted::metrics::image_error;
 use whitted::random::CRand;
 use whitted::render::{PixelFn, RenderOptions};
-use whitted::sampling::{SampleIndex, Sampler};
+use whitted::sampling::{SampleIndex, Sampler, Sampling};
 use whitted::scenes::card::card;
 use whitted::tracer::TraceSettings;
 
@@ -49,7 +49,7 @@ fn main() {
     // The references draw other numbers (seed 1) than the rows (seed 0): a reference that
     // shared a row's first samples would agree with it more than chance allows.
     let seeded = TraceSettings {
-        sampling: whitted::sampling::Sampling {
+        sampling: Sampling {
             seed: 1,
             ..chapter.sampling
         },

@@ -744,7 +744,8 @@ fn the_scramble_keeps_every_half_quarter_and_eighth_together() {
         assert!(seen.insert(nested_scramble(top << 16 | 0x5a5a, seed)));
     }
     // Each bit of a scrambled number is 1 about half the time over the seeds: the top bit
-    // of the scrambled 0 over 4000 seeds has mean 1/2 and standard error 1/√16000 ≈ 0.008.
+    // of the scrambled 0 over 4000 seeds is 1 in 2000 ± √(4000/4) ≈ 32 of them; 1800 to
+    // 2200 is six of those either side.
     let ones = (0..4000)
         .filter(|_| nested_scramble(0, next()) >> 31 == 1)
         .count();
@@ -819,7 +820,8 @@ fn sobol_stratifies_the_pixel_and_the_lens_together_and_padded_halton_does_not()
         (-0.65..-0.35).contains(&halton),
         "padded Halton: slope {halton:.3}, expected about −1/2 {hp:?}"
     );
-    // At n = 16 the random pairing's RMSE is √(1/12)/4 ≈ 0.072 (±10 % for 400 pixels).
+    // At n = 16 the random pairing's RMSE is √(1/12)/4 ≈ 0.072. An RMSE over 400 pixels
+    // is good to about 1/√(2·400) ≈ 3.5 %, so 0.062 to 0.082 (±14 %) is four of those.
     assert!((0.062..0.082).contains(&hp[0].1), "{hp:?}");
     assert!(
         sobol < -0.65,

@@ -28,10 +28,11 @@
 //! those dimensions from the hash. That stratifies each dimension alone, and pairs them at
 //! random: a pixel whose colour depends on where the ray left the lens *and* where its
 //! shadow ray aimed at the light (a blurred soft shadow) gets no more from them, on that
-//! joint part, than from random points. `sobol` takes its first four dimensions from one
-//! sequence, sample `k` for sample `k`, so they are stratified together too. (Halton in higher bases instead, a common first choice,
-//! puts its first points on a line: in bases 17 and 19, point `k < 17` is `(k/17, k/19)`.
-//! Chapter 10's diagram showed sixteen light samples doing exactly that.)
+//! joint part, than from random points. `sobol` takes its first four dimensions (eight
+//! coordinates) from one sequence, sample `k` for sample `k`, so they are stratified
+//! together too. (Halton in higher bases instead, a common first choice, puts its first
+//! points on a line: in bases 17 and 19, point `k < 17` is `(k/17, k/19)`. Chapter 10's
+//! diagram showed sixteen light samples doing exactly that.)
 
 use glam::DVec2;
 
@@ -160,8 +161,7 @@ fn owen_sobol(s: SampleIndex, dim: u32) -> DVec2 {
     // The pixel's own two seeds for the pair: two rounds of the hash where [`hash`] takes
     // four (the seed and the dimension in one word, then the pixel), since this sampler
     // asks for a key with every point.
-    let pixel = u64::from(s.pixel.0) << 32 | u64::from(s.pixel.1);
-    let key = mix(pixel ^ mix(s.seed ^ (u64::from(dim) << 32 | 5)));
+    let key = mix(pixel_word(s) ^ mix(s.seed ^ (u64::from(dim) << 32 | 5)));
     let (p, k) = match dim as usize {
         p if p < sobol::PAIRS => (p, s.k),
         _ => (0, shuffle(s, dim)),
@@ -237,12 +237,17 @@ pub fn pair(h: u64) -> DVec2 {
 /// of the output bits.
 pub fn hash(s: SampleIndex, dim: u32, lane: u32) -> u64 {
     let words = [
-        u64::from(s.pixel.0) << 32 | u64::from(s.pixel.1),
+        pixel_word(s),
         u64::from(s.k) << 32 | u64::from(s.n),
         s.seed,
         u64::from(dim) << 32 | u64::from(lane),
     ];
     words.iter().fold(0x5EED_0FC0_FFEE, |h, &w| mix(h ^ w))
+}
+
+/// The pixel's two coordinates in one word, as the hashes take them.
+fn pixel_word(s: SampleIndex) -> u64 {
+    u64::from(s.pixel.0) << 32 | u64::from(s.pixel.1)
 }
 
 /// How the primary rays of a render are placed: the sampler, its seed, and the lens

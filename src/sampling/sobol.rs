@@ -8,9 +8,9 @@
 //! "Constructing Sobol sequences with better two-dimensional projections", SIAM J. Sci.
 //! Comput. 30, 2008, whose first dimensions are written out below). What that buys: any
 //! `2^m` consecutive points from a multiple of `2^m` are a net, stratified at once in the
-//! first dimensions together, not only pair by pair. In dimensions 0 and 1 every one of
-//! the `2^m` boxes of area `2^(−m)` of every shape (`2^a × 2^b` with `a + b = m`, from a
-//! row of strips to a column of them) holds exactly one point.
+//! first dimensions together, not only pair by pair. In dimensions 0 and 1 each box of a
+//! grid of `2^a × 2^b` boxes with `a + b = m` (every shape of area `2^(−m)`, from a row of
+//! strips to a column of them) holds exactly one of the first `2^m` points.
 //!
 //! The same points in every pixel would make the same pattern of error in every pixel, so
 //! each pixel's are scrambled, dimension by dimension, by a *nested* permutation (Owen's
