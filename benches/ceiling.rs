@@ -205,8 +205,8 @@ fn lean_plane(p: &LeanPlane, ray: &Ray, range: TRange) -> f32 {
 impl<const STEP: u8> Lean<'_, STEP> {
     fn new(scene: &Scene, settings: TraceSettings) -> Lean<'_, STEP> {
         let (mut spheres, mut planes) = (Vec::new(), Vec::new());
-        for (object, o) in scene.objects.iter().enumerate() {
-            match o.shape {
+        for (object, o) in scene.objects().iter().enumerate() {
+            match *o.shape() {
                 Shape::Sphere(shape) => spheres.push(LeanSphere {
                     shape,
                     r2: shape.radius() * shape.radius(),
@@ -316,7 +316,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
             return self.scene.hit_on(ray, object, t);
         }
         let point = ray.at(t);
-        let normal = match self.scene.objects[object].shape {
+        let normal = match self.scene.objects()[object].shape() {
             Shape::Sphere(s) => (point - s.center()) / s.radius(),
             Shape::Plane(p) => p.normal(),
             Shape::Triangle(t) => t.normal(),
@@ -340,7 +340,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
         let Some(hit) = self.closest(ray, range) else {
             return scene.sky.color(ray.dir);
         };
-        let m = &scene.objects[hit.object].material;
+        let m = &scene.objects()[hit.object].material;
         let n = hit.facing_normal();
         let albedo = m.color_at(hit.point);
         let mut color = m.ambient * albedo * scene.ambient;
@@ -527,7 +527,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
                 continue;
             };
             let hit = self.hit_record(&r.rays[i], object, t);
-            let m = &scene.objects[object].material;
+            let m = &scene.objects()[object].material;
             albedo[i] = m.color_at(hit.point);
             color[i] = m.ambient * albedo[i] * scene.ambient;
             hits[i] = Some(hit);
@@ -545,7 +545,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
             let blocked = self.blocked4(&shadow);
             for i in 0..4 {
                 if let (Some(hit), true, false) = (&hits[i], shadow.active[i], blocked.test(i)) {
-                    let m = &scene.objects[hit.object].material;
+                    let m = &scene.objects()[hit.object].material;
                     let (n, view) = (hit.facing_normal(), -r.rays[i].dir);
                     color[i] += lit(m, albedo[i], (n, to_light[i], view), light.color());
                 }
@@ -557,7 +557,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
         let mut split = [[(Vec3::ZERO, None); 2]; 4];
         for i in 0..4 {
             if let Some(hit) = &hits[i] {
-                let m = &scene.objects[hit.object].material;
+                let m = &scene.objects()[hit.object].material;
                 split[i] = children(m, &r.rays[i], hit, &self.settings);
             }
         }

@@ -44,7 +44,7 @@ fn main() {
             }
             // The tree's own build time (the scene's copy is not part of it).
             let scene = base.clone().with_bvh(*kind);
-            let tree = scene.bvh.as_ref().expect("with_bvh builds one");
+            let tree = scene.tree().expect("with_bvh builds one");
             let (build_s, nodes) = (tree.build_seconds, tree.node_count());
             let settings = TraceSettings {
                 max_depth: 6,

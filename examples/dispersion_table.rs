@@ -3,7 +3,6 @@
 //! each in air, as the Markdown table docs/ch09_dispersion.md shows.
 
 use whitted::dispersion::{LINE_C, LINE_D, LINE_F, MEDIA};
-use whitted::refraction::index::AIR;
 use whitted::scenes::dispersion::minimum_deviation;
 
 fn main() {
@@ -13,7 +12,8 @@ fn main() {
     println!("|---|---|---:|---:|---:|---:|---:|---:|");
     for m in MEDIA {
         let (f, d, c) = (m.index(LINE_F), m.index(LINE_D), m.index(LINE_C));
-        let delta = minimum_deviation(60f32.to_radians(), d / AIR);
+        // The catalogue's index is already relative to the air around the prism.
+        let delta = minimum_deviation(60f32.to_radians(), d);
         let delta = if delta.is_finite() {
             format!("{:.2}°", delta.to_degrees())
         } else {

@@ -81,7 +81,7 @@ fn main() {
         let part = match scene.closest_hit(&ray, TRange::FORWARD) {
             Some(h) => names
                 .iter()
-                .position(|n| *n == scene.objects[h.object].name)
+                .position(|n| *n == scene.objects()[h.object].name)
                 .unwrap_or(3),
             None => 3,
         };

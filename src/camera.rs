@@ -93,23 +93,65 @@ impl std::fmt::Display for CameraError {
 
 impl std::error::Error for CameraError {}
 
-/// A camera ready to spawn primary rays for an image of `width × height` pixels.
+/// A camera ready to spawn primary rays for an image of `width × height` pixels. Its
+/// fields are private: the basis is orthonormal and `half_width` is `half_height` times
+/// the image's aspect, as [`Camera::new`] made them, and a changed field would undo that
+/// (a new `width` with the old aspect stretches the picture). Make a new camera instead.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
-    pub position: Vec3,
+    position: Vec3,
     /// Forward (unit).
-    pub w: Vec3,
+    w: Vec3,
     /// Right (unit).
-    pub u: Vec3,
+    u: Vec3,
     /// Up (unit, perpendicular to `u` and `w`).
-    pub v: Vec3,
+    v: Vec3,
     /// Half height of the image plane at distance 1: `tan(vfov / 2)`.
-    pub half_height: f32,
+    half_height: f32,
     /// Half width of the image plane at distance 1: `half_height · width / height`.
-    pub half_width: f32,
-    pub width: u32,
-    pub height: u32,
-    pub vfov_degrees: f32,
+    half_width: f32,
+    width: u32,
+    height: u32,
+    vfov_degrees: f32,
+}
+
+impl Camera {
+    /// Where the eye is.
+    pub fn position(&self) -> Vec3 {
+        self.position
+    }
+    /// Forward (unit).
+    pub fn w(&self) -> Vec3 {
+        self.w
+    }
+    /// Right (unit).
+    pub fn u(&self) -> Vec3 {
+        self.u
+    }
+    /// Up (unit, perpendicular to `u` and `w`).
+    pub fn v(&self) -> Vec3 {
+        self.v
+    }
+    /// Half height of the image plane at distance 1: `tan(vfov / 2)`.
+    pub fn half_height(&self) -> f32 {
+        self.half_height
+    }
+    /// Half width of the image plane at distance 1: `half_height · width / height`.
+    pub fn half_width(&self) -> f32 {
+        self.half_width
+    }
+    /// The image's width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+    /// The image's height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+    /// The vertical field of view, in degrees.
+    pub fn vfov_degrees(&self) -> f32 {
+        self.vfov_degrees
+    }
 }
 
 /// How far `w × up` may shrink (relative to `|up|`) before `up` counts as parallel: below

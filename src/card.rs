@@ -105,7 +105,7 @@ impl Tracer<'_> {
             specular: Vec3::splat(highlight),
             shadowed,
         });
-        if let Shape::Plane(_) = self.scene.objects[hit.object].shape {
+        if let Shape::Plane(_) = self.scene.objects()[hit.object].shape() {
             // The floor: its checker, dimly lit.
             return checker(hit.point) * (0.2 * b + 0.1);
         }
@@ -132,7 +132,7 @@ impl Tracer<'_> {
         let mut range = range;
         loop {
             let hit = self.scene.closest_hit(ray, range)?;
-            let sphere = matches!(self.scene.objects[hit.object].shape, Shape::Sphere(_));
+            let sphere = matches!(self.scene.objects()[hit.object].shape(), Shape::Sphere(_));
             let inside_sphere = !hit.front_face && sphere;
             if !inside_sphere {
                 return Some(hit);
@@ -184,7 +184,7 @@ pub fn faithful_pixel(
     (x, y): (u32, u32),
     spp: u32,
 ) -> Vec3 {
-    let index = y * camera.width + x + 1;
+    let index = y * camera.width() + x + 1;
     let mut rand = match tracer.settings.sampling.seed {
         0 => CRand::new(index),
         seed => CRand::new(crate::random::mix(seed ^ u64::from(index) << 32) as u32),
@@ -221,7 +221,7 @@ pub fn card_ray(camera: &Camera, (x, y): (u32, u32), in_pixel: (f32, f32), lens:
     let focus = camera.on_plane_of_focus(&pinhole, FOCUS);
     // The card's a points left (−u) and b up (v).
     let (s, t) = ((lens.x - 0.5) as f32, (lens.y - 0.5) as f32);
-    let origin = camera.position + LENS_SIDE * (-s * camera.u + t * camera.v);
+    let origin = camera.position() + LENS_SIDE * (-s * camera.u() + t * camera.v());
     Ray {
         origin,
         dir: (focus - origin).normalize(),

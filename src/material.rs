@@ -113,10 +113,13 @@ impl Material {
 
     /// A clear dielectric of `medium`, whose index depends on the wavelength (chapter 9): as
     /// [`Material::dielectric`] with the medium's index at the d line (587.6 nm), which is
-    /// what it refracts with when dispersion is off.
+    /// what it refracts with when dispersion is off. A catalogue's index is relative to
+    /// the air around the glass ([`crate::dispersion`], "Relative to air"), so the index
+    /// outside is 1: air counted again as [`index::AIR`] would divide by air twice.
     pub fn dispersive(medium: &'static Medium) -> Material {
         Material {
             medium: Some(medium),
+            outside_ior: index::VACUUM,
             ..Material::dielectric(medium.index(LINE_D))
         }
     }

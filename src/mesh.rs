@@ -20,17 +20,79 @@ use std::fmt::Write as _;
 use glam::Vec3;
 
 /// Corner positions and triangles (indices into `positions`), and optionally a normal at
-/// each corner (empty: flat triangles).
-#[derive(Clone, Debug, Default, PartialEq)]
+/// each corner (empty: flat triangles). The fields are private, so that every corner index
+/// names a position: [`Mesh::new`] checks it (and that the positions are finite), the
+/// generators below build it so, and nothing can change it after. Whether each triangle
+/// is one the tracer can use (finite, with an area, after any [`Mesh::transformed`]) is
+/// checked where the mesh becomes triangles, by [`crate::scene::Scene::with_mesh`].
+#[derive(Clone, Debug)]
 pub struct Mesh {
-    pub positions: Vec<Vec3>,
-    pub triangles: Vec<[u32; 3]>,
+    positions: Vec<Vec3>,
+    triangles: Vec<[u32; 3]>,
     /// One per position, or none. Smooth triangles shade with them
     /// ([`crate::intersection::Triangle::smooth`]).
-    pub normals: Vec<Vec3>,
+    normals: Vec<Vec3>,
+    /// For a mesh read from OBJ text, the line of the `f` each triangle came from (for the
+    /// reason a triangle is refused); empty for a mesh built in code.
+    lines: Vec<usize>,
+}
+
+/// Two meshes are equal when their positions, triangles and normals are (where a triangle
+/// was read from is not part of the mesh).
+impl PartialEq for Mesh {
+    fn eq(&self, other: &Mesh) -> bool {
+        (&self.positions, &self.triangles, &self.normals)
+            == (&other.positions, &other.triangles, &other.normals)
+    }
 }
 
 impl Mesh {
+    /// The mesh with these corner positions and triangles (three indices into `positions`
+    /// each, anticlockwise seen from outside), or the reason it cannot be one: a position
+    /// that is not finite, or a corner index past the last position. Whether each triangle
+    /// has an area is for [`crate::scene::Scene::with_mesh`] to say, since scaling a mesh
+    /// can change it.
+    pub fn new(positions: Vec<Vec3>, triangles: Vec<[u32; 3]>) -> Result<Mesh, String> {
+        if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
+            return Err(format!("position {i} ({}) is not finite", positions[i]));
+        }
+        let count = positions.len();
+        for (i, t) in triangles.iter().enumerate() {
+            if let Some(&k) = t.iter().find(|&&k| k as usize >= count) {
+                return Err(format!(
+                    "triangle {i} names corner {k}, but the mesh has {count} positions (0 to {})",
+                    count.saturating_sub(1)
+                ));
+            }
+        }
+        Ok(Mesh {
+            positions,
+            triangles,
+            normals: Vec::new(),
+            lines: Vec::new(),
+        })
+    }
+
+    /// The corner positions.
+    pub fn positions(&self) -> &[Vec3] {
+        &self.positions
+    }
+
+    /// The triangles, three indices into [`Mesh::positions`] each.
+    pub fn triangles(&self) -> &[[u32; 3]] {
+        &self.triangles
+    }
+
+    /// The normals at the corners, one per position, or none (flat triangles).
+    pub fn normals(&self) -> &[Vec3] {
+        &self.normals
+    }
+
+    /// For a mesh read from a file, the line of the face triangle `i` came from.
+    pub fn line_of(&self, i: usize) -> Option<usize> {
+        self.lines.get(i).copied()
+    }
+
     /// The three corners of triangle `i`.
     pub fn corners(&self, i: usize) -> [Vec3; 3] {
         self.triangles[i].map(|k| self.positions[k as usize])
@@ -39,16 +101,38 @@ impl Mesh {
     /// The same mesh with a normal at each corner: the sum of the normals of the triangles
     /// around it, each weighted by its area (the cross product's length), made unit length.
     /// Shaded with them, a mesh of flat triangles looks like the smooth surface it stands for.
+    /// The sums are taken in `f32`, or in `f64` where an `f32` sum would over- or underflow
+    /// (a mesh far larger or smaller than a unit): every corner of a triangle with an area
+    /// then gets a unit normal, at any scale `f32` holds.
     pub fn with_smooth_normals(mut self) -> Mesh {
         let mut sums = vec![Vec3::ZERO; self.positions.len()];
+        let mut used = vec![false; self.positions.len()];
         for t in &self.triangles {
             let [a, b, c] = t.map(|k| self.positions[k as usize]);
             let area_normal = (b - a).cross(c - a);
             for &k in t {
                 sums[k as usize] += area_normal;
+                used[k as usize] = true;
             }
         }
-        self.normals = sums.into_iter().map(|n| n.normalize_or_zero()).collect();
+        let normal_f32 =
+            |n: &Vec3| (f32::MIN_POSITIVE..f32::INFINITY).contains(&n.length_squared());
+        if sums.iter().zip(&used).all(|(n, &u)| !u || normal_f32(n)) {
+            self.normals = sums.into_iter().map(|n| n.normalize_or_zero()).collect();
+            return self;
+        }
+        let mut wide = vec![glam::DVec3::ZERO; self.positions.len()];
+        for t in &self.triangles {
+            let [a, b, c] = t.map(|k| self.positions[k as usize].as_dvec3());
+            let area_normal = (b - a).cross(c - a);
+            for &k in t {
+                wide[k as usize] += area_normal;
+            }
+        }
+        self.normals = wide
+            .into_iter()
+            .map(|n| n.normalize_or_zero().as_vec3())
+            .collect();
         self
     }
 
@@ -56,6 +140,23 @@ impl Mesh {
     pub fn corner_normals(&self, i: usize) -> Option<[Vec3; 3]> {
         (self.normals.len() == self.positions.len())
             .then(|| self.triangles[i].map(|k| self.normals[k as usize]))
+    }
+
+    /// A mesh the generators below build, whose indices are right by construction (checked
+    /// in debug builds).
+    fn built(positions: Vec<Vec3>, triangles: Vec<[u32; 3]>) -> Mesh {
+        debug_assert!(
+            triangles
+                .iter()
+                .flatten()
+                .all(|&k| (k as usize) < positions.len())
+        );
+        Mesh {
+            positions,
+            triangles,
+            normals: Vec::new(),
+            lines: Vec::new(),
+        }
     }
 
     /// The mesh scaled about the origin by `scale`, then moved by `offset`.
@@ -85,12 +186,12 @@ impl Mesh {
             (-g, 0.0, -1.0),
             (-g, 0.0, 1.0),
         ];
-        let mut mesh = Mesh {
-            positions: positions
+        let mut mesh = Mesh::built(
+            positions
                 .iter()
                 .map(|&(x, y, z)| Vec3::new(x, y, z).normalize())
                 .collect(),
-            triangles: vec![
+            vec![
                 [0, 11, 5],
                 [0, 5, 1],
                 [0, 1, 7],
@@ -112,8 +213,7 @@ impl Mesh {
                 [8, 6, 7],
                 [9, 8, 1],
             ],
-            normals: Vec::new(),
-        };
+        );
         for _ in 0..subdivisions {
             mesh = mesh.subdivided();
         }
@@ -137,11 +237,7 @@ impl Mesh {
             let (ab, bc, ca) = (mid(a, b), mid(b, c), mid(c, a));
             triangles.extend([[a, ab, ca], [b, bc, ab], [c, ca, bc], [ab, bc, ca]]);
         }
-        Mesh {
-            positions,
-            triangles,
-            normals: Vec::new(),
-        }
+        Mesh::built(positions, triangles)
     }
 
     /// A torus about the y axis: the tube of radius `minor` around the circle of radius
@@ -158,11 +254,7 @@ impl Mesh {
             }
         }
         let at = |i: u32, j: u32| (i % around) * tube + (j % tube);
-        Mesh {
-            positions,
-            triangles: quads(around, tube, at, false),
-            normals: Vec::new(),
-        }
+        Mesh::built(positions, quads(around, tube, at, false))
     }
 
     /// A prism: the triangle with corners `section` (x, z) extruded along y from `bottom` to
@@ -186,11 +278,13 @@ impl Mesh {
                 t.swap(1, 2);
             }
         }
-        Mesh {
-            positions,
-            triangles,
-            normals: Vec::new(),
-        }
+        Mesh::built(positions, triangles)
+    }
+
+    /// The quadrilateral with these corners, in order round it: two triangles, `0 1 2` and
+    /// `0 2 3`, anticlockwise seen from the side it faces.
+    pub fn quad(corners: [Vec3; 4]) -> Mesh {
+        Mesh::built(corners.to_vec(), vec![[0, 1, 2], [0, 2, 3]])
     }
 
     /// A heightfield over the square `[−1, 1]²` in x and z, `n × n` cells, with height
@@ -207,11 +301,7 @@ impl Mesh {
             }
         }
         let at = |i: u32, j: u32| i * (n + 1) + j;
-        Mesh {
-            positions,
-            triangles: quads(n, n, at, true),
-            normals: Vec::new(),
-        }
+        Mesh::built(positions, quads(n, n, at, true))
     }
 
     /// The mesh as OBJ text (positions written exactly: reading it back gives the same
@@ -240,7 +330,7 @@ impl Mesh {
     /// Parses OBJ text (see the module's introduction); the error starts with the line
     /// number.
     pub fn parse_obj(text: &str) -> Result<Mesh, String> {
-        let mut mesh = Mesh::default();
+        let mut mesh = Mesh::built(Vec::new(), Vec::new());
         let mut faces: Vec<(usize, Vec<i64>, i64)> = Vec::new();
         for (n, line) in text.lines().enumerate() {
             let n = n + 1;
@@ -284,8 +374,14 @@ impl Mesh {
             };
             let first = index(corners[0])?;
             for pair in corners[1..].windows(2) {
-                mesh.triangles
-                    .push([first, index(pair[0])?, index(pair[1])?]);
+                let t = [first, index(pair[0])?, index(pair[1])?];
+                // A triangle the tracer cannot use is refused here, where its line is known.
+                let [a, b, c] = t.map(|k| mesh.positions[k as usize]);
+                if let Err(e) = crate::intersection::Triangle::new(a, b, c) {
+                    return Err(format!("{n}: {e} (vertices {})", corners_named(&t)));
+                }
+                mesh.triangles.push(t);
+                mesh.lines.push(n);
             }
         }
         if mesh.triangles.is_empty() {
@@ -293,6 +389,11 @@ impl Mesh {
         }
         Ok(mesh)
     }
+}
+
+/// A triangle's corners as the file numbers them (from 1).
+fn corners_named(t: &[u32; 3]) -> String {
+    format!("{}, {}, {}", t[0] + 1, t[1] + 1, t[2] + 1)
 }
 
 /// Two triangles for each of the `rows × cols` quads of a grid whose corner `(i, j)` is

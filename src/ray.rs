@@ -31,6 +31,9 @@ pub enum GeometryError {
     RadiusBelowSpacing { radius: f32, spacing: f32 },
     /// A triangle's corners are on one line (or one point): it has no area and no normal.
     NoArea,
+    /// A triangle's corners are finite but an edge between them is not: `f32` cannot hold
+    /// the difference of two corners (near ±3.4e38).
+    EdgeTooLong,
 }
 
 impl std::fmt::Display for GeometryError {
@@ -46,6 +49,10 @@ impl std::fmt::Display for GeometryError {
                 "the radius {r} is not a positive number whose square f32 can hold (1.1e-19 to 1.8e19)"
             ),
             GeometryError::NoArea => write!(f, "the triangle's corners are on one line"),
+            GeometryError::EdgeTooLong => write!(
+                f,
+                "an edge of the triangle is longer than f32 can hold (about 3.4e38)"
+            ),
             GeometryError::RadiusBelowSpacing { radius, spacing } => write!(
                 f,
                 "the radius {radius} is below the spacing of f32 numbers at the centre ({spacing}): \

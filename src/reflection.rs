@@ -139,7 +139,7 @@ impl Tracer<'_> {
     /// also works out the refracted ray it gives no weight, so that it is traced.
     #[inline]
     pub(crate) fn split(&self, hit: &Hit, d: Vec3, wavelength: Option<f32>) -> Split {
-        let m = &self.scene.objects[hit.object].material;
+        let m = &self.scene.objects()[hit.object].material;
         let at_wavelength;
         let m = match (wavelength, m.medium) {
             (Some(lambda), Some(medium)) => {
@@ -167,7 +167,7 @@ impl Tracer<'_> {
     pub fn disperses(&self, hit: &Hit, branch: Branch) -> bool {
         self.settings.dispersion != Dispersion::Off
             && branch.wavelength.is_none()
-            && self.scene.objects[hit.object].material.medium.is_some()
+            && self.scene.objects()[hit.object].material.medium.is_some()
     }
 
     // ANCHOR: trace_dispersed

@@ -117,12 +117,12 @@ pub fn compute_image(
 ) -> Render {
     let start = Instant::now();
     let spp = options.spp.max(1);
-    let mut image = Image::new(camera.width, camera.height, options.pixel_stats);
+    let mut image = Image::new(camera.width(), camera.height(), options.pixel_stats);
     let rows = in_parallel(options.threads, image.rows(), |y, mut row| {
         let mut tally = RowTally::new(tracer, &options.probes, y);
         // Chapter 10's adaptive sampling: the corners the pixel to the left traced.
         let mut left = None;
-        for x in 0..camera.width {
+        for x in 0..camera.width() {
             // The row's tracer, or for a probe pixel one that logs every ray.
             let pixel = tally.start_pixel(x);
             let color = match (&options.adaptive, options.own_pixel) {

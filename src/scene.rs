@@ -18,20 +18,28 @@ impl AsRef<Shape> for Object {
     }
 }
 
-/// One thing in the scene.
+/// One thing in the scene: made by [`Scene::with`]. Its name and material may be changed
+/// ([`Scene::objects_mut`]; [`Scene::check`] checks the materials again); its shape is
+/// private, since a tree built over the scene holds the shapes' boxes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Object {
     /// Shown by `--explain` and in the diagrams.
     pub name: String,
-    pub shape: Shape,
+    shape: Shape,
     pub material: Material,
+}
+
+impl Object {
+    /// Its shape.
+    pub fn shape(&self) -> &Shape {
+        &self.shape
+    }
 }
 
 /// A scene: its objects, what a ray that hits nothing sees, and where the camera stands.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     pub camera: CameraSettings,
-    pub objects: Vec<Object>,
     pub lights: Vec<Light>,
     /// Linear RGB of the ambient light, the stand-in for light bounced around the scene.
     pub ambient: Vec3,
@@ -44,11 +52,15 @@ pub struct Scene {
     /// column (for a scene whose story is vertical, like looking up through water).
     pub diagram_cut: DiagramCut,
     /// What [`Scene::with`] and [`Scene::with_light`] refused, with the reasons; the runner
-    /// will not render a scene that refused anything ([`Scene::check`]).
-    pub refused: Vec<String>,
+    /// will not render a scene that refused anything ([`Scene::check`]). Private, so that
+    /// no refusal can be forgotten.
+    refused: Vec<String>,
     /// Chapter 8: a tree over the objects ([`Scene::with_bvh`]); `None` tests every
-    /// object, as chapters 1–7 do. Adding an object drops it (it would be out of date).
-    pub bvh: Option<Bvh>,
+    /// object, as chapters 1–7 do. Private with the objects, so that the tree is always
+    /// the tree of these shapes: whatever adds or removes an object drops it.
+    bvh: Option<Bvh>,
+    /// Private: see [`Object`].
+    objects: Vec<Object>,
 }
 
 /// See [`Scene::diagram_cut`].
@@ -183,6 +195,7 @@ impl Scene {
     // ANCHOR: closest_hit
     /// The closest hit of `ray` among all objects, with `t` in `range`.
     pub fn closest_hit(&self, ray: &Ray, range: TRange) -> Option<Hit> {
+        debug_assert_unit(ray);
         if let Some(bvh) = self.tree() {
             // Chapter 8: the tree finds the same hit, testing fewer objects.
             let (object, t) = bvh.closest(&self.objects, ray, range, self.sphere_formula)?;
@@ -208,6 +221,7 @@ impl Scene {
     /// that something is in the way (shadow rays). It stops at the first object that reports
     /// a hit, and returns that object's index and the hit's `t`.
     pub fn any_hit(&self, ray: &Ray, range: TRange) -> Option<(usize, f32)> {
+        debug_assert_unit(ray);
         if let Some(bvh) = self.tree() {
             return bvh.any(&self.objects, ray, range, self.sphere_formula);
         }
@@ -220,23 +234,43 @@ impl Scene {
     // ANCHOR_END: any_hit
 
     /// Adds each triangle of `mesh` as an object named `name` (chapter 8), smooth when the
-    /// mesh has normals at its corners. A triangle with
-    /// no area (its corners on a line, common in files) is left out and counted in the
-    /// returned number; one with a corner that is not finite is refused like any shape.
-    pub fn with_mesh(mut self, name: &str, mesh: &Mesh, material: Material) -> (Scene, usize) {
-        let mut no_area = 0;
-        for i in 0..mesh.triangles.len() {
+    /// mesh has normals at its corners. The mesh comes whole or not at all: if any
+    /// triangle is one the tracer cannot use (a corner not finite, no area, an edge too
+    /// long), or the mesh has none, nothing of it is added and the reason, naming the
+    /// triangle (and its line, for a mesh read from a file), is kept in [`Scene::refused`].
+    pub fn with_mesh(mut self, name: &str, mesh: &Mesh, material: Material) -> Scene {
+        if mesh.triangles().is_empty() {
+            self.refused
+                .push(format!("mesh \"{name}\": it has no triangles"));
+            return self;
+        }
+        if let Err(e) = material.check() {
+            self.refused.push(format!("mesh \"{name}\": {e}"));
+            return self;
+        }
+        let mut shapes = Vec::with_capacity(mesh.triangles().len());
+        for i in 0..mesh.triangles().len() {
             let [a, b, c] = mesh.corners(i);
             let shape = match mesh.corner_normals(i) {
                 Some(n) => Triangle::smooth([a, b, c], n).map(Shape::Triangle),
                 None => Shape::triangle(a, b, c),
             };
             match shape {
-                Err(GeometryError::NoArea) => no_area += 1,
-                shape => self = self.with(name, shape, material),
+                Ok(shape) => shapes.push(shape),
+                Err(e) => {
+                    let line = mesh.line_of(i).map(|n| format!(", from line {n}"));
+                    self.refused.push(format!(
+                        "mesh \"{name}\": triangle {i}{}: {e}",
+                        line.unwrap_or_default()
+                    ));
+                    return self;
+                }
             }
         }
-        (self, no_area)
+        for shape in shapes {
+            self = self.with(name, Ok(shape), material);
+        }
+        self
     }
 
     /// This scene with a tree of `kind` over its objects (chapter 8); [`BvhKind::None`]
@@ -246,11 +280,34 @@ impl Scene {
         self
     }
 
-    /// The tree, if there is one and it is not out of date (built over these objects).
-    fn tree(&self) -> Option<&Bvh> {
-        self.bvh
-            .as_ref()
-            .filter(|b| b.objects == self.objects.len())
+    /// The tree, if there is one ([`Scene::with_bvh`]); it is always the tree of these
+    /// objects, since anything that adds or removes one drops it.
+    pub fn tree(&self) -> Option<&Bvh> {
+        self.bvh.as_ref()
+    }
+
+    /// The objects, in the order they were added (the order ties are broken in).
+    pub fn objects(&self) -> &[Object] {
+        &self.objects
+    }
+
+    /// The objects, to change their names and materials (not their shapes, which a tree
+    /// may hold; [`Scene::check`] checks the materials again).
+    pub fn objects_mut(&mut self) -> &mut [Object] {
+        &mut self.objects
+    }
+
+    /// The scene without the objects `keep` says no to (and without its tree, which held
+    /// them).
+    pub fn retain_objects(mut self, keep: impl FnMut(&Object) -> bool) -> Scene {
+        self.objects.retain(keep);
+        self.bvh = None;
+        self
+    }
+
+    /// What was refused while the scene was built, one reason each.
+    pub fn refused(&self) -> &[String] {
+        &self.refused
     }
 
     /// The full [`Hit`] of `ray` on object `object` at `t`: the point moved onto the
@@ -267,4 +324,24 @@ impl Scene {
             object,
         }
     }
+}
+
+/// Every intersection test takes `t` along a unit direction (a sphere's `t` solves
+/// `|o + t·d − c| = r` with `|d| = 1`), so a ray written as a literal with a direction that
+/// is not unit length would miss or hit at the wrong `t` without a word. Debug builds
+/// (`cargo run`, `cargo test`) say so here; [`Ray::new`] normalises. The band is
+/// `||d|² − 1| < 1e-3`: a direction left unnormalised is off by far more (`(1, 1, 0)`: 1),
+/// while the rounding that a deep chain of reflections piles up stays far inside it
+/// (chapter 7's closed mirror ball, hundreds of bounces deep, reaches `|d| = 1.0000051`).
+/// A direction that is zero or not finite is no mistake of length: such a ray hits nothing.
+#[inline]
+fn debug_assert_unit(ray: &Ray) {
+    debug_assert!(
+        !ray.dir.is_finite()
+            || ray.dir == Vec3::ZERO
+            || (ray.dir.length_squared() - 1.0).abs() < 1e-3,
+        "a ray's direction must be unit length (|d| = {}): build rays with Ray::new, \
+         which normalises, or normalise the direction of a Ray literal",
+        ray.dir.length()
+    );
 }

@@ -76,7 +76,7 @@ impl Tracer<'_> {
     /// vector from the hit point towards the eye.
     pub fn direct_illumination(&mut self, hit: &Hit, view: Vec3) -> Vec3 {
         let scene = self.scene;
-        let m = &scene.objects[hit.object].material;
+        let m = &scene.objects()[hit.object].material;
         let n = hit.facing_normal();
         // Ambient: light from everywhere, whatever the lights do.
         let albedo = m.color_at(hit.point);

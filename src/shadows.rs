@@ -55,7 +55,7 @@ impl Tracer<'_> {
         // can, towards a light the shading normal faces and the surface does not, really
         // is blocked by it: not acne.)
         if let Some((blocker, _)) = blocker {
-            let own = &self.scene.objects[hit.object].shape;
+            let own = &self.scene.objects()[hit.object].shape();
             let outward = if hit.front_face {
                 hit.geometric
             } else {

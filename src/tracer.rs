@@ -126,7 +126,7 @@ impl<'s> Tracer<'s> {
         match self.primary_hit(ray) {
             Some(hit) => {
                 let facing = ray.dir.dot(hit.normal).abs();
-                self.scene.objects[hit.object].material.color * (0.25 + 0.75 * facing)
+                self.scene.objects()[hit.object].material.color * (0.25 + 0.75 * facing)
             }
             None => self.scene.sky.color(ray.dir),
         }
@@ -199,6 +199,48 @@ impl TraceSettings {
         }
     }
     // ANCHOR_END: stops
+}
+
+impl TraceSettings {
+    /// Whether the tracer can run with these settings, which are public fields and may
+    /// have been set to anything: a lens it can trace ([`crate::sampling::Lens::check`]), a
+    /// number of wavelengths from 1 to [`crate::dispersion::MAX_WAVELENGTHS`], at least one
+    /// point per area light, a weight limit from 0 to 1, a depth of at most [`MAX_DEPTH`].
+    /// The reasons, one line, when not. The chapter runner checks here, beside
+    /// [`Scene::check`](crate::scene::Scene::check), and the command line only reports what this says.
+    pub fn check(&self) -> Result<(), String> {
+        let mut reasons = Vec::new();
+        if let Err(e) = self.sampling.lens.check() {
+            reasons.push(e);
+        }
+        let max = crate::dispersion::MAX_WAVELENGTHS;
+        match self.dispersion {
+            Dispersion::Spectral(n) if !(1..=max).contains(&n) => reasons.push(format!(
+                "spectral dispersion with {n} wavelengths: it takes 1 to {max}"
+            )),
+            _ => {}
+        }
+        if self.light_samples == 0 {
+            reasons.push("0 light samples: an area light needs at least one point".into());
+        }
+        if !(0.0..=1.0).contains(&self.min_weight) {
+            reasons.push(format!(
+                "the weight limit {} is not a number from 0 to 1",
+                self.min_weight
+            ));
+        }
+        if self.max_depth > MAX_DEPTH {
+            reasons.push(format!(
+                "the depth {} is past the deepest the tracer allows, {MAX_DEPTH}",
+                self.max_depth
+            ));
+        }
+        if reasons.is_empty() {
+            Ok(())
+        } else {
+            Err(reasons.join("; "))
+        }
+    }
 }
 
 impl Default for TraceSettings {

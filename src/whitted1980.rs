@@ -114,7 +114,7 @@ impl Tracer<'_> {
         let Some(hit) = hit else {
             return self.scene.sky.color(ray.dir);
         };
-        let m = self.scene.objects[hit.object].material;
+        let m = self.scene.objects()[hit.object].material;
         let color = m.color_at(hit.point);
         let (n, v) = (hit.facing_normal(), -ray.dir);
 

@@ -31,17 +31,17 @@ fn the_centre_ray_points_along_the_view_direction() {
     let cam = camera(45.0, 101, 101);
     let d = cam.primary_ray(50, 50, 0).dir;
     assert!(
-        (d - cam.w).length() < 1e-6,
+        (d - cam.w()).length() < 1e-6,
         "centre ray {d} should equal the view direction {}",
-        cam.w
+        cam.w()
     );
     // Any size: the continuous point (width/2, height/2).
     let cam = camera(60.0, 640, 480);
     let d = cam.ray_at(320.0, 240.0).dir;
     assert!(
-        (d - cam.w).length() < 1e-6,
+        (d - cam.w()).length() < 1e-6,
         "centre ray {d} should equal the view direction {}",
-        cam.w
+        cam.w()
     );
 }
 
@@ -53,14 +53,14 @@ fn the_ray_through_the_middle_of_the_top_edge_makes_half_the_vertical_fov() {
     for fov in [1.0f32, 10.0, 45.0, 90.0, 120.0, 170.0] {
         let cam = camera(fov, 320, 200);
         let d = cam.ray_at(160.0, 0.0).dir;
-        let angle = angle_degrees(d, cam.w);
+        let angle = angle_degrees(d, cam.w());
         assert!(
             (angle - f64::from(fov) / 2.0).abs() < 2e-5,
             "vfov {fov}°: the top-edge ray makes {angle}° with the view direction, expected {}°",
             fov / 2.0
         );
         // Rows are numbered from the top: the top edge is above the centre.
-        assert!(d.dot(cam.v) > 0.0, "row 0 must be the top of the image");
+        assert!(d.dot(cam.v()) > 0.0, "row 0 must be the top of the image");
     }
 }
 
@@ -73,7 +73,7 @@ fn pixels_are_square_for_any_aspect_ratio() {
         let cam = camera(50.0, width, height);
         let on_plane = |i, j| {
             let d = cam.primary_ray(i, j, 0).dir;
-            d / d.dot(cam.w)
+            d / d.dot(cam.w())
         };
         let (i, j) = (width / 3, height / 3);
         let across = (on_plane(i + 1, j) - on_plane(i, j)).length();
@@ -147,7 +147,7 @@ fn up_parallel_to_the_direction_is_an_error_not_a_nan_camera() {
     let tilted = Vec3::new(0.0, 1.0, 1f32.to_radians().tan());
     let cam = looking(tilted, Vec3::Y, 45.0).expect("1° off vertical is fine");
     assert!(
-        cam.u.is_finite() && cam.v.is_finite() && (cam.u.length() - 1.0).abs() < 1e-6,
+        cam.u().is_finite() && cam.v().is_finite() && (cam.u().length() - 1.0).abs() < 1e-6,
         "the camera basis must be unit vectors; did the basis stop normalising u = w × up?"
     );
 }
@@ -175,9 +175,9 @@ fn the_camera_basis_is_orthonormal_and_u_v_minus_w_is_right_handed() {
         )
         .unwrap();
         for (name, value) in [
-            ("|u|", cam.u.length()),
-            ("|v|", cam.v.length()),
-            ("|w|", cam.w.length()),
+            ("|u|", cam.u().length()),
+            ("|v|", cam.v().length()),
+            ("|w|", cam.w().length()),
         ] {
             assert!(
                 (value - 1.0).abs() < 1e-6,
@@ -185,16 +185,19 @@ fn the_camera_basis_is_orthonormal_and_u_v_minus_w_is_right_handed() {
             );
         }
         assert!(
-            cam.u.dot(cam.v).abs() < 1e-6
-                && cam.u.dot(cam.w).abs() < 1e-6
-                && cam.v.dot(cam.w).abs() < 1e-6,
+            cam.u().dot(cam.v()).abs() < 1e-6
+                && cam.u().dot(cam.w()).abs() < 1e-6
+                && cam.v().dot(cam.w()).abs() < 1e-6,
             "u, v and w must be perpendicular: v = u × w, in that order"
         );
         assert!(
-            (cam.u.cross(cam.v) + cam.w).length() < 1e-5,
+            (cam.u().cross(cam.v()) + cam.w()).length() < 1e-5,
             "u × v should be −w"
         );
-        assert!(cam.v.dot(Vec3::Y) > 0.0, "v should lean the way up points");
+        assert!(
+            cam.v().dot(Vec3::Y) > 0.0,
+            "v should lean the way up points"
+        );
     }
 }
 
@@ -211,7 +214,8 @@ fn every_primary_ray_is_unit_length_and_finite() {
                     r.dir
                 );
                 assert_eq!(
-                    r.origin, cam.position,
+                    r.origin,
+                    cam.position(),
                     "every primary ray starts at the eye (Camera::ray_at sets origin = position)"
                 );
             }

@@ -291,7 +291,7 @@ fn the_closest_hit_wins_whatever_the_order_of_the_objects() {
         }
         let hit = scene.closest_hit(&r, TRange::FORWARD).unwrap();
         assert_eq!(
-            (hit.t, scene.objects[hit.object].name.as_str()),
+            (hit.t, scene.objects()[hit.object].name.as_str()),
             (3.0, "z-4"),
             "order {rotation}"
         );

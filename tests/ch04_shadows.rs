@@ -51,7 +51,8 @@ fn floor_hit(scene: &Scene, x: f32, z: f32) -> Hit {
         .closest_hit(&ray, TRange::FORWARD)
         .expect("the floor is ahead");
     assert_eq!(
-        scene.objects[hit.object].name, "floor",
+        scene.objects()[hit.object].name,
+        "floor",
         "the probe ray should reach the floor"
     );
     hit
@@ -102,7 +103,7 @@ fn in_shadow_of_every_light_leaves_the_ambient_term_alone() {
     // Two lights above, both hidden by a ball: the colour is k_a·C·A = 0.1·C exactly, the
     // same as with no lights at all.
     let mut s = floor_scene(Some(Vec3::new(0.0, 3.0, 0.0)));
-    s.objects[0].material = Material::plastic(Vec3::new(0.5, 0.7, 0.9));
+    s.objects_mut()[0].material = Material::plastic(Vec3::new(0.5, 0.7, 0.9));
     let s = s
         .with_light(Vec3::new(0.0, 10.0, 0.0), Vec3::ONE)
         .with_light(Vec3::new(0.2, 8.0, 0.1), Vec3::ONE);
@@ -219,14 +220,7 @@ fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed:
     let shell = gap < 0.5 * radius;
     // (Without a shell the inner wall is not used; the outer sphere stands in for it.)
     let inner = Sphere::new(center, if shell { radius - gap } else { radius }).unwrap();
-    let one = |s: Sphere| Scene {
-        objects: vec![whitted::scene::Object {
-            name: "s".into(),
-            shape: Shape::Sphere(s),
-            material: Material::matte(Vec3::ONE),
-        }],
-        ..empty_scene()
-    };
+    let one = |s: Sphere| empty_scene().with("s", Ok(Shape::Sphere(s)), Material::matte(Vec3::ONE));
     let outer_scene = one(outer);
     let mut out = Outcome {
         n,

@@ -35,7 +35,7 @@ fn trees_equal_list(list: &Scene, count: usize, seed: u64) {
     let trees = [BvhKind::Sah, BvhKind::Midpoint].map(|k| (k, list.clone().with_bvh(k)));
     for (kind, tree) in &trees {
         assert!(
-            tree.bvh.as_ref().is_some_and(|b| b.node_count() > 1),
+            tree.tree().is_some_and(|b| b.node_count() > 1),
             "the {} test scene must be large enough to get a tree",
             kind.name()
         );
@@ -89,9 +89,9 @@ fn the_tree_finds_the_same_object_and_t_as_testing_every_object() {
     let ball = Mesh::icosphere(2).with_smooth_normals();
     let ball = ball.transformed(1.0, Vec3::new(0.0, 1.0, 0.0));
     let glass = whitted::scene::Material::dielectric(1.5);
-    let (meshes, _) = meshes.with_mesh("ball", &ball, glass);
+    let meshes = meshes.with_mesh("ball", &ball, glass);
     let torus = Mesh::torus(1.0, 0.3, 24, 12).transformed(1.0, Vec3::new(1.5, 0.3, -1.0));
-    let (meshes, _) = meshes.with_mesh("torus", &torus, glass);
+    let meshes = meshes.with_mesh("torus", &torus, glass);
     trees_equal_list(&scenes::spheres(300), 100_000, 7);
     trees_equal_list(&scenes::spheres(40), 100_000, 9);
     trees_equal_list(&meshes, 100_000, 8);
@@ -106,7 +106,7 @@ fn rays_along_shared_edges_pick_the_same_triangle_as_the_list() {
     let mesh = Mesh::icosphere(3).transformed(1.0, Vec3::new(0.0, 1.0, 0.0));
     let eye = Vec3::new(0.3, 2.7, 4.1);
     let mut ties = 0;
-    for &p in &mesh.positions {
+    for &p in mesh.positions() {
         let r = ray(eye, p - eye);
         let a = list
             .closest_hit(&r, TRange::FORWARD)
@@ -179,7 +179,7 @@ fn the_slab_test_loses_no_grazing_hit_and_loses_some_without_its_factor() {
 /// does not just graze a silhouette, where missing is right: an earlier version of this
 /// test counted such grazes near a corner as holes).
 fn holes(mesh: &Mesh, rays: usize, midpoints: bool) -> (usize, usize) {
-    let triangles: Vec<Triangle> = (0..mesh.triangles.len())
+    let triangles: Vec<Triangle> = (0..mesh.triangles().len())
         .map(|i| {
             let [a, b, c] = mesh.corners(i);
             Triangle::new(a, b, c).expect("the icosphere has no degenerate triangle")
@@ -187,8 +187,8 @@ fn holes(mesh: &Mesh, rays: usize, midpoints: bool) -> (usize, usize) {
         .collect();
     // The triangles around each edge and each corner.
     let mut edges = std::collections::BTreeMap::<(u32, u32), Vec<usize>>::new();
-    let mut corners = vec![Vec::new(); mesh.positions.len()];
-    for (i, t) in mesh.triangles.iter().enumerate() {
+    let mut corners = vec![Vec::new(); mesh.positions().len()];
+    for (i, t) in mesh.triangles().iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (t[k], t[(k + 1) % 3]);
             edges.entry((a.min(b), a.max(b))).or_default().push(i);
@@ -208,7 +208,7 @@ fn holes(mesh: &Mesh, rays: usize, midpoints: bool) -> (usize, usize) {
         n += 1;
         let corner = n % 10 == 0;
         let ((a, b), around) = &edges[n % edges.len()];
-        let (pa, pb) = (mesh.positions[*a as usize], mesh.positions[*b as usize]);
+        let (pa, pb) = (mesh.positions()[*a as usize], mesh.positions()[*b as usize]);
         // Every tenth ray at a corner, the others at a point along an edge.
         // (Around an edge: the triangles at both its ends, since a point near one end
         // rounds as a point near that corner.)
@@ -431,7 +431,7 @@ fn the_shipped_obj_reads_back_as_the_mesh_that_wrote_it() {
     );
     // A quad is split into a fan; negative indices count back from the last vertex.
     let quad = Mesh::parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf -4 -3/1 -2//1 -1/1/1\n");
-    assert_eq!(quad.unwrap().triangles, vec![[0, 1, 2], [0, 2, 3]]);
+    assert_eq!(quad.unwrap().triangles(), vec![[0, 1, 2], [0, 2, 3]]);
 }
 
 #[test]
@@ -676,7 +676,7 @@ fn smooth_triangles_shade_with_the_surface_they_stand_for() {
     // corners (each the area-weighted mean of the faces around it) follow the sphere much
     // more closely (0.67° here). At a corner the interpolated normal is that corner's.
     let mesh = Mesh::icosphere(3).with_smooth_normals();
-    let tris: Vec<Triangle> = (0..mesh.triangles.len())
+    let tris: Vec<Triangle> = (0..mesh.triangles().len())
         .map(|i| Triangle::smooth(mesh.corners(i), mesh.corner_normals(i).unwrap()).unwrap())
         .collect();
     let mut rng = Rng(17);
@@ -708,4 +708,453 @@ fn smooth_triangles_shade_with_the_surface_they_stand_for() {
     let t = &tris[0];
     let n = t.corner_normals().unwrap();
     assert!((t.shading_normal([1.0, 0.0, 0.0]) - n[0]).length() < 1e-6);
+}
+
+// ---------------------------------------------------------------------------------------
+// The tree gives the list's answer on the rays that break a naive slab test, at every
+// depth a builder can reach; triangles and meshes are refused or kept whole, never lost.
+
+/// The list's answer and each tree's, for the closest hit and a shadow ray to `reach`:
+/// `(object, t bits)`, so that a difference of one ulp shows.
+fn answers(list: &Scene, trees: &[(BvhKind, Scene)], r: &Ray, reach: f32) -> Option<String> {
+    let closest = |s: &Scene| {
+        s.closest_hit(r, TRange::FORWARD)
+            .map(|h| (h.object, h.t.to_bits()))
+    };
+    let blocked = |s: &Scene| s.any_hit(r, TRange::new(1e-4, reach)).is_some();
+    let (want, want_blocked) = (closest(list), blocked(list));
+    let show = |a: Option<(usize, u32)>| {
+        a.map_or("nothing".to_string(), |(o, t)| {
+            format!("object {o} at t = {}", f32::from_bits(t))
+        })
+    };
+    for (kind, tree) in trees {
+        let got = closest(tree);
+        if got != want {
+            return Some(format!(
+                "the {} tree finds {}, the list {}",
+                kind.name(),
+                show(got),
+                show(want)
+            ));
+        }
+        if blocked(tree) != want_blocked {
+            return Some(format!(
+                "a shadow ray to t = {reach}: the {} tree says blocked = {}, the list {want_blocked}",
+                kind.name(),
+                !want_blocked
+            ));
+        }
+    }
+    None
+}
+
+fn every_tree(list: &Scene) -> Vec<(BvhKind, Scene)> {
+    [BvhKind::Sah, BvhKind::Midpoint, BvhKind::None]
+        .map(|k| (k, list.clone().with_bvh(k)))
+        .to_vec()
+}
+
+fn empty() -> Scene {
+    Scene::new(
+        whitted::camera::CameraSettings::look_at(Vec3::new(0.0, 2.0, 6.0), Vec3::ZERO, 45.0),
+        Vec3::ONE,
+    )
+}
+
+#[test]
+fn a_ray_in_a_boxs_face_plane_is_inside_the_box_for_either_sign_of_zero() {
+    // The box (−1, −0.25, −1)–(1, 0.25, 1), rays straight down (−y) from y = 1 with the
+    // origin in a face plane of x or z: the ray runs in that face, inside the closed box,
+    // from y = 0.25 to y = −0.25, so it enters at t = 1 − 0.25 = 0.75. The parallel
+    // components are +0 or −0: both must give the same answer.
+    let b = Aabb {
+        min: Vec3::new(-1.0, -0.25, -1.0),
+        max: Vec3::new(1.0, 0.25, 1.0),
+    };
+    for (x, z) in [
+        (-1.0, 0.0),
+        (1.0, 0.0),
+        (0.0, -1.0),
+        (0.0, 1.0),
+        (-1.0, 1.0),
+    ] {
+        for (sx, sz) in [(0.0f32, 0.0f32), (-0.0, 0.0), (0.0, -0.0), (-0.0, -0.0)] {
+            let r = ray(Vec3::new(x, 1.0, z), Vec3::new(sx, -1.0, sz));
+            let inv = r.dir.recip();
+            assert_eq!(
+                b.enter::<true>(&r, inv, 0.0, f32::INFINITY),
+                Some(0.75),
+                "a ray in the box's face plane ({x}, ·, {z}), direction ({sx:?}, −1, {sz:?}): \
+                 it runs inside the closed box from t = 0.75; 0·∞ = NaN on that face must \
+                 narrow nothing"
+            );
+        }
+    }
+    // Just outside the face, the same ray misses.
+    let r = ray(Vec3::new((-1.0f32).next_down(), 1.0, 0.0), Vec3::NEG_Y);
+    assert_eq!(
+        b.enter::<true>(&r, r.dir.recip(), 0.0, f32::INFINITY),
+        None,
+        "a ray parallel to the x slab one ulp outside it never enters the box"
+    );
+}
+
+#[test]
+fn a_shadow_ray_in_a_meshs_middle_plane_is_found_by_the_tree_as_by_the_list() {
+    // A flat 4 × 4 heightfield over [−1, 1]² at y = 0 (32 triangles, enough for a tree).
+    // The ray from (−1, 1, −0.3) along (0, −1, 0.25) runs in the plane x = −1, the min-x
+    // face of every box on that side, and meets the floor's edge where y = 0: after one
+    // unit down, t = |(0, −1, 0.25)| = √1.0625 = 1.0307764.
+    let mesh = Mesh::heightfield(4, |_, _| 0.0);
+    let list = empty().with_mesh("field", &mesh, whitted::scene::Material::matte(Vec3::ONE));
+    let r = ray(Vec3::new(-1.0, 1.0, -0.3), Vec3::new(0.0, -1.0, 0.25));
+    let hit = list.closest_hit(&r, TRange::FORWARD).map(|h| h.t);
+    let expected = 1.0625f32.sqrt();
+    assert!(
+        hit.is_some_and(|t| (t - expected).abs() < 1e-6),
+        "the list must hit the field's edge at t = √1.0625 = {expected}, got {hit:?}"
+    );
+    if let Some(why) = answers(&list, &every_tree(&list), &r, 2.0) {
+        panic!("a ray in the min-x face plane of the tree's boxes: {why}");
+    }
+}
+
+/// Rays that a slab test gets wrong if it lets a NaN or a rounding narrow the interval:
+/// in each face plane of each box (with ±0 and subnormal components across it), along the
+/// box's edges, and through its corners.
+fn adversarial_rays(boxes: &[Aabb], rng: &mut Rng) -> Vec<Ray> {
+    let mut rays = Vec::new();
+    let zeros = [0.0f32, -0.0, 1e-40, -1e-40];
+    for b in boxes {
+        let pick = |rng: &mut Rng, a: usize| {
+            let (lo, hi) = (b.min[a], b.max[a]);
+            match (rng.unit() * 4.0) as u32 {
+                0 => lo,
+                1 => hi,
+                _ => lo + (hi - lo) * rng.unit() as f32,
+            }
+        };
+        for axis in 0..3 {
+            for face in [b.min[axis], b.max[axis]] {
+                // In the face plane, aimed anywhere within it.
+                let mut o = Vec3::new(pick(rng, 0), pick(rng, 1), pick(rng, 2));
+                o[axis] = face;
+                o += {
+                    let mut away = Vec3::ZERO;
+                    away[(axis + 1) % 3] = 3.0 * (rng.unit() as f32 - 0.5);
+                    away
+                };
+                let target = {
+                    let mut t = Vec3::new(pick(rng, 0), pick(rng, 1), pick(rng, 2));
+                    t[axis] = face;
+                    t
+                };
+                let mut d = target - o;
+                d[axis] = zeros[(rng.unit() * 4.0) as usize];
+                if let Ok(r) = Ray::new(o, d) {
+                    rays.push(r);
+                }
+                // Along an edge of the face, axis-parallel (two zero components).
+                let along = (axis + 1) % 3;
+                let mut o = Vec3::new(pick(rng, 0), pick(rng, 1), pick(rng, 2));
+                o[axis] = face;
+                o[(axis + 2) % 3] = if rng.unit() < 0.5 {
+                    b.min[(axis + 2) % 3]
+                } else {
+                    b.max[(axis + 2) % 3]
+                };
+                o[along] = b.min[along] - 1.0;
+                let mut d = Vec3::ZERO;
+                d[along] = 1.0;
+                d[axis] = zeros[(rng.unit() * 4.0) as usize];
+                d[(axis + 2) % 3] = zeros[(rng.unit() * 4.0) as usize];
+                if let Ok(r) = Ray::new(o, d) {
+                    rays.push(r);
+                }
+            }
+        }
+        // Through a corner, from anywhere.
+        let corner = Vec3::new(
+            if rng.unit() < 0.5 { b.min.x } else { b.max.x },
+            if rng.unit() < 0.5 { b.min.y } else { b.max.y },
+            if rng.unit() < 0.5 { b.min.z } else { b.max.z },
+        );
+        let o = corner + (rng.unit_vector() * 4.0).as_vec3();
+        if let Ok(r) = Ray::new(o, corner - o) {
+            rays.push(r);
+        }
+    }
+    rays
+}
+
+#[test]
+fn the_tree_equals_the_list_on_rays_in_face_planes_along_edges_and_through_corners() {
+    // Random scenes of triangles (many sharing corners and axis-aligned edges, so that the
+    // face planes of the boxes hold edges the rays can hit) and spheres; every box of every
+    // tree yields rays in its face planes, along its edges and through its corners. The
+    // oracle is the list: each tree must give its object and its t, bit for bit.
+    let mut rng = Rng(28);
+    let mut compared = 0;
+    for scene_index in 0..6 {
+        let mut list = empty();
+        let grid = Mesh::heightfield(3 + scene_index, |x, z| {
+            if scene_index % 2 == 0 {
+                0.0
+            } else {
+                0.25 * (x * z)
+            }
+        });
+        list = list.with_mesh("field", &grid, whitted::scene::Material::matte(Vec3::ONE));
+        for k in 0..24 {
+            let p = random_point(&mut rng, Vec3::splat(-2.0), Vec3::splat(2.0));
+            // Every third triangle snapped to a grid of quarters: shared coordinates.
+            let snap = |v: Vec3| {
+                if k % 3 == 0 {
+                    (v * 4.0).round() / 4.0
+                } else {
+                    v
+                }
+            };
+            let q = snap(p + random_point(&mut rng, Vec3::splat(-0.7), Vec3::splat(0.7)));
+            let s = snap(p + random_point(&mut rng, Vec3::splat(-0.7), Vec3::splat(0.7)));
+            list = list.with(
+                "triangle",
+                Shape::triangle(snap(p), q, s),
+                whitted::scene::Material::matte(Vec3::ONE),
+            );
+        }
+        for _ in 0..6 {
+            let c = random_point(&mut rng, Vec3::splat(-2.0), Vec3::splat(2.0));
+            list = list.with(
+                "sphere",
+                Shape::sphere(c, 0.1 + 0.4 * rng.unit() as f32),
+                whitted::scene::Material::matte(Vec3::ONE),
+            );
+        }
+        // The list's own refusals (a random triangle with no area) do not matter here.
+        let trees = every_tree(&list);
+        let boxes: Vec<Aabb> = trees
+            .iter()
+            .filter_map(|(_, t)| t.tree())
+            .flat_map(|b| b.boxes().into_iter().map(|(b, ..)| b))
+            .collect();
+        assert!(
+            boxes.len() > 10,
+            "scene {scene_index} must be large enough to get a tree"
+        );
+        for r in adversarial_rays(&boxes, &mut rng) {
+            let reach = 8.0 * rng.unit() as f32;
+            if let Some(why) = answers(&list, &trees, &r, reach) {
+                panic!(
+                    "scene {scene_index}, ray {} → {:?}: {why}; the tree must find exactly what \
+                     testing every object finds, also for rays in a box's face plane",
+                    r.origin, r.dir
+                );
+            }
+            compared += 1;
+        }
+    }
+    assert!(compared > 3000, "only {compared} rays were compared");
+}
+
+#[test]
+fn no_tree_is_deeper_than_its_traversal_stack_even_over_spheres_growing_geometrically() {
+    // 100 spheres at x = 1.5^k with radius 0.1·1.5^k: each split at the middle of the
+    // centres' box puts one sphere on one side and the rest on the other, so the midpoint
+    // builder alone would go 99 levels deep. The builder must bound the depth by its
+    // median fallback (at most MAX_DEPTH), which the traversal's stack is sized for.
+    let mut list = empty();
+    for k in 0..100 {
+        let x = 1.5f32.powi(k);
+        list = list.with(
+            "sphere",
+            Shape::sphere(Vec3::new(x, 0.0, 0.0), 0.1 * x),
+            whitted::scene::Material::matte(Vec3::ONE),
+        );
+    }
+    assert!(
+        list.check().is_ok(),
+        "all 100 spheres are valid: {:?}",
+        list.check()
+    );
+    let trees = every_tree(&list);
+    for (kind, tree) in &trees {
+        let depth = tree.tree().map_or(0, |b| b.depth);
+        assert!(
+            depth <= whitted::bvh::MAX_DEPTH,
+            "the {} tree over spheres at x = 1.5^k is {depth} levels deep, past MAX_DEPTH = {}: \
+             the traversal's stack holds one entry per level",
+            kind.name(),
+            whitted::bvh::MAX_DEPTH
+        );
+    }
+    // Rays along the row of spheres (from inside the first, and from far out on the axis,
+    // back towards the origin), which must pass every level of the tree.
+    for (o, d) in [
+        (Vec3::ZERO, Vec3::X),
+        (Vec3::new(1e18, 0.0, 0.0), Vec3::NEG_X),
+        (Vec3::new(1e17, 1e16, 0.0), Vec3::new(-1.0, -0.1, 0.0)),
+    ] {
+        let r = ray(o, d);
+        if let Some(why) = answers(&list, &trees, &r, 1e19) {
+            panic!("a ray along the row of spheres: {why}");
+        }
+    }
+}
+
+#[test]
+fn triangles_keep_a_unit_normal_at_every_scale_f32_holds() {
+    // A right triangle with legs L in the xy plane, anticlockwise from +z: its normal is
+    // exactly +z at every scale. Unscaled, |n|² = L⁴ underflows below L ≈ 3e-10 and
+    // overflows above L ≈ 4e9.
+    for legs in [
+        1e-30f32, 1e-20, 1e-12, 1e-11, 1e-3, 1.0, 1e3, 5e9, 1e19, 1e30,
+    ] {
+        let t = Triangle::new(
+            Vec3::ZERO,
+            Vec3::new(legs, 0.0, 0.0),
+            Vec3::new(0.0, legs, 0.0),
+        );
+        let normal = t.map(|t| t.normal());
+        assert!(
+            normal.is_ok_and(|n| (n - Vec3::Z).length() < 1e-6),
+            "a right triangle with legs {legs:e}: its normal must be +z, unit length, got \
+             {normal:?} (the cross product must be scaled before it is normalised)"
+        );
+    }
+    // An edge f32 cannot hold is refused with its own reason.
+    assert_eq!(
+        Triangle::new(
+            Vec3::new(-3e38, 0.0, 0.0),
+            Vec3::new(3e38, 0.0, 0.0),
+            Vec3::new(0.0, 1.0, 0.0)
+        )
+        .map(|_| ()),
+        Err(whitted::ray::GeometryError::EdgeTooLong)
+    );
+    // A whole mesh ×1e10 keeps every triangle, each with a unit normal, and is still hit
+    // where the unit ball ×1e10 is: from z = 3e10 along −z, at t = 3e10 − 1e10 (to the
+    // mesh's flatness, under 6 % of the radius at 80 triangles).
+    let ball = Mesh::icosphere(1).transformed(1e10, Vec3::ZERO);
+    let scene = empty().with_mesh("ball", &ball, whitted::scene::Material::matte(Vec3::ONE));
+    assert_eq!(scene.check(), Ok(()), "icosphere(1) ×1e10");
+    assert_eq!(
+        scene.objects().len(),
+        80,
+        "icosphere(1) ×1e10 must keep all 80 triangles"
+    );
+    for o in scene.objects() {
+        if let Shape::Triangle(t) = o.shape() {
+            assert!((t.normal().length() - 1.0).abs() < 1e-6);
+        }
+    }
+    let hit = scene.closest_hit(
+        &ray(Vec3::new(0.0, 0.0, 3e10), Vec3::NEG_Z),
+        TRange::FORWARD,
+    );
+    assert!(
+        hit.is_some_and(|h| (h.t - 2e10).abs() < 0.06e10),
+        "the ball ×1e10 seen from 3e10: {:?}",
+        hit.map(|h| h.t)
+    );
+    // Smooth normals at that scale are unit too (their sums would overflow in f32).
+    let smooth = ball.with_smooth_normals();
+    assert!(
+        smooth
+            .normals()
+            .iter()
+            .all(|n| (n.length() - 1.0).abs() < 1e-5),
+        "every corner normal of the ball ×1e10 must be unit length"
+    );
+}
+
+#[test]
+fn a_mesh_is_kept_whole_or_refused_with_the_triangle_and_the_reason() {
+    // A corner index past the positions cannot make a Mesh.
+    let out_of_range = Mesh::new(vec![Vec3::ZERO, Vec3::X, Vec3::Y], vec![[0, 1, 3]]);
+    assert!(
+        out_of_range
+            .as_ref()
+            .is_err_and(|e| e.contains("corner 3") && e.contains("3 positions")),
+        "a triangle naming corner 3 of 3 positions must be refused, got {out_of_range:?}"
+    );
+    let not_finite = Mesh::new(vec![Vec3::ZERO, Vec3::X, Vec3::NAN], vec![[0, 1, 2]]);
+    assert!(not_finite.is_err(), "a NaN position must be refused");
+    // One triangle without area in an otherwise good mesh: the whole mesh is refused, with
+    // the triangle named, and the scene says so.
+    let mesh = Mesh::new(
+        vec![Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::new(2.0, 0.0, 0.0)],
+        vec![[0, 1, 2], [0, 1, 3]],
+    )
+    .expect("indices in range");
+    let scene = empty().with_mesh("m", &mesh, whitted::scene::Material::matte(Vec3::ONE));
+    assert_eq!(
+        scene.objects().len(),
+        0,
+        "nothing of a refused mesh is added"
+    );
+    let reason = scene
+        .check()
+        .expect_err("a mesh that lost a triangle must be refused");
+    assert!(
+        reason.contains("mesh \"m\": triangle 1") && reason.contains("one line"),
+        "the reason names the mesh, the triangle and why: {reason}"
+    );
+    // A mesh scaled to nothing loses every triangle: refused, never an empty scene.
+    let gone = Mesh::icosphere(1).transformed(0.0, Vec3::ZERO);
+    let scene = empty().with_mesh("gone", &gone, whitted::scene::Material::matte(Vec3::ONE));
+    assert!(scene.check().is_err(), "a mesh scaled by 0 must be refused");
+    // In a file, the reason names the line of the face.
+    let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\n# a sliver\nf 1 2 4\n";
+    let read = Mesh::parse_obj(text);
+    assert!(
+        read.as_ref()
+            .is_err_and(|e| e.starts_with("7:") && e.contains("one line")),
+        "the face on line 7 has its corners on one line: {read:?}"
+    );
+}
+
+#[test]
+fn a_scenes_tree_is_always_the_tree_of_its_objects() {
+    // Adding an object after the tree was built drops the tree, so the new object is
+    // found; removing objects drops it too. (Objects' shapes cannot be replaced: they are
+    // private; the refusals cannot be cleared: they are private.)
+    let mut list = empty();
+    for k in 0..20 {
+        list = list.with(
+            "sphere",
+            Shape::sphere(Vec3::new(k as f32 * 3.0, 0.0, -10.0), 1.0),
+            whitted::scene::Material::matte(Vec3::ONE),
+        );
+    }
+    let tree = list.with_bvh(BvhKind::Sah);
+    assert!(tree.tree().is_some());
+    let near = tree.with(
+        "near",
+        Shape::sphere(Vec3::new(0.0, 0.0, -4.0), 1.0),
+        whitted::scene::Material::matte(Vec3::ONE),
+    );
+    assert!(near.tree().is_none(), "adding an object must drop the tree");
+    let r = ray(Vec3::ZERO, Vec3::NEG_Z);
+    assert_eq!(
+        near.closest_hit(&r, TRange::FORWARD)
+            .map(|h| (h.object, h.t)),
+        Some((20, 3.0)),
+        "the sphere added after the tree, at z = −4 with radius 1, is hit at t = 3"
+    );
+    let fewer = near
+        .with_bvh(BvhKind::Sah)
+        .retain_objects(|o| o.name != "near");
+    assert!(
+        fewer.tree().is_none(),
+        "removing objects must drop the tree"
+    );
+    assert_eq!(
+        fewer
+            .closest_hit(&r, TRange::FORWARD)
+            .map(|h| (h.object, h.t)),
+        Some((0, 9.0)),
+        "without it the first sphere, at z = −10, is hit at t = 9"
+    );
 }

@@ -11,6 +11,7 @@ mod common;
 
 use common::{IMAGE_TOLERANCE, References, render_chapter, run_chapter, scratch_dir};
 use glam::Vec3;
+use whitted::camera::Camera;
 use whitted::dispersion::spectrum::{self, CIE_1931, XYZ_TO_SRGB, cmf, mat_mul};
 use whitted::dispersion::{
     self, BK7, BK7_CAUCHY, DIAMOND, Dispersion, FUSED_SILICA, Formula, LINE_C, LINE_D, LINE_F,
@@ -214,7 +215,7 @@ fn the_chapters_prism_bends_each_wavelength_as_snells_law_says() {
             .expect("the ray leaves the prism");
         // The prism stands in air (index 1.0003, chapter 6's table): η is relative to it.
         let air = f64::from(
-            scene.objects[nodes[0].hit.unwrap().object]
+            scene.objects()[nodes[0].hit.unwrap().object]
                 .material
                 .outside_ior,
         );
@@ -452,7 +453,7 @@ fn spectral_light_through_glass_of_one_index_is_the_image_with_dispersion_off() 
     assert_eq!(dispersive.ior, SF11.index(LINE_D));
     let prism_off = render(&prism(&SF11), settings(Dispersion::Off));
     let mut plain = prism(&SF11);
-    for o in &mut plain.objects {
+    for o in plain.objects_mut() {
         o.material.medium = None;
     }
     assert!(
@@ -573,5 +574,51 @@ fn bad_dispersion_arguments_get_one_line_exit_2_and_no_file() {
     assert!(
         json.contains("\"dispersion\":{\"mode\":\"rgb\",\"rays_per_split\":3}"),
         "{json}"
+    );
+}
+
+#[test]
+fn a_catalogue_index_is_relative_to_air_and_is_not_divided_by_it_again() {
+    // SCHOTT's indices are relative to air: for SF11 in air the ratio Snell's law needs is
+    // η_d = 1.78472 itself, and a 60° prism crossed symmetrically deviates the d line by
+    // δ_min = 2·asin(η_d·sin 30°) − 60° = 66.3408° (f64 below). With air counted again as
+    // 1.0003 it would be 66.27°. Follow the prism scene's central ray through both faces
+    // with the scene's own materials and chapter 6's refract, and measure the deviation.
+    let n_d = 1.78472f64;
+    let expected = (2.0 * (n_d * 0.5).asin() - std::f64::consts::FRAC_PI_3).to_degrees();
+    let scene = prism(&SF11);
+    let glass = scene
+        .objects()
+        .iter()
+        .find(|o| o.name == "prism")
+        .expect("the prism");
+    assert_eq!(
+        glass.material.ior / glass.material.outside_ior,
+        SF11.index(LINE_D),
+        "a dispersive material in air refracts with the catalogue's index itself \
+         (outside index 1, not air's 1.0003 again)"
+    );
+    let (w, h) = (321, 241);
+    let mut r = Camera::new(&scene.camera, w, h)
+        .expect("the chapter's camera")
+        .ray_at(w as f32 / 2.0, h as f32 / 2.0);
+    let start = r.dir;
+    for face in ["in", "out"] {
+        let hit = scene
+            .closest_hit(&r, whitted::ray::TRange::new(1e-3, f32::INFINITY))
+            .unwrap_or_else(|| panic!("the central ray must meet the prism's {face} face"));
+        let m = &scene.objects()[hit.object].material;
+        let (n, eta) =
+            whitted::refraction::interface(hit.normal, hit.front_face, m.ior, m.outside_ior);
+        let d = refract(r.dir, n, eta).expect("no total internal reflection at δ_min");
+        r = Ray::new(hit.point, d).expect("a direction");
+    }
+    let deviation = f64::from(start.dot(r.dir).clamp(-1.0, 1.0))
+        .acos()
+        .to_degrees();
+    assert!(
+        (deviation - expected).abs() < 0.01,
+        "SF11's 60° prism deviates the d line by {deviation:.3}°, the catalogue's index gives \
+         {expected:.3}° (66.27° would mean the index was divided by air's 1.0003 twice)"
     );
 }

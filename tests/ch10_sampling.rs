@@ -205,12 +205,12 @@ fn a_lens_of_no_aperture_is_the_pinhole_camera_bit_for_bit() {
     };
     let focus = {
         let r = cam.ray_at(20.5, 10.5);
-        r.at(4.0 / r.dir.dot(cam.w))
+        r.at(4.0 / r.dir.dot(cam.w()))
     };
     for k in 0..32 {
         let r = lens.primary_ray(&cam, (20, 10), k, 32);
         assert!(
-            (r.origin - cam.position).length() <= 0.25 + 1e-6,
+            (r.origin - cam.position()).length() <= 0.25 + 1e-6,
             "on the lens"
         );
         let t = (focus - r.origin).dot(r.dir);
@@ -511,7 +511,7 @@ fn bad_sampling_arguments_get_one_line_exit_2_and_no_file() {
     use common::{run_chapter, scratch_dir};
     let dir = scratch_dir("ch10_bad");
     let out = dir.join("x.png");
-    let cases: [(&[&str], &str); 16] = [
+    let cases: [(&[&str], &str); 18] = [
         (&["--filter", "gaussian"], "--filter expects"),
         (&["--spp", "0"], "--spp"),
         (&["--adaptive", "0"], "--adaptive expects"),
@@ -528,6 +528,11 @@ fn bad_sampling_arguments_get_one_line_exit_2_and_no_file() {
         (&["--aperture", "-0.1"], "--aperture"),
         (&["--aperture", "inf"], "--aperture"),
         (&["--aperture", "NaN"], "--aperture"),
+        (&["--aperture", "1e30"], "--aperture"),
+        (
+            &["--aperture", "0.3", "--focus-distance", "0.1"],
+            "--aperture",
+        ),
         (&["--focus-distance", "0"], "--focus-distance"),
         (&["--focus-distance", "-3"], "--focus-distance"),
         (&["--sampler", "owen"], "--sampler expects"),
@@ -826,5 +831,172 @@ fn sobol_stratifies_the_pixel_and_the_lens_together_and_padded_halton_does_not()
     assert!(
         sobol < -0.65,
         "Sobol: slope {sobol:.3}, expected below −0.65 {sp:?}"
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// What the library refuses, and what it never does: leave part of a pixel unsampled, or
+// give a NaN from a lens.
+
+#[test]
+fn grid_and_jitter_cover_every_quarter_of_the_pixel_for_every_n() {
+    // Jitter puts one uniform point in each of n cells of area 1/n that tile the pixel, so
+    // the expected share of the samples in each quarter of the pixel is exactly 1/4. Over
+    // P = 1000 pixels the count in a quarter is a sum of independent Bernoulli variables
+    // (one per cell the quarter's edge cuts), of variance at most P·n/4, so the share's
+    // standard error is at most 1/(2√(P·n)); the band is six of them. A layout that leaves
+    // part of the pixel empty (⌈√n⌉ columns of full rows: at n = 3 the bottom-right quarter
+    // got 0 of 3000 samples) is far outside it.
+    let pixels = 1000u32;
+    for n in 1..=64u32 {
+        let mut quarters = [0u32; 4];
+        for p in 0..pixels {
+            for k in 0..n {
+                let s = SampleIndex {
+                    pixel: (p % 40, p / 40),
+                    k,
+                    n,
+                    seed: 3,
+                };
+                let q = Sampler::Jitter.point(s, 0);
+                assert!(
+                    (0.0..1.0).contains(&q.x) && (0.0..1.0).contains(&q.y),
+                    "jitter sample {k} of {n} lies outside the pixel: {q}"
+                );
+                quarters[usize::from(q.x >= 0.5) + 2 * usize::from(q.y >= 0.5)] += 1;
+            }
+        }
+        let total = f64::from(pixels * n);
+        let band = 6.0 / (2.0 * total.sqrt());
+        for (i, &c) in quarters.iter().enumerate() {
+            let share = f64::from(c) / total;
+            assert!(
+                (share - 0.25).abs() < band,
+                "jitter with n = {n}: the pixel's {} quarter holds {c} of {total} samples \
+                 (share {share:.3}, expected 0.25 ± {band:.3}); the n cells must tile the \
+                 whole pixel with equal areas",
+                ["top-left", "top-right", "bottom-left", "bottom-right"][i]
+            );
+        }
+        // The grid's points are the centres of those cells: n cells of equal area tiling
+        // the square have centres whose mean is the square's centre, exactly (to rounding).
+        let mean = (0..n)
+            .map(|k| {
+                let s = SampleIndex {
+                    pixel: (0, 0),
+                    k,
+                    n,
+                    seed: 0,
+                };
+                Sampler::Grid.point(s, 0)
+            })
+            .sum::<DVec2>()
+            / f64::from(n);
+        assert!(
+            (mean - DVec2::splat(0.5)).length() < 1e-12,
+            "grid with n = {n}: the mean of the cell centres is {mean}, not the pixel's centre \
+             (0.5, 0.5): the cells do not tile the pixel with equal areas"
+        );
+    }
+}
+
+#[test]
+fn the_library_refuses_a_lens_or_settings_it_cannot_trace_with_one_line_each() {
+    let lens = |aperture: f32, focus_distance: f32| Lens {
+        aperture,
+        focus_distance,
+    };
+    for (l, why) in [
+        (lens(f32::INFINITY, 4.0), "an infinite aperture"),
+        (
+            lens(f32::NAN, 4.0),
+            "a NaN aperture (it would be taken for a pinhole)",
+        ),
+        (
+            lens(-0.1, 4.0),
+            "a negative aperture (it would be taken for a pinhole)",
+        ),
+        (
+            lens(1e30, 4.0),
+            "an aperture of 1e30 (every ray sees the sky)",
+        ),
+        (lens(8.1, 4.0), "an aperture past twice the focus distance"),
+        (lens(0.3, f32::NAN), "a NaN focus distance"),
+        (lens(0.3, f32::INFINITY), "an infinite focus distance"),
+        (lens(0.3, 0.0), "a focus distance of 0"),
+        (
+            lens(0.3, -2.0),
+            "a negative focus distance (rays would go backwards)",
+        ),
+    ] {
+        let reason = l.check();
+        assert!(
+            reason.as_ref().is_err_and(|r| !r.contains('\n')),
+            "{why}: Lens::check must refuse it with one line, got {reason:?}"
+        );
+    }
+    assert_eq!(lens(0.0, 1.0).check(), Ok(()), "a pinhole");
+    assert_eq!(lens(8.0, 4.0).check(), Ok(()), "an aperture of exactly 2F");
+    let mut settings = TraceSettings::DEFAULT;
+    settings.dispersion = whitted::dispersion::Dispersion::Spectral(0);
+    assert!(
+        settings.check().is_err(),
+        "spectral dispersion with 0 wavelengths drops the refracted light: refuse it"
+    );
+    let mut settings = TraceSettings::DEFAULT;
+    settings.light_samples = 0;
+    assert!(settings.check().is_err(), "0 light samples: refuse it");
+    let mut settings = TraceSettings::DEFAULT;
+    settings.sampling.lens = lens(f32::INFINITY, 4.0);
+    assert!(settings.check().is_err(), "the settings check their lens");
+    assert_eq!(TraceSettings::DEFAULT.check(), Ok(()));
+}
+
+#[test]
+fn no_finite_lens_and_sampler_gives_a_nan_pixel() {
+    // Random finite lenses, from 1e-30 to 1e30 in both numbers and either sign, with every
+    // sampler, under a sky that fades (where a NaN direction gives a NaN colour rather
+    // than the sky's one colour): each is refused by Lens::check or renders finite pixels.
+    let mut scene = whitted::scenes::sampling::garden();
+    scene.sky = whitted::light::Sky::Fade {
+        color: Vec3::new(0.6, 0.7, 0.9),
+        up: Vec3::Y,
+        power: 2,
+    };
+    let mut rng = common::Rng(10);
+    let mut rendered = 0;
+    for trial in 0..60 {
+        let any = |rng: &mut common::Rng| {
+            let sign = if rng.unit() < 0.2 { -1.0 } else { 1.0 };
+            sign * 10f64.powf(rng.range(-30.0, 30.0)) as f32
+        };
+        let mut settings = TraceSettings::DEFAULT;
+        settings.sampling = Sampling {
+            sampler: SAMPLERS[trial % SAMPLERS.len()],
+            seed: trial as u64,
+            lens: Lens {
+                aperture: any(&mut rng),
+                focus_distance: any(&mut rng),
+            },
+            ..Sampling::PINHOLE
+        };
+        if settings.check().is_err() {
+            continue;
+        }
+        rendered += 1;
+        let pixels = render(&scene, settings, (8, 6, 3));
+        let bad = pixels.iter().filter(|p| !p.is_finite()).count();
+        assert_eq!(
+            bad,
+            0,
+            "lens {:?} with {}: {bad} of 48 pixels are not finite; a lens the check accepts \
+             must never make a NaN",
+            settings.sampling.lens,
+            settings.sampling.sampler.name()
+        );
+    }
+    assert!(
+        rendered >= 10,
+        "only {rendered} of 60 random lenses were accepted"
     );
 }

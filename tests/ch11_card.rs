@@ -46,7 +46,7 @@ fn the_spheres_stand_where_the_bits_say_and_spell_aek() {
     let bits: u32 = ROWS.iter().map(|r| r.count_ones()).sum();
     assert_eq!((centres.len(), bits), (49, 49), "one sphere per bit");
     // The scene: the floor and the 49 spheres, radius 1.
-    assert_eq!(card().objects.len(), 50, "a floor and 49 spheres");
+    assert_eq!(card().objects().len(), 50, "a floor and 49 spheres");
 }
 
 #[test]

@@ -185,7 +185,7 @@ fn where_the_eye_sees_the_floor_both_models_agree() {
     // compared; every 8th pixel of the chapter's 640×480 view.
     let scene = whitted1980();
     let camera = Camera::new(&scene.camera, 640, 480).expect("the chapter's camera");
-    let floor = (scene.objects.iter())
+    let floor = (scene.objects().iter())
         .position(|o| o.name == "floor")
         .expect("a floor");
     let s = |model| TraceSettings {

@@ -396,8 +396,8 @@ fn exercises() -> Vec<Exercise> {
             page: "ch10_sampling.md",
             number: 2,
             file: "src/sampling/mod.rs",
-            from: "let origin = camera.position + d.x as f32 * camera.u + d.y as f32 * camera.v;",
-            to: "let origin = camera.position + 0.0 * (d.x as f32 * camera.u + d.y as f32 * camera.v);",
+            from: "let origin = camera.position() + d.x as f32 * camera.u() + d.y as f32 * camera.v();",
+            to: "let origin = camera.position() + 0.0 * (d.x as f32 * camera.u() + d.y as f32 * camera.v());",
             outcome: Outcome::Fails(
                 "ch10_sampling",
                 &["a_point_off_the_plane_of_focus_blurs_into_the_thin_lens_circle_of_confusion"],

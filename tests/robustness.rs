@@ -258,7 +258,7 @@ fn cameras_planes_materials_and_lights_that_cannot_be_used_are_refused() {
             Material::dielectric(0.0),
         )
         .with_light(Vec3::new(f32::NAN, 1.0, 1.0), Vec3::ONE);
-    assert_eq!(scene.objects.len(), 1, "only the valid object is kept");
+    assert_eq!(scene.objects().len(), 1, "only the valid object is kept");
     assert!(scene.lights.is_empty(), "the NaN light is left out");
     let reason = scene
         .check()
@@ -282,7 +282,7 @@ fn cameras_planes_materials_and_lights_that_cannot_be_used_are_refused() {
         Material::matte(Vec3::ONE),
     );
     assert_eq!(ok.check(), Ok(()));
-    ok.objects[0].material.ior = f32::NAN;
+    ok.objects_mut()[0].material.ior = f32::NAN;
     assert!(ok.check().is_err());
 }
 
@@ -348,12 +348,13 @@ fn scene(rng: &mut Rng) -> Scene {
     let mut scene = Scene::new(camera(), Vec3::new(0.3, 0.5, 0.7))
         .with_light(Vec3::new(3.0, 40.0, 10.0), Vec3::ONE);
     let count = 1 + (rng.unit() * 3.0) as usize;
-    while scene.objects.len() < count {
+    while scene.objects().len() < count {
         let radius = 10f64.powf(rng.range(-3.0, 3.0)) as f32;
         let center = (rng.unit_vector() * 10f64.powf(rng.range(0.0, 4.0))).as_vec3();
         let m = material(rng);
-        scene = scene.with("s", Shape::sphere(center, radius), m);
-        scene.refused.clear();
+        if let Ok(sphere) = Shape::sphere(center, radius) {
+            scene = scene.with("s", Ok(sphere), m);
+        }
     }
     scene
 }
@@ -361,8 +362,8 @@ fn scene(rng: &mut Rng) -> Scene {
 /// A random ray at a random sphere of `scene`: from far away, from its surface, or from
 /// inside it; aimed at it, grazing it, or anywhere.
 fn ray(rng: &mut Rng, scene: &Scene) -> Ray {
-    let k = (rng.unit() * scene.objects.len() as f64) as usize;
-    let Shape::Sphere(s) = scene.objects[k].shape else {
+    let k = (rng.unit() * scene.objects().len() as f64) as usize;
+    let Shape::Sphere(s) = scene.objects()[k].shape() else {
         unreachable!("the random scenes hold spheres")
     };
     let (c, r) = (s.center().as_dvec3(), f64::from(s.radius()));
@@ -400,7 +401,7 @@ fn random_cases(cases: usize, seed: u64) -> (usize, usize) {
     for case in 0..cases {
         let scene = scene(&mut rng);
         let ray = ray(&mut rng, &scene);
-        let what = || format!("case {case}: {ray:?} at {:?}", scene.objects);
+        let what = || format!("case {case}: {ray:?} at {:?}", scene.objects());
         let color = Tracer::new(&scene, settings).trace_primary(&ray);
         assert!(color.is_finite(), "{}: colour {color}", what());
         if let Some(hit) = scene.closest_hit(&ray, TRange::FORWARD) {
@@ -410,8 +411,8 @@ fn random_cases(cases: usize, seed: u64) -> (usize, usize) {
                 what()
             );
         }
-        for object in &scene.objects {
-            let Shape::Sphere(s) = object.shape else {
+        for object in scene.objects() {
+            let Shape::Sphere(s) = *object.shape() else {
                 continue;
             };
             let got = s.hit_t(&ray, TRange::FORWARD, SphereFormula::Stable);

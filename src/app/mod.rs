@@ -142,7 +142,7 @@ pub fn run_built<I: IntoIterator<Item = std::ffi::OsString>>(
     };
     let tracer = Tracer::new(&scene, options.settings);
     let show = !options.quiet && std::io::stderr().is_terminal();
-    let render = with_progress(chapter.name, camera.height, &rows_done, show, || {
+    let render = with_progress(chapter.name, camera.height(), &rows_done, show, || {
         compute_image(&camera, &tracer, &render_options, trace)
     });
     let drawing = |render: &Render| {
@@ -188,6 +188,11 @@ fn parse_options<I: IntoIterator<Item = std::ffi::OsString>>(
         }
         Err(reason) => return Err(bad_arguments(chapter, &reason)),
     };
+    // The settings' own check (the library's, as the scene's is): the command line set
+    // them, so what it refuses is bad arguments.
+    if let Err(reason) = options.settings.check() {
+        return Err(bad_arguments(chapter, &reason));
+    }
     if options.default_paths {
         let _ = std::fs::create_dir_all("out");
     }
@@ -356,14 +361,11 @@ fn report(chapter: &Chapter, w: &Written, options: &Options, scene: &Scene) {
         }
     }
     if options.json {
-        println!(
-            "{}",
-            summary_json(chapter.name, w, options, scene.bvh.as_ref())
-        );
+        println!("{}", summary_json(chapter.name, w, options, scene.tree()));
     }
     if !options.quiet {
         eprintln!("{}", summary_line(chapter.name, render, w.nonfinite_pixels));
-        if let Some(bvh) = &scene.bvh {
+        if let Some(bvh) = scene.tree() {
             eprintln!("{}", summary::accel_line(bvh, render));
         }
         eprintln!("  image:   {}", options.out.display());

@@ -66,6 +66,10 @@ impl Bvh {
 
     /// Makes `node` hold `items[lo..hi]`: a leaf, or two children split as `kind` says.
     fn split(&mut self, node: usize, items: &mut [Item], lo: usize, hi: usize, depth: u32) {
+        assert!(
+            depth <= MAX_DEPTH,
+            "the tree reached {depth} levels, past MAX_DEPTH = {MAX_DEPTH}: the traversal's stack would overflow"
+        );
         self.depth = self.depth.max(depth);
         let here = &mut items[lo..hi];
         let bounds = here.iter().fold(Aabb::EMPTY, |b, i| b.union(i.bounds));
@@ -80,7 +84,9 @@ impl Bvh {
         if hi - lo <= 1 || extent[axis] <= 0.0 {
             return; // one object, or all centres at one point: nothing to split
         }
-        let mid = if depth >= MAX_DEPTH {
+        // Too few levels left to split these objects down to one each: halve them.
+        let levels_needed = (hi - lo).next_power_of_two().trailing_zeros();
+        let mid = if depth + levels_needed >= MAX_DEPTH {
             median(here, axis)
         } else {
             match self.kind {

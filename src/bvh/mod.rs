@@ -78,13 +78,16 @@ pub struct Bvh {
     pub build_seconds: f64,
 }
 
-/// Nodes a ray may have to come back to: at most one per level, and a tree is never
-/// deeper than [`MAX_DEPTH`]. (Each query clears its stack; 128 entries cost chapter 11's
-/// card 5 % of its time in clearing them.)
+/// Nodes a ray may have to come back to: the closest-hit search keeps at most one per level
+/// above the node it is in, the any-hit search one per level and the node itself, so a tree
+/// of [`MAX_DEPTH`] levels needs `MAX_DEPTH + 1`. (Each query clears its stack; 128 entries
+/// cost chapter 11's card 5 % of its time in clearing them.)
 const STACK: usize = MAX_DEPTH as usize + 1;
-/// Below this many levels the builder splits by the median, so no tree is deeper than
-/// about 48 + log₂(objects) (well within the traversal's stack).
-const MAX_DEPTH: u32 = 48;
+/// No tree is deeper than this many levels below the root, by construction: a node whose
+/// `m` objects could not all be split down to leaves of one within the levels left
+/// (`depth + ⌈log₂ m⌉ ≥ MAX_DEPTH`) is split at the median, which halves it, so its
+/// children keep `depth + ⌈log₂ m⌉` within the bound. The builder asserts it.
+pub const MAX_DEPTH: u32 = 48;
 /// Objects in a leaf that the midpoint split stops at.
 const LEAF: usize = 4;
 /// The SAH's cost of visiting a node (two box tests and a stack step), against 1 for

@@ -178,7 +178,7 @@ pub const LATER: [Later; 21] = [
         opt: Opt::Aperture,
         flag: "--aperture",
         value: "A",
-        help: "the lens opening's diameter, scene units (0 = a pinhole)",
+        help: "the lens opening's diameter, scene units (0 = a pinhole; at most 2F)",
         arrives: "ch10_sampling",
         idea: "sampling",
     },
@@ -330,23 +330,11 @@ pub(super) fn apply(o: &mut Options, name: &str, value: String) -> Result<(), St
         "--light-samples" => {
             s.light_samples = in_range(name, &value, 1, u64::from(MAX_LIGHT_SAMPLES))? as u32
         }
-        "--aperture" => {
-            let a: f32 = number(name, &value, "a number of 0 or more")?;
-            if !(a >= 0.0 && a.is_finite()) {
-                return Err(format!(
-                    "{name} expects a finite number of 0 or more, got {value}"
-                ));
-            }
-            s.sampling.lens.aperture = a;
-        }
+        // Whether the lens is one the tracer can use is `Lens::check`'s to say, once every
+        // option is read (the two depend on each other).
+        "--aperture" => s.sampling.lens.aperture = number(name, &value, "a number of 0 or more")?,
         "--focus-distance" => {
-            let f: f32 = number(name, &value, "a positive number")?;
-            if !(f > 0.0 && f.is_finite()) {
-                return Err(format!(
-                    "{name} expects a finite positive number, got {value}"
-                ));
-            }
-            s.sampling.lens.focus_distance = f;
+            s.sampling.lens.focus_distance = number(name, &value, "a positive number")?
         }
         "--adaptive" => {
             let t: f32 = number(name, &value, "a number in (0, 1]")?;
@@ -406,6 +394,14 @@ pub const DEFAULT_WAVELENGTHS: u32 = 16;
 /// `--dispersion spectral` (the chapter's mode or the command line's), and is refused with
 /// any other mode, which it would not change.
 pub(super) fn finish(o: &mut Options) -> Result<(), String> {
+    // The lens is the library's to judge (`Lens::check`); the command line names its flags.
+    let lens = o.settings.sampling.lens;
+    if let Err(reason) = lens.check() {
+        return Err(format!(
+            "--aperture {} --focus-distance {}: {reason}",
+            lens.aperture, lens.focus_distance
+        ));
+    }
     // Adaptive sampling places its own rays, through a pinhole.
     match (o.adaptive, o.max_level) {
         (None, Some(_)) => return Err("--max-level is used with --adaptive only".to_string()),

@@ -51,7 +51,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
     else {
         return canvas.into_figure();
     };
-    let Some(bvh) = &scene.bvh else {
+    let Some(bvh) = scene.tree() else {
         canvas.text_px(
             "No tree: every object is tested (--bvh none).",
             LABEL_SIZE,
@@ -90,7 +90,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
     // What the probe's search cost, counted as the render counts it.
     let before = crate::bvh::thread_counts();
     let _ = bvh.closest(
-        &scene.objects,
+        scene.objects(),
         &primary.ray,
         primary.range,
         scene.sphere_formula,
@@ -137,12 +137,12 @@ fn view(section: &Section, cut: &[(Aabb, u32, bool)], eye: Vec3, hit: Vec3) -> (
 
 /// The objects as the plane cuts them: spheres as discs, triangles as segments.
 fn draw_objects(canvas: &mut Canvas, scene: &Scene, section: &Section) {
-    for object in &scene.objects {
+    for object in scene.objects() {
         let color = object
             .material
             .color
             .max(Vec3::splat(0.3) * object.material.transmission);
-        match object.shape {
+        match object.shape() {
             Shape::Sphere(s) => {
                 if let Some((c, r)) = section.cut_sphere(s.center(), s.radius()) {
                     canvas.circle(c, r, Some(tint(color, 0.45)), None);
@@ -171,7 +171,11 @@ fn side_panel(
         n => format!("({n} under 4 px not drawn)"),
     };
     let lines = [
-        format!("{} tree, {} objects", bvh.kind.name(), scene.objects.len()),
+        format!(
+            "{} tree, {} objects",
+            bvh.kind.name(),
+            scene.objects().len()
+        ),
         format!("{} nodes, {} levels", bvh.node_count(), bvh.depth + 1),
         format!("cut at y = {height:.3}, the hit's"),
         format!("height: {cut} boxes reach it"),
@@ -180,7 +184,7 @@ fn side_panel(
         format!("  entered {entered} boxes before the hit"),
         format!("  visited {visited} nodes"),
         format!("  tested {tested} objects"),
-        format!("  (a list tests all {})", scene.objects.len()),
+        format!("  (a list tests all {})", scene.objects().len()),
     ];
     for (i, line) in lines.iter().enumerate() {
         let at = Vec2::new(830.0, 90.0 + 26.0 * i as f32);

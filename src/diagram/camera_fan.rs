@@ -35,16 +35,16 @@ pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Figure {
         probe.x
     ));
     // The plane of the column: forward within it, and the camera's up.
-    let forward = Section::forward_within(probe_ray.dir, camera.v);
+    let forward = Section::forward_within(probe_ray.dir, camera.v());
     let section = Section {
-        origin: camera.position,
+        origin: camera.position(),
         x: forward,
-        y: camera.v,
+        y: camera.v(),
     };
     // Where the image plane (distance 1 along w) lies in this plane, and its half height.
     let plane = ImagePlane {
-        x: 1.0 / forward.dot(camera.w),
-        h: camera.half_height,
+        x: 1.0 / forward.dot(camera.w()),
+        h: camera.half_height(),
     };
     let reach = 1.45 * plane.x;
     let height = 1.18 * plane.h.max(0.3 * plane.x);
@@ -54,7 +54,7 @@ pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Figure {
         SIDE_VIEW,
     );
     draw_field_of_view(&mut canvas, plane, reach);
-    draw_image_plane(&mut canvas, plane, camera.height);
+    draw_image_plane(&mut canvas, plane, camera.height());
     for (i, pixel) in probes.iter().enumerate() {
         draw_fan_ray(&mut canvas, &section, plane, pixel, i == 0);
     }
@@ -169,7 +169,7 @@ fn draw_eye_and_axes(canvas: &mut Canvas, camera: &Camera, section: &Section) {
     canvas.label("eye", Vec2::ZERO, &beside, palette::BLACK);
     let inset = Vec2::new(SIDE_VIEW.0 + 40.0, SIDE_VIEW.3 - 40.0);
     let axes = Pen::solid(palette::GREEN, 2.5);
-    let w = section.project(camera.position + camera.w);
+    let w = section.project(camera.position() + camera.w());
     canvas.arrow_px(inset, inset + Vec2::new(w.x, -w.y) * 70.0, axes, false);
     canvas.arrow_px(inset, inset + Vec2::new(0.0, -70.0), axes, false);
     for (text, at) in [

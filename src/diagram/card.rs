@@ -33,8 +33,8 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
     let primaries: Vec<Vec2> = (log.nodes.iter())
         .filter(|n| n.kind == RayKind::Primary)
         .map(|n| {
-            let o = n.ray.origin - d.camera.position;
-            Vec2::new(o.dot(d.camera.u), o.dot(d.camera.v))
+            let o = n.ray.origin - d.camera.position();
+            Vec2::new(o.dot(d.camera.u()), o.dot(d.camera.v()))
         })
         .collect();
     let half = (d.settings.sampling.lens.aperture.max(LENS_SIDE) / 2.0) * 1.25;
@@ -115,7 +115,7 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
             (None, RayKind::Shadow) => "reaches the light".to_string(),
             (Some(_), RayKind::Shadow) => "blocked".to_string(),
             (None, _) => "the sky".to_string(),
-            (Some(h), _) => format!("{}, t = {:.2}", d.scene.objects[h.object].name, h.t),
+            (Some(h), _) => format!("{}, t = {:.2}", d.scene.objects()[h.object].name, h.t),
         };
         if y < 760.0 {
             canvas.text_px(

@@ -137,25 +137,25 @@ fn draw_shadow_rays(
 fn section_plane(cut: DiagramCut, camera: &Camera, probe_dir: Vec3) -> Section {
     match cut {
         DiagramCut::Row => Section {
-            origin: camera.position,
-            x: camera.u,
-            y: Section::forward_within(probe_dir, camera.u),
+            origin: camera.position(),
+            x: camera.u(),
+            y: Section::forward_within(probe_dir, camera.u()),
         },
         DiagramCut::Column => {
             // The plane of the column, drawn with the world's up (+y) upwards when it lies in
             // the plane (a camera without roll), so that a level surface looks level.
-            let forward = Section::forward_within(probe_dir, camera.v);
-            let normal = forward.cross(camera.v).normalize();
+            let forward = Section::forward_within(probe_dir, camera.v());
+            let normal = forward.cross(camera.v()).normalize();
             let up = Vec3::Y - Vec3::Y.dot(normal) * normal;
             let y = if up.length() > 1e-3 {
                 up.normalize()
             } else {
-                camera.v
+                camera.v()
             };
             let x = y.cross(normal);
             let x = if x.dot(forward) < 0.0 { -x } else { x };
             Section {
-                origin: camera.position,
+                origin: camera.position(),
                 x,
                 y,
             }
@@ -185,8 +185,8 @@ fn drawn_rays(probes: &[PixelLog], labels: Labels) -> Vec<Drawn<'_>> {
 /// The spheres the plane cuts: object index, centre and radius of the cut.
 fn sphere_cuts(scene: &Scene, section: &Section) -> Vec<(usize, Vec2, f32)> {
     let mut cuts = Vec::new();
-    for (index, object) in scene.objects.iter().enumerate() {
-        match object.shape {
+    for (index, object) in scene.objects().iter().enumerate() {
+        match object.shape() {
             Shape::Sphere(s) => {
                 if let Some((c, r)) = section.cut_sphere(s.center(), s.radius()) {
                     cuts.push((index, c, r));
@@ -211,7 +211,7 @@ fn frame_view(
 ) {
     let camera = d.camera;
     let (mut min, mut max) = (Vec2::new(-1.0, -0.6), Vec2::new(1.0, 1.0));
-    let ahead = section.project(camera.position + camera.w);
+    let ahead = section.project(camera.position() + camera.w());
     for &(_, c, r) in cuts.iter().filter(|(_, c, _)| c.dot(ahead) > 0.0) {
         min = min.min(c - r);
         max = max.max(c + r);
@@ -222,7 +222,7 @@ fn frame_view(
         Labels::Weights | Labels::Paper if d.probes.len() == 1 => f32::INFINITY,
         Labels::Weights | Labels::Paper => d.probes[0].log.nodes[0]
             .hit
-            .map_or(30.0, |h| 3.0 * (h.point - camera.position).length()),
+            .map_or(30.0, |h| 3.0 * (h.point - camera.position()).length()),
     };
     for h in rays.iter().filter_map(|(_, n)| n.hit.as_ref()) {
         let p = section.project(h.point);
@@ -243,7 +243,7 @@ fn reach(canvas: &Canvas) -> f32 {
 
 /// Fill and outline of an object: clear ones lightly, mirrors darker, others their colour.
 fn look(scene: &Scene, index: usize) -> (Color, Color) {
-    let m = &scene.objects[index].material;
+    let m = &scene.objects()[index].material;
     if m.transmission != Vec3::ZERO {
         (Color::from_rgba8(200, 230, 245, 255), palette::SKY_BLUE)
     } else if m.reflectance != Vec3::ZERO {
@@ -264,8 +264,8 @@ fn draw_objects(
         let (fill, line) = look(scene, index);
         canvas.circle(c, r, Some(fill), Some(Pen::solid(line, 2.0)));
     }
-    for (index, object) in scene.objects.iter().enumerate() {
-        match object.shape {
+    for (index, object) in scene.objects().iter().enumerate() {
+        match object.shape() {
             Shape::Plane(p) => {
                 if let Some((foot, dir)) = section.cut_plane(p.point(), p.normal()) {
                     draw_plane(canvas, &object.name, foot, dir, look(scene, index).1);
@@ -282,7 +282,7 @@ fn draw_objects(
     // Object names above their cuts, placed first so that the ray labels keep clear of them.
     for &(index, c, r) in cuts {
         canvas.label(
-            &scene.objects[index].name,
+            &scene.objects()[index].name,
             c + Vec2::new(0.0, r),
             &[
                 (Vec2::new(0.0, -14.0), Anchor::Center),
@@ -453,14 +453,14 @@ pub fn bundle(scene: &Scene, camera: &Camera, probe: (u32, u32)) -> Vec<(u32, u3
             .map(|k| {
                 (
                     probe.0,
-                    ((k as f32 + 0.5) * camera.height as f32 / n as f32) as u32,
+                    ((k as f32 + 0.5) * camera.height() as f32 / n as f32) as u32,
                 )
             })
             .collect();
     }
     let ray = camera.primary_ray(probe.0, probe.1, 0);
     let sphere = scene.closest_hit(&ray, TRange::FORWARD).and_then(|h| {
-        match scene.objects[h.object].shape {
+        match scene.objects()[h.object].shape() {
             Shape::Sphere(s) => Some(s),
             Shape::Plane(_) | Shape::Triangle(_) => None,
         }
@@ -469,13 +469,13 @@ pub fn bundle(scene: &Scene, camera: &Camera, probe: (u32, u32)) -> Vec<(u32, u3
     // The sphere's silhouette along the row: where its leftmost and rightmost points land.
     let side = |sign: f32| {
         camera
-            .pixel_of(s.center() + sign * s.radius() * camera.u - camera.position)
+            .pixel_of(s.center() + sign * s.radius() * camera.u() - camera.position())
             .map(|p| p.0)
     };
     let (Some(x0), Some(x1)) = (side(-1.0), side(1.0)) else {
         return Vec::new();
     };
-    let (x0, x1) = (x0.max(0.0), x1.min(camera.width as f32 - 1.0));
+    let (x0, x1) = (x0.max(0.0), x1.min(camera.width() as f32 - 1.0));
     (0..n)
         .map(|k| {
             (

@@ -28,9 +28,9 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
     };
     canvas.title(title);
     let section = Section {
-        origin: d.camera.position,
-        x: d.camera.u,
-        y: Section::forward_within(primary.dir, d.camera.u),
+        origin: d.camera.position(),
+        x: d.camera.u(),
+        y: Section::forward_within(primary.dir, d.camera.u()),
     };
     let nodes: Vec<&RayNode> = (probe.log.nodes.iter())
         .filter(|n| n.sample == 0 && n.kind != RayKind::Shadow)
@@ -44,9 +44,9 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
         .collect();
     // The lamps the section cuts (surfaces that shine by themselves), so that the fan is
     // drawn as far as the slit even when no wavelength hits it.
-    let lamps: Vec<Vec3> = (d.scene.objects.iter())
+    let lamps: Vec<Vec3> = (d.scene.objects().iter())
         .filter(|o| o.material.ambient > 1.0)
-        .filter_map(|o| match o.shape {
+        .filter_map(|o| match o.shape() {
             Shape::Triangle(t) => section.cut_triangle(t.corners()).map(|_| t.corners()[0]),
             _ => None,
         })
@@ -83,7 +83,7 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
     canvas.frame(PLOT);
     let medium = (probe.log.nodes.iter())
         .filter_map(|n| n.hit)
-        .find_map(|h| d.scene.objects[h.object].material.medium);
+        .find_map(|h| d.scene.objects()[h.object].material.medium);
     side_panel(&mut canvas, &table, medium);
     canvas.into_figure()
 }
@@ -204,7 +204,7 @@ fn draw_objects(canvas: &mut Canvas, d: &Drawing, section: &Section) {
     let mut named: Vec<&str> = Vec::new();
     let (lo, hi) = canvas.view_bounds();
     let inside = |p: Vec2| p.cmpge(lo).all() && p.cmple(hi).all();
-    for object in &d.scene.objects {
+    for object in d.scene.objects() {
         let glass = object.material.transmission != Vec3::ZERO;
         let color = if glass {
             palette::SKY_BLUE
@@ -214,7 +214,7 @@ fn draw_objects(canvas: &mut Canvas, d: &Drawing, section: &Section) {
                 0.0,
             )
         };
-        match object.shape {
+        match object.shape() {
             Shape::Sphere(s) => {
                 if let Some((c, r)) = section.cut_sphere(s.center(), s.radius()) {
                     // As a polyline, so that the legend's audit sees the glass's style.

@@ -138,7 +138,7 @@ fn draw_hit(
 /// In the probe's ray tree: at glass or water, the angle of incidence and what Fresnel made
 /// of it; at another bounce, the ray's kind, depth and weight.
 fn weight_label(scene: &Scene, node: &RayNode, h: &Hit, noted: &mut Noted) -> Option<String> {
-    let m = &scene.objects[h.object].material;
+    let m = &scene.objects()[h.object].material;
     if m.transmission != Vec3::ZERO {
         noted.angles = true;
         let (n, eta) = refraction::interface(h.normal, h.front_face, m.ior, m.outside_ior);
@@ -164,7 +164,7 @@ fn weight_label(scene: &Scene, node: &RayNode, h: &Hit, noted: &mut Noted) -> Op
 /// at another bounce, what the ray brings back (`S` along a reflected ray `R`, `T` along a
 /// refracted ray `P`), its depth and its weight.
 fn paper_label(scene: &Scene, node: &RayNode, h: &Hit, noted: &mut Noted) -> Option<String> {
-    let m = &scene.objects[h.object].material;
+    let m = &scene.objects()[h.object].material;
     noted.paper = true;
     if m.transmission != Vec3::ZERO {
         let (n, eta) = refraction::interface(h.normal, h.front_face, m.ior, m.outside_ior);

@@ -79,11 +79,11 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
     let centre = camera.ray_at(x as f32 + 0.5, y as f32 + 0.5);
     // The plane across the camera's right vector u; in it, "up" is the world's up where
     // the camera is level (the camera's own up where it is not), forward is level.
-    let up = Section::forward_within(Vec3::Y, camera.u);
-    let up = if up.is_finite() { up } else { camera.v };
+    let up = Section::forward_within(Vec3::Y, camera.u());
+    let up = if up.is_finite() { up } else { camera.v() };
     let section = Section {
-        origin: camera.position,
-        x: up.cross(camera.u),
+        origin: camera.position(),
+        x: up.cross(camera.u()),
         y: up,
     };
     let rays = bundle(d);
@@ -102,9 +102,9 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
     let margin = Vec2::new(0.4, 0.15);
     canvas.set_view(min - margin, max + margin, area);
     let reach = (max - min).length() + 1.0;
-    for object in &d.scene.objects {
+    for object in d.scene.objects() {
         let color = object.material.color;
-        match object.shape {
+        match object.shape() {
             Shape::Sphere(s) => {
                 if let Some((c, r)) = section.cut_sphere(s.center(), s.radius()) {
                     let outline = Pen::solid(tint(color, 0.0), 2.0);
@@ -138,8 +138,8 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
         }
     }
     // The plane of focus, as the section cuts it.
-    let focus_point = camera.position + lens.focus_distance * camera.w;
-    if let Some((foot, dir)) = section.cut_plane(focus_point, camera.w) {
+    let focus_point = camera.position() + lens.focus_distance * camera.w();
+    if let Some((foot, dir)) = section.cut_plane(focus_point, camera.w()) {
         canvas.line(foot - dir * reach, foot + dir * reach, FOCUS_PEN);
         let text = format!(
             "plane of focus, {} along the view",
@@ -179,7 +179,7 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
         }
     }
     // The lens: its disc across the view, seen edge on.
-    let rim = section.project(camera.position + half * camera.v);
+    let rim = section.project(camera.position() + half * camera.v());
     canvas.line(-rim, rim, LENS_PEN);
     let beside = [
         (Vec2::new(14.0, 0.0), Anchor::Left),

@@ -213,7 +213,7 @@ fn draw_panel(
                 max: reach,
             };
             let pixel = match d.scene.closest_hit(&ray, range) {
-                Some(hit) => color(d.scene.objects[hit.object].material.color),
+                Some(hit) => color(d.scene.objects()[hit.object].material.color),
                 None if on_light(light, &ray, p) => light_rgb,
                 None => EMPTY,
             };

@@ -104,7 +104,7 @@ fn probe_only(_: &Scene, _: &Camera, _: (u32, u32)) -> Vec<(u32, u32)> {
 /// Chapter 1: the fan of primary rays down the probe's column.
 pub const CAMERA_FAN: Diagram = Diagram {
     pixels: |_, camera, probe| {
-        camera_fan::fan_rows(camera.height)
+        camera_fan::fan_rows(camera.height())
             .into_iter()
             .map(|y| (probe.0, y))
             .collect()
@@ -115,7 +115,7 @@ pub const CAMERA_FAN: Diagram = Diagram {
 /// Chapter 2: the rays of the probe's row, in the plane they share, with their `t`.
 pub const ROW_HITS: Diagram = Diagram {
     pixels: |_, camera, probe| {
-        cross_section::row_columns(camera.width)
+        cross_section::row_columns(camera.width())
             .into_iter()
             .map(|x| (x, probe.1))
             .collect()

@@ -127,7 +127,7 @@ fn traced_points(d: &Drawing) -> Vec<DVec2> {
             let dir = if lens.aperture > 0.0 {
                 // The lens ray meets its pixel point's pinhole ray on the plane of focus.
                 let focus = d.camera.on_plane_of_focus(&n.ray, lens.focus_distance);
-                (focus - d.camera.position).normalize()
+                (focus - d.camera.position()).normalize()
             } else {
                 n.ray.dir
             };

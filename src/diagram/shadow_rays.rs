@@ -49,7 +49,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Figure {
     }
     let margin = (max - min) * 0.15 + Vec2::splat(0.4);
     canvas.set_view(min - margin, max + margin, PLOT);
-    for object in &scene.objects {
+    for object in scene.objects() {
         draw_object(&mut canvas, object, &section);
     }
     draw_hit_point(&mut canvas, &section, &hit, probe);
@@ -95,7 +95,7 @@ fn section_plane(hit: &Hit, shadow: &[&RayNode]) -> Section {
 fn draw_object(canvas: &mut Canvas, object: &Object, section: &Section) {
     let color = object.material.color;
     let (view_min, view_max) = canvas.view_bounds();
-    match object.shape {
+    match object.shape() {
         Shape::Sphere(s) => {
             if let Some((c, r)) = section.cut_sphere(s.center(), s.radius()) {
                 let outline = Pen::solid(tint(color, 0.0), 2.0);
@@ -177,7 +177,8 @@ fn draw_shadow_ray(canvas: &mut Canvas, scene: &Scene, section: &Section, s: &Ra
             canvas.line(at + Vec2::new(-k, k), at + Vec2::new(k, -k), cross);
             let text = format!(
                 "blocked by {} at t = {:.3}",
-                scene.objects[b.object].name, b.t
+                scene.objects()[b.object].name,
+                b.t
             );
             let around = [
                 (Vec2::new(14.0, -16.0), Anchor::Left),
@@ -209,7 +210,7 @@ fn draw_shadow_ray(canvas: &mut Canvas, scene: &Scene, section: &Section, s: &Ra
 /// Right of the figure: what each light came to, how far the ray origin moved, the legend.
 fn draw_summary(canvas: &mut Canvas, scene: &Scene, hit: &Hit, notes: &[&LightNote], offset: f32) {
     let x0 = PLOT.2 + 20.0;
-    let heading = format!("{}, t = {:.3}", scene.objects[hit.object].name, hit.t);
+    let heading = format!("{}, t = {:.3}", scene.objects()[hit.object].name, hit.t);
     canvas.text_px(
         &heading,
         LABEL_SIZE,

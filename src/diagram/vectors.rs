@@ -75,7 +75,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Figure {
         y: n,
     };
     canvas.set_view(Vec2::new(-1.55, -0.7), Vec2::new(1.55, 1.45), PLOT);
-    let object = &scene.objects[hit.object];
+    let object = &scene.objects()[hit.object];
     draw_surface(&mut canvas, object, &section);
     // Directions from the hit point, as drawn in the plane of N and V.
     let p = |w: Vec3| section.project(hit.point + w);
@@ -94,7 +94,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Figure {
 /// line, and the object's name.
 fn draw_surface(canvas: &mut Canvas, object: &Object, section: &Section) {
     let color = object.material.color;
-    match object.shape {
+    match object.shape() {
         Shape::Sphere(s) => {
             if let Some((c, r)) = section.cut_sphere(s.center(), s.radius()) {
                 let outline = Pen::solid(tint(color, 0.0), 2.0);

@@ -27,8 +27,21 @@
 //! ```
 //!
 //! with `η` at three of Fraunhofer's lines ([`LINE_D`], [`LINE_F`], [`LINE_C`]): large for
-//! crown glass (BK7: 64), small for flint (SF11: 25.7), which spreads colours 2.5 times as
-//! far.
+//! crown glass (BK7: 64), small for flint (SF11: 25.7). The ratio of the two, 2.5, is not
+//! how much farther SF11 spreads the colours: `V_d` divides by `η_d − 1` too, and SF11 also
+//! bends more. The spread itself, `η_F − η_C`, is 0.03056 against 0.00805, 3.8 times BK7's,
+//! and a thin prism fans F and C out by `(η_F − η_C)·A`, 3.8 times as wide.
+//!
+//! ## Relative to air
+//!
+//! Every index in [`MEDIA`] is the index *relative to air*, as glass catalogues give it:
+//! SCHOTT's data sheets state their Sellmeier indices for air at 20 °C and normal pressure,
+//! and the other sources measured against air too. Snell's law needs only the ratio of the
+//! two sides' indices, and for glass in air that ratio *is* the catalogue's number. So a
+//! [`Material::dispersive`](crate::material::Material::dispersive) has an index of 1 outside
+//! it, not [`AIR`](crate::refraction::index::AIR) = 1.0003 as chapter 6's materials do:
+//! dividing a catalogue index by 1.0003 again would count the air twice (SF11's minimum
+//! deviation in a 60° prism would read 66.27° where the catalogue's index gives 66.34°).
 //!
 //! ## Three ways to trace it ([`Dispersion`])
 //!

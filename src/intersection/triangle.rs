@@ -50,14 +50,33 @@ pub struct TriangleHit {
 }
 
 impl Triangle {
-    /// The triangle with these corners, refused when a corner is not finite or the
-    /// triangle has no area (its normal cannot be found).
+    /// The triangle with these corners, refused when a corner is not finite, an edge is
+    /// longer than `f32` holds, or the triangle has no area (its normal cannot be found).
+    ///
+    /// The normal is the cross product of two edges, made unit length. Where its squared
+    /// length is not a normal `f32` (legs below about 3e-10 or above about 4e9), the edges
+    /// are first each divided by their largest component: unscaled, legs of 1e-12 give a
+    /// squared length that underflows to 0, legs of 5e9 one that overflows, and legs of
+    /// 1e-11 a normal of length 1.0097. So any triangle whose edges `f32` can hold gets a
+    /// unit normal, and an ordinary one the plain normal, bit for bit.
     pub fn new(p0: Vec3, p1: Vec3, p2: Vec3) -> Result<Triangle, GeometryError> {
         if !(p0.is_finite() && p1.is_finite() && p2.is_finite()) {
             return Err(GeometryError::PointNotFinite);
         }
-        let n = (p1 - p0).cross(p2 - p0);
-        let normal = n.try_normalize().ok_or(GeometryError::NoArea)?;
+        let (e1, e2) = (p1 - p0, p2 - p0);
+        if !(e1.is_finite() && e2.is_finite() && (p2 - p1).is_finite()) {
+            return Err(GeometryError::EdgeTooLong);
+        }
+        let scaled = |e: Vec3| {
+            let largest = e.abs().max_element();
+            if largest > 0.0 { e / largest } else { e }
+        };
+        let n = e1.cross(e2);
+        let normal = if (f32::MIN_POSITIVE..f32::INFINITY).contains(&n.length_squared()) {
+            n.normalize()
+        } else {
+            crate::ray::unit(scaled(e1).cross(scaled(e2))).ok_or(GeometryError::NoArea)?
+        };
         Ok(Triangle {
             p: [p0, p1, p2],
             normal,

@@ -200,10 +200,8 @@ pub(super) fn sphere_formulas(md: &mut String, size: Size) -> Formulas {
     let (mut textbook_far_wrong, mut stable_ms, mut textbook_ms) = (0, 0.0, 0.0);
     for (name, scene) in [("near (chapter 2)", near), ("2000 units away", far)] {
         let stable = sample(FIRST_HIT, &scene, &TraceSettings::DEFAULT, 1, size);
-        let textbook_scene = Scene {
-            sphere_formula: SphereFormula::Textbook,
-            ..scene.clone()
-        };
+        let mut textbook_scene = scene.clone();
+        textbook_scene.sphere_formula = SphereFormula::Textbook;
         let textbook = sample(FIRST_HIT, &textbook_scene, &TraceSettings::DEFAULT, 1, size);
         let differ = stable
             .image

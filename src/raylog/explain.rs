@@ -63,7 +63,7 @@ pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
                 let _ = writeln!(
                     out,
                     "{indent}   hit \"{}\" at t = {}, point {}, normal {}, {} face",
-                    scene.objects[h.object].name,
+                    scene.objects()[h.object].name,
                     num(h.t),
                     vec3(h.point),
                     vec3(h.normal),

@@ -11,7 +11,7 @@
 //! | sampler | points | error on an edge, against `n` |
 //! |---|---|---|
 //! | `center` | the pixel centre, every time | does not fall: one point, `n` times |
-//! | `grid` | the centres of an `m × m` grid of cells (`m = ⌈√n⌉`) | falls like `1/n` once `n` is large, but the same in every pixel: an edge at a cell's angle aliases |
+//! | `grid` | the centres of `n` cells of equal area that tile the pixel (an `m × m` grid for `n = m²`; rows of `⌊n/r⌋` or `⌈n/r⌉` cells, `r = round(√n)`, otherwise) | falls like `1/n` once `n` is large, but the same in every pixel: an edge at a cell's angle aliases |
 //! | `jitter` | one random point in each grid cell | about `n^(−3/4)` on an edge |
 //! | `random` | independent random points | `n^(−1/2)` |
 //! | `r2` | Roberts' R2 low-discrepancy sequence ([`crate::camera::sample_offset`], chapter 1's), the same in every pixel | close to `1/n` |
@@ -111,8 +111,14 @@ impl Sampler {
         let random = || pair(hash(s, dim, 0));
         match (self, dim) {
             (Sampler::Center, 0) => DVec2::splat(0.5),
-            (Sampler::Grid, 0) => grid_cell(s.k, s.n) + grid_size(s.n).recip() * 0.5,
-            (Sampler::Jitter, 0) => grid_cell(s.k, s.n) + grid_size(s.n).recip() * random(),
+            (Sampler::Grid, 0) => {
+                let (corner, size) = grid_cell(s.k, s.n);
+                corner + size * 0.5
+            }
+            (Sampler::Jitter, 0) => {
+                let (corner, size) = grid_cell(s.k, s.n);
+                corner + size * random()
+            }
             (Sampler::R2, 0) => crate::camera::sample_offset(s.k),
             (Sampler::Halton, 0) => rotate(halton_2_3(s.k), s, dim),
             (Sampler::R2, _) => rotate(crate::camera::sample_offset(shuffle(s, dim)), s, dim),
@@ -170,20 +176,30 @@ fn owen_sobol(s: SampleIndex, dim: u32) -> DVec2 {
     DVec2::new(sobol::fraction(x), sobol::fraction(y))
 }
 
-/// The columns and rows of the grid `n` samples are placed on: `m = ⌈√n⌉` columns and
-/// `⌈n/m⌉` rows (so `n = 2` is two cells side by side, `n = 4` a 2 × 2 grid).
-fn grid_size(n: u32) -> DVec2 {
+/// Sample `k`'s cell of the grid of `n` cells of equal area that tile the pixel: its lower
+/// corner and its size. The grid has `r = round(√n)` rows; `n = r·q + e` cells are dealt
+/// `q` to each of the first `r − e` rows and `q + 1` to each of the last `e`, and a row of
+/// `c` cells is `c/n` high, so that every cell is `1/c` wide and `c/n` high: area `1/n`.
+/// For `n = m²` it is the `m × m` grid. (A grid of `⌈√n⌉` columns and `⌈n/⌈√n⌉⌉` full rows
+/// leaves cells empty when `n` is not a square: at `n = 3`, the pixel's bottom-right
+/// quarter got no sample at all.)
+fn grid_cell(k: u32, n: u32) -> (DVec2, DVec2) {
     let n = n.max(1);
-    let cols = (f64::from(n).sqrt().ceil() as u32).max(1);
-    let rows = n.div_ceil(cols);
-    DVec2::new(f64::from(cols), f64::from(rows))
-}
-
-/// The lower corner of sample `k`'s cell in the grid of [`grid_size`].
-fn grid_cell(k: u32, n: u32) -> DVec2 {
-    let size = grid_size(n);
-    let cols = size.x as u32;
-    DVec2::new(f64::from(k % cols), f64::from(k / cols)) / size
+    let k = k % n;
+    let rows = (f64::from(n).sqrt().round() as u32).clamp(1, n);
+    let (q, e) = (n / rows, n % rows);
+    let short = (rows - e) * q; // samples in the rows of q cells
+    let (start, cells) = if k < short {
+        (k / q * q, q)
+    } else {
+        (short + (k - short) / (q + 1) * (q + 1), q + 1)
+    };
+    let corner = DVec2::new(
+        f64::from(k - start) / f64::from(cells),
+        f64::from(start) / f64::from(n),
+    );
+    let size = DVec2::new(1.0 / f64::from(cells), f64::from(cells) / f64::from(n));
+    (corner, size)
 }
 
 /// The radical inverse of `k` in base `b`: `k`'s digits in base `b`, mirrored about the
@@ -298,6 +314,35 @@ impl Lens {
         aperture: 0.0,
         focus_distance: 1.0,
     };
+
+    /// Whether the tracer can use this lens: a focus distance that is a finite positive
+    /// number, and an aperture from 0 (a pinhole) to twice the focus distance. The upper
+    /// bound is geometry: the rays from the rim of an opening of diameter `A` to the point
+    /// in focus at distance `F` make a cone of half-angle `atan(A / 2F)`, 45° at `A = 2F`;
+    /// wider than that the "thin lens" is a wide-angle lens no camera has (in air a lens'
+    /// f-number is at least 0.5), and as `A` grows the rays start so far from the camera
+    /// that `f32` cannot place them (at `--aperture 1e30` every ray sees the sky). The
+    /// reason, one line, when not.
+    pub fn check(&self) -> Result<(), String> {
+        let (a, f) = (self.aperture, self.focus_distance);
+        if !(f.is_finite() && f > 0.0) {
+            return Err(format!(
+                "the lens' focus distance {f} is not a finite positive number"
+            ));
+        }
+        if !(a.is_finite() && a >= 0.0) {
+            return Err(format!(
+                "the lens' aperture {a} is not a finite number of 0 or more"
+            ));
+        }
+        if a > 2.0 * f {
+            return Err(format!(
+                "the lens' aperture {a} is wider than twice its focus distance {f} \
+                 (a cone of rays wider than 90° to the point in focus)"
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl Default for Sampling {
@@ -356,12 +401,13 @@ impl Sampling {
         // crosses the plane of focus, at distance F along the view direction w.
         let focus = camera.on_plane_of_focus(&pinhole, self.lens.focus_distance);
         let d = concentric_disk(self.sampler.point(s, 1)) * f64::from(self.lens.aperture / 2.0);
-        let origin = camera.position + d.x as f32 * camera.u + d.y as f32 * camera.v;
-        let ray = Ray {
-            origin,
-            dir: (focus - origin).normalize(),
-        };
-        (ray, weight)
+        let origin = camera.position() + d.x as f32 * camera.u() + d.y as f32 * camera.v();
+        // A lens point that rounds onto the point in focus (a focus distance below the
+        // spacing of f32 at the camera) has no direction to it: that ray is the pinhole's.
+        match Ray::new(origin, focus - origin) {
+            Ok(ray) => (ray, weight),
+            Err(_) => (pinhole, weight),
+        }
     }
     // ANCHOR_END: primary_ray
 }

@@ -24,8 +24,8 @@ pub fn minimum_deviation(apex: f32, n: f32) -> f32 {
 /// prism, its light fanned out by wavelength.
 pub fn prism(medium: &'static Medium) -> Scene {
     let apex = APEX_DEGREES.to_radians();
-    // The prism stands in air: what bends the ray is the index relative to air's.
-    let delta = minimum_deviation(apex, medium.index(LINE_D) / crate::refraction::index::AIR);
+    // The prism stands in air, and the catalogue's index is already relative to air.
+    let delta = minimum_deviation(apex, medium.index(LINE_D));
     // The section in its own frame (p along the base, q towards the apex), centred on its
     // centroid: a ray along (cos δ/2, sin δ/2) crosses it at minimum deviation, parallel to
     // the base, and leaves along (cos δ/2, −sin δ/2).
@@ -51,28 +51,24 @@ pub fn prism(medium: &'static Medium) -> Scene {
     let across = Vec3::Y.cross(out).normalize() * 0.03;
     let at = exit + out * 6.0;
     let up = Vec3::Y;
-    let slit = Mesh {
-        positions: vec![
-            at - across - 1.15 * up,
-            at + across - 1.15 * up,
-            at + across + 1.15 * up,
-            at - across + 1.15 * up,
-        ],
-        triangles: vec![[0, 1, 2], [0, 2, 3]],
-        normals: Vec::new(),
-    };
+    let slit = Mesh::quad([
+        at - across - 1.15 * up,
+        at + across - 1.15 * up,
+        at + across + 1.15 * up,
+        at - across + 1.15 * up,
+    ]);
     let mut scene = Scene::new(camera, Vec3::splat(0.005));
     scene = scene.with(
         "floor",
         crate::intersection::Shape::plane(Vec3::ZERO, Vec3::Y),
         Material::matte(Vec3::splat(0.03)).checkered(Vec3::splat(0.012), 0.5),
     );
-    let (scene, _) = scene.with_mesh(
+    let scene = scene.with_mesh(
         "prism",
         &Mesh::prism(local.map(world), bottom, top),
         Material::dispersive(medium),
     );
-    let (scene, _) = scene.with_mesh("slit", &slit, Material::lamp(8.0));
+    let scene = scene.with_mesh("slit", &slit, Material::lamp(8.0));
     scene.with_light(Vec3::new(-3.0, 6.0, 5.0), Vec3::splat(0.5))
 }
 

@@ -49,7 +49,7 @@ pub fn lit_spheres() -> Scene {
     let mut scene = three_spheres()
         .with_light(Vec3::new(-4.0, 6.0, 5.0), Vec3::new(0.85, 0.72, 0.55))
         .with_light(Vec3::new(5.0, 3.5, 3.0), Vec3::new(0.40, 0.50, 0.75));
-    for object in &mut scene.objects {
+    for object in scene.objects_mut() {
         if object.name != "floor" {
             object.material = Material::plastic(object.material.color).with_shininess(60.0);
         }
@@ -177,9 +177,8 @@ pub fn underwater() -> Scene {
 /// Chapter 7: two facing mirrors of reflectance 0.9 with nothing at either end: a corridor of
 /// reflections that never ends, where only a stopping rule ends a ray.
 pub fn facing_mirrors() -> Scene {
-    let mut scene = mirrors();
-    scene.objects.retain(|o| o.name != "back wall");
-    for o in &mut scene.objects {
+    let mut scene = mirrors().retain_objects(|o| o.name != "back wall");
+    for o in scene.objects_mut() {
         if o.name.ends_with("mirror") {
             o.material = Material::mirror(Vec3::splat(0.9));
         }
@@ -315,10 +314,10 @@ pub fn mesh_scene(mesh: &crate::mesh::Mesh) -> Scene {
         Shape::plane(Vec3::ZERO, Vec3::Y),
         Material::matte(Vec3::splat(0.8)).checkered(Vec3::new(0.55, 0.12, 0.10), 0.5),
     );
-    let (scene, _) = scene.with_mesh("glass mesh", mesh, Material::dielectric(index::GLASS));
+    let scene = scene.with_mesh("glass mesh", mesh, Material::dielectric(index::GLASS));
     let torus = Mesh::torus(1.0, 0.3, 48, 16).with_smooth_normals();
     let torus = torus.transformed(1.0, Vec3::new(0.8, 0.3, -2.5));
-    let (scene, _) = scene.with_mesh(
+    let scene = scene.with_mesh(
         "torus",
         &torus,
         Material::plastic(Vec3::new(0.15, 0.45, 0.75)).with_shininess(60.0),
@@ -357,9 +356,14 @@ pub fn acceleration(name: &str, args: &SceneArgs) -> Result<Scene, String> {
         "spheres" => Ok(spheres(args.count.unwrap_or(SPHERES))),
         "mesh" => match &args.mesh {
             None => Ok(glass_mesh()),
-            Some(path) => Ok(mesh_scene(
-                &fitted(Mesh::read_obj(path)?).with_smooth_normals(),
-            )),
+            Some(path) => {
+                let scene = mesh_scene(&fitted(Mesh::read_obj(path)?).with_smooth_normals());
+                // A triangle fitting made unusable is the file's fault too: say which.
+                match scene.check() {
+                    Ok(()) => Ok(scene),
+                    Err(e) => Err(format!("--mesh {}: {e}", path.display())),
+                }
+            }
         },
         _ => Ok(glass()),
     }
@@ -367,13 +371,13 @@ pub fn acceleration(name: &str, args: &SceneArgs) -> Result<Scene, String> {
 
 /// A mesh moved and scaled to fill the unit ball standing on the floor at the origin.
 fn fitted(mesh: crate::mesh::Mesh) -> crate::mesh::Mesh {
-    let (lo, hi) = mesh.positions.iter().fold(
+    let (lo, hi) = mesh.positions().iter().fold(
         (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
         |(lo, hi), &p| (lo.min(p), hi.max(p)),
     );
     let center = 0.5 * (lo + hi);
     let radius = mesh
-        .positions
+        .positions()
         .iter()
         .map(|p| (*p - center).length())
         .fold(0.0, f32::max);

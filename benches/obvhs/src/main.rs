@@ -56,7 +56,7 @@ fn through_obvhs(
 fn main() {
     let mesh = Mesh::heightfield(256, |x, z| 0.15 * (9.0 * x).sin() * (7.0 * z).cos())
         .transformed(2.0, Vec3::new(0.0, 0.5, 0.0));
-    let shapes: Vec<Shape> = (0..mesh.triangles.len())
+    let shapes: Vec<Shape> = (0..mesh.triangles().len())
         .filter_map(|i| {
             let [a, b, c] = mesh.corners(i);
             Shape::triangle(a, b, c).ok()
