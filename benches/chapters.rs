@@ -24,7 +24,6 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use whitted::measure::median;
 use whitted::metrics::image_error;
 use whitted::output::Rgb8;
 
@@ -191,4 +190,10 @@ fn compare(old_dir: &Path, new_dir: Option<&Path>, size: &[String], runs: usize,
             rays / new_min / 1e6,
         );
     }
+}
+
+/// The middle value (the upper of the two middle ones for an even count); NaN for none.
+fn median(values: &mut [f64]) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values.get(values.len() / 2).copied().unwrap_or(f64::NAN)
 }

@@ -59,7 +59,10 @@
 //! | [`metrics`] | RMSE, PSNR and largest error of an image against a reference |
 //! | [`random`] | the hash behind every "random" choice, the square-to-disk map, and glibc's `rand()` (ch11) |
 //! | [`app`], [`cli`] | the runner and the command line every chapter binary shares |
-//! | [`measure`] | timing renders, the speed-against-error report and its plots |
+//!
+//! The measuring tools (timing renders, the speed-against-error report and its plots, the
+//! research benches) are the `whitted-tools` crate in `tools/`, a workspace member that a
+//! student's `cargo build` and `cargo test` never compile.
 //!
 //! `docs/architecture.md` follows one ray through these modules.
 
@@ -79,7 +82,6 @@ pub mod dispersion;
 pub mod intersection;
 pub mod light;
 pub mod material;
-pub mod measure;
 pub mod mesh;
 pub mod metrics;
 pub mod offset;

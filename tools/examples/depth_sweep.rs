@@ -3,18 +3,18 @@
 //! then, for chapter 6, Schlick against exact Fresnel at the chapter's depth. Prints
 //! Markdown tables.
 //!
-//!     cargo run --release --example depth_sweep
+//!     cargo run --release -p whitted-tools --example depth_sweep
 //!
 //! Every setting of a scene is rendered once per round, for 7 rounds, so that a slow spell
 //! of a shared machine falls on all of them alike; times are the medians over the rounds, on
 //! one thread at 640×480. Errors are on 8-bit sRGB (see `whitted::metrics`).
 
-use whitted::measure::{Sample, measure, median};
 use whitted::metrics::image_error;
 use whitted::refraction::Fresnel;
 use whitted::scene::Scene;
 use whitted::scenes;
 use whitted::tracer::{TraceFn, TraceSettings};
+use whitted_tools::measure::{Sample, measure, median};
 
 const WIDTH: u32 = 640;
 const HEIGHT: u32 = 480;

@@ -7,9 +7,9 @@ use tiny_skia::Pixmap;
 
 use super::rows::{RECURSIVE, Row, Size, err, plot_rows, sample, table};
 use super::sections::figure;
-use crate::dispersion::{Dispersion, SF11};
-use crate::scenes::dispersion::prism;
-use crate::tracer::TraceSettings;
+use whitted::dispersion::{Dispersion, SF11};
+use whitted::scenes::dispersion::prism;
+use whitted::tracer::TraceSettings;
 
 /// Chapter 9: the prism with dispersion off, rgb, and spectral with 4 to 32 wavelengths,
 /// against 64 wavelengths. Returns rgb's RMSE and the fewest wavelengths that beat it.

@@ -12,11 +12,11 @@ mod sections;
 
 use std::time::Instant;
 
-use crate::camera::Camera;
-use crate::output::{Rgb8, to_srgb8};
-use crate::render::{RenderOptions, compute_image};
-use crate::scene::Scene;
-use crate::tracer::{TraceFn, TraceSettings, Tracer};
+use whitted::camera::Camera;
+use whitted::output::{Rgb8, to_srgb8};
+use whitted::render::{RenderOptions, compute_image};
+use whitted::scene::Scene;
+use whitted::tracer::{TraceFn, TraceSettings, Tracer};
 
 /// One measured render: its median time, what it cost, and its image.
 pub struct Sample {
@@ -52,7 +52,7 @@ pub fn measure_with(
     settings: &TraceSettings,
     (width, height, spp): (u32, u32, u32),
     runs: usize,
-    adaptive: Option<crate::adaptive::Adaptive>,
+    adaptive: Option<whitted::adaptive::Adaptive>,
 ) -> Sample {
     let options = RenderOptions {
         spp,

@@ -7,9 +7,9 @@ use tiny_skia::Pixmap;
 
 use super::plot::{COLORS, Plot, Series, draw, pareto_front};
 use super::{Sample, measure};
-use crate::metrics::{ImageError, image_error};
-use crate::scene::Scene;
-use crate::tracer::{TraceFn, TraceSettings};
+use whitted::metrics::{ImageError, image_error};
+use whitted::scene::Scene;
+use whitted::tracer::{TraceFn, TraceSettings};
 
 /// The `trace()`s the report renders with: chapter 2's first hit, chapters 3–4's local
 /// shading, and the recursive `trace` of chapters 5–7.

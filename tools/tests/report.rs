@@ -1,10 +1,14 @@
 //! The speed-against-error report: its quick mode runs, covers every knob, draws its plots,
 //! and the binary writes whole files and refuses bad arguments.
 
-mod common;
-
-use common::scratch_dir;
-use whitted::measure::report::{Size, run};
+/// An empty folder of this test's own under the target directory.
+fn scratch_dir(test: &str) -> std::path::PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(test);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create the test's scratch folder");
+    dir
+}
+use whitted_tools::measure::report::{Size, run};
 
 #[test]
 fn the_quick_report_covers_every_knob() {

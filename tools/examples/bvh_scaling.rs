@@ -4,7 +4,7 @@
 //! `docs/images/ch08_build.png` (log–log). Up to 16 spheres no tree is built (`src/bvh/mod.rs`),
 //! so there every kind tests every sphere.
 //!
-//!     cargo run --release --example bvh_scaling
+//!     cargo run --release -p whitted-tools --example bvh_scaling
 //!
 //! The `spheres` scene at 160×120, one ray per pixel, on one thread. Every setting of a
 //! count is rendered once per round, for 5 rounds, so that a slow spell of a shared machine
@@ -12,10 +12,10 @@
 //! would take about 25 s a render).
 
 use whitted::bvh::BvhKind;
-use whitted::measure::plot::{COLORS, Plot, Series, draw};
-use whitted::measure::{measure, median};
 use whitted::scenes;
 use whitted::tracer::{TraceFn, TraceSettings};
+use whitted_tools::measure::plot::{COLORS, Plot, Series, draw};
+use whitted_tools::measure::{measure, median};
 
 const SIZE: (u32, u32, u32) = (160, 120, 1);
 const ROUNDS: usize = 5;

@@ -3,19 +3,19 @@
 //! reference made the same way: RMSE in 8-bit levels, rays per pixel, and the render's
 //! time on one thread (median of three); then what the random numbers cost.
 //!
-//!     cargo run --release --example card_noise
+//!     cargo run --release -p whitted-tools --example card_noise
 
 use std::time::Instant;
 
 use whitted::bvh::BvhKind;
 use whitted::card;
-use whitted::measure::{Sample, measure_render};
 use whitted::metrics::image_error;
 use whitted::random::CRand;
 use whitted::render::{PixelFn, RenderOptions};
 use whitted::sampling::{SampleIndex, Sampler, Sampling};
 use whitted::scenes::card::card;
 use whitted::tracer::TraceSettings;
+use whitted_tools::measure::{Sample, measure_render};
 
 const SIDE: u32 = 128;
 

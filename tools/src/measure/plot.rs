@@ -4,7 +4,7 @@
 use glam::Vec2;
 use tiny_skia::{Color, Pixmap};
 
-use crate::diagram::{Anchor, Canvas, LABEL_SIZE, Pen, Swatch, palette, trim_number};
+use whitted::diagram::{Anchor, Canvas, LABEL_SIZE, Pen, Swatch, palette, trim_number};
 
 /// One series: a name for the legend, its points `(x, y)`, and a colour.
 #[derive(Clone, Debug)]

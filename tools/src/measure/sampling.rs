@@ -8,10 +8,10 @@ use tiny_skia::Pixmap;
 use super::measure_with;
 use super::rows::{RECURSIVE, Row, Size, err, plot_rows, sample, table};
 use super::sections::figure;
-use crate::adaptive::Adaptive;
-use crate::sampling::{Sampler, Sampling};
-use crate::scenes::sampling::garden;
-use crate::tracer::TraceSettings;
+use whitted::adaptive::Adaptive;
+use whitted::sampling::{Sampler, Sampling};
+use whitted::scenes::sampling::garden;
+use whitted::tracer::TraceSettings;
 
 /// What the section found for the summary: the adaptive row that came closest to Halton's
 /// cost at the same error, as (its rays per pixel, its RMSE, Halton's rays per pixel at

@@ -8,13 +8,13 @@ use tiny_skia::Pixmap;
 
 use super::Sample;
 use super::rows::{FIRST_HIT, LOCAL, RECURSIVE, Row, Size, err, plot_rows, sample, table};
-use crate::intersection::SphereFormula;
-use crate::metrics::ImageError;
-use crate::offset::{FIXED_T_MIN, OffsetPolicy};
-use crate::refraction::Fresnel;
-use crate::scene::Scene;
-use crate::scenes;
-use crate::tracer::TraceSettings;
+use whitted::intersection::SphereFormula;
+use whitted::metrics::ImageError;
+use whitted::offset::{FIXED_T_MIN, OffsetPolicy};
+use whitted::refraction::Fresnel;
+use whitted::scene::Scene;
+use whitted::scenes;
+use whitted::tracer::TraceSettings;
 
 /// One scene's choice for the defaults list: (scene, rays per pixel, RMSE, reference's rays).
 pub(super) type Chosen = (&'static str, f64, f64, f64);

@@ -1,14 +1,14 @@
-//! `cargo run --release --bin report` — measures speed against error across the workbook
+//! `cargo run --release -p whitted-tools --bin report` — measures speed against error across the workbook
 //! and writes `docs/speed-vs-error.md` with its plots in `docs/images/`.
 //!
-//!     cargo run --release --bin report              # about six minutes on 2 cores
-//!     cargo run --release --bin report -- --quick   # seconds; what the tests run
-//!     cargo run --release --bin report -- --out /tmp/report.md
+//!     cargo run --release -p whitted-tools --bin report              # about six minutes on 2 cores
+//!     cargo run --release -p whitted-tools --bin report -- --quick   # seconds; what the tests run
+//!     cargo run --release -p whitted-tools --bin report -- --out /tmp/report.md
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use whitted::measure::report::{Size, run};
+use whitted_tools::measure::report::{Size, run};
 
 fn main() -> ExitCode {
     let mut size = Size::FULL;
@@ -26,7 +26,7 @@ fn main() -> ExitCode {
             },
             "-h" | "--help" => {
                 println!(
-                    "Usage: cargo run --release --bin report -- [--quick] [--out PATH.md]\n\nWrites the speed-against-error report (default docs/speed-vs-error.md) and its plots\nin an images/ folder beside it. --quick: a small run in seconds."
+                    "Usage: cargo run --release -p whitted-tools --bin report -- [--quick] [--out PATH.md]\n\nWrites the speed-against-error report (default docs/speed-vs-error.md) and its plots\nin an images/ folder beside it. --quick: a small run in seconds."
                 );
                 return ExitCode::SUCCESS;
             }

@@ -5,16 +5,16 @@
 //! the render's time on one thread (median of three at 128×128, one run at larger sizes;
 //! the references use every core).
 //!
-//!     cargo run --release --example card_equal_noise          # 128×128, about a minute
-//!     cargo run --release --example card_equal_noise -- 512   # the card's size, minutes
+//!     cargo run --release -p whitted-tools --example card_equal_noise          # 128×128, about a minute
+//!     cargo run --release -p whitted-tools --example card_equal_noise -- 512   # the card's size, minutes
 
 use whitted::bvh::BvhKind;
 use whitted::card;
-use whitted::measure::{Sample, measure_render};
 use whitted::metrics::image_error;
 use whitted::render::{PixelFn, RenderOptions};
 use whitted::sampling::Sampler;
 use whitted::scenes::card::card;
+use whitted_tools::measure::{Sample, measure_render};
 
 fn render(
     side: u32,

@@ -2,8 +2,8 @@
 //! time, and what each of this crate's accuracy features costs on the way from the fastest
 //! plain one to the course's `trace()`.
 //!
-//!     cargo bench --bench ceiling                          # chapters 5 and 6, 1024×768
-//!     WHITTED_BENCH_RUNS=9 WHITTED_BENCH_SIZE=640x480 cargo bench --bench ceiling
+//!     cargo bench -p whitted-tools --bench ceiling                          # chapters 5 and 6, 1024×768
+//!     WHITTED_BENCH_RUNS=9 WHITTED_BENCH_SIZE=640x480 cargo bench -p whitted-tools --bench ceiling
 //!
 //! Step 0, `lean`, is the tracer a speed-minded tutorial would write: the spheres and the
 //! planes in two lists of their own, each plane's `n·p` computed once, a sphere behind the
@@ -61,7 +61,6 @@ use glam::{BVec4A, Vec3, Vec4};
 
 use whitted::camera::Camera;
 use whitted::intersection::{Hit, Plane, Shape, Sphere, SphereFormula};
-use whitted::measure::median;
 use whitted::metrics::image_error;
 use whitted::offset::{FIXED_T_MIN, OffsetPolicy, SHADOW_T_MAX_FRACTION, spawn_ray, spawn_ray_to};
 use whitted::output::{PngColor, Rgb8, to_srgb8, write_png_atomic};
@@ -70,6 +69,7 @@ use whitted::scene::{Material, Scene};
 use whitted::scenes;
 use whitted::shading::{phong, reflect};
 use whitted::tracer::{TraceSettings, Tracer};
+use whitted_tools::measure::median;
 
 /// What each step swaps in (see the module docs): step 0 is all lean, step 4 the crate,
 /// steps 5, 6 and 9 trace in packets, and 7 and 8 try another ray origin.

@@ -4,18 +4,18 @@
 //! changes. Writes the difference, four times magnified, to
 //! `out/ch12_whitted1980-difference.png`.
 //!
-//!     cargo run --release --example whitted_models
+//!     cargo run --release -p whitted-tools --example whitted_models
 
 use whitted::adaptive::Adaptive;
 use whitted::bvh::BvhKind;
 use whitted::camera::Camera;
-use whitted::measure::{Sample, measure, measure_with};
 use whitted::metrics::image_error;
 use whitted::output::{PngColor, write_png_atomic};
 use whitted::ray::TRange;
 use whitted::scenes::whitted1980::whitted1980;
 use whitted::tracer::TraceSettings;
 use whitted::whitted1980::{self, Model};
+use whitted_tools::measure::{Sample, measure, measure_with};
 
 const SIZE: (u32, u32) = (640, 480);
 

@@ -4,9 +4,9 @@
 use std::fmt::Write as _;
 
 use super::rows::{RECURSIVE, Size, sample};
-use crate::bvh::BvhKind;
-use crate::scenes;
-use crate::tracer::TraceSettings;
+use whitted::bvh::BvhKind;
+use whitted::scenes;
+use whitted::tracer::TraceSettings;
 
 /// Chapter 8: the spheres scene at a few sizes, with no tree, the midpoint tree and the SAH
 /// tree. Returns the SAH tree's speed-up over testing every sphere at the largest size.
@@ -17,7 +17,7 @@ pub(super) fn trees(md: &mut String, size: Size) -> f64 {
         "Chapter 8's field of spheres with a few counts, searched without a tree and through \
          each tree. The list is the reference: a tree must change no pixel, so its error is \
          the count of pixels that differ, and it must be 0. Nodes and objects tested are per \
-         ray. `cargo run --release --example bvh_scaling` runs the full sweep, to 10⁶ spheres \
+         ray. `cargo run --release -p whitted-tools --example bvh_scaling` runs the full sweep, to 10⁶ spheres \
          ([Chapter 8](ch08_acceleration.md)).\n"
     );
     let _ = writeln!(
