@@ -50,12 +50,12 @@ impl Adaptive {
         let seed = tracer.settings.sampling.seed;
         let mut k = 0;
         let mut at = |px: f32, py: f32| {
-            tracer.sample = SampleIndex {
+            tracer.set_sample(SampleIndex {
                 pixel: (x, y),
                 k,
                 n: POINTS,
                 seed,
-            };
+            });
             k += 1;
             trace(tracer, &camera.ray_at(px, py))
         };

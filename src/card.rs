@@ -28,7 +28,7 @@ use crate::output::srgb_to_linear;
 use crate::random::CRand;
 use crate::ray::{Branch, Ray, RayKind, TRange};
 use crate::raylog::LightNote;
-use crate::sampling::{Filter, Lens, Sampler, Sampling};
+use crate::sampling::{Filter, Lens, SampleIndex, Sampler, Sampling};
 use crate::scenes::card::{FOCUS, LENS_SIDE};
 use crate::shading::reflect;
 use crate::tracer::{MAX_DEPTH, TraceFn, TraceSettings, Tracer};
@@ -149,7 +149,7 @@ impl Tracer<'_> {
     fn card_uniforms(&mut self, depth: u32) -> DVec2 {
         match &mut self.stream {
             Some(rand) => DVec2::new(f64::from(rand.next_f32()), f64::from(rand.next_f32())),
-            None => (self.settings.sampling.sampler).point(self.sample, 2 + depth),
+            None => (self.settings.sampling.sampler).point(self.sample(), 2 + depth),
         }
     }
 }
@@ -192,7 +192,12 @@ pub fn faithful_pixel(
     tracer.settings.offset = OffsetPolicy::FixedTMin(CARD_T_MIN);
     let mut sum = Vec3::splat(13.0);
     for k in 0..spp {
-        tracer.log.sample = k;
+        tracer.set_sample(SampleIndex {
+            pixel: (x, y),
+            k,
+            n: spp,
+            seed: tracer.settings.sampling.seed,
+        });
         let lens = DVec2::new(f64::from(rand.next_f32()), f64::from(rand.next_f32()));
         let in_pixel = (rand.next_f32(), rand.next_f32());
         let ray = card_ray(camera, (x, y), in_pixel, lens);

@@ -177,7 +177,7 @@ impl Tracer<'_> {
     /// white, with the bands' reflected shares added up.
     pub fn trace_dispersed(&mut self, hit: &Hit, ray: &Ray, branch: Branch) -> Vec3 {
         let mode = self.settings.dispersion;
-        let u = jitter(ray, self.log.sample);
+        let u = jitter(ray, self.sample().k);
         let band_at = |i| mode.band(i, u);
         // Each band's split: the reflected shares are added into one white ray.
         let mut k_r = Vec3::ZERO;

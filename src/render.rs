@@ -125,12 +125,17 @@ pub fn compute_image(
         for x in 0..camera.width() {
             // The row's tracer, or for a probe pixel one that logs every ray.
             let pixel = tally.start_pixel(x);
-            let color = match (&options.adaptive, options.own_pixel) {
-                (Some(adaptive), _) => adaptive.pixel(pixel, camera, trace, (x, y), &mut left),
-                (None, Some(own)) => own(pixel, camera, trace, (x, y), spp),
-                (None, None) => mean_of_samples(pixel, camera, trace, (x, y), spp),
+            let (color, samples) = match (&options.adaptive, options.own_pixel) {
+                // Adaptive sampling numbers the points it traces from 0: the last one's
+                // number says how many it traced.
+                (Some(adaptive), _) => {
+                    let color = adaptive.pixel(pixel, camera, trace, (x, y), &mut left);
+                    (color, pixel.sample().k + 1)
+                }
+                (None, Some(own)) => (own(pixel, camera, trace, (x, y), spp), spp),
+                (None, None) => (mean_of_samples(pixel, camera, trace, (x, y), spp), spp),
             };
-            row.set(x, color, tally.end_pixel((x, y, spp), color));
+            row.set(x, color, tally.end_pixel((x, y, samples), color));
         }
         if let Some(done) = options.progress {
             done.fetch_add(1, Ordering::Relaxed);
@@ -154,13 +159,12 @@ fn mean_of_samples(
 ) -> Vec3 {
     let (mut sum, mut weights) = (Vec3::ZERO, 0.0);
     for sample in 0..spp {
-        pixel.log.sample = sample;
-        pixel.sample = SampleIndex {
+        pixel.set_sample(SampleIndex {
             pixel: (x, y),
             k: sample,
             n: spp,
             seed: pixel.settings.sampling.seed,
-        };
+        });
         // With chapter 10's tent filter a sample counts by its distance from the centre; a
         // box counts every one alike (weight 1, so this is the plain mean).
         let sampling = pixel.settings.sampling;

@@ -174,9 +174,9 @@ impl Tracer<'_> {
             return light.position();
         }
         let s = SampleIndex {
-            k: self.sample.k * samples + sample,
-            n: self.sample.n * samples,
-            ..self.sample
+            k: self.sample().k * samples + sample,
+            n: self.sample().n * samples,
+            ..self.sample()
         };
         let u = self.settings.sampling.sampler.point(s, 2 + index as u32);
         light.point(from, u)

@@ -41,9 +41,10 @@ pub struct Tracer<'s> {
     pub scene: &'s Scene,
     pub settings: TraceSettings,
     pub log: TraceLog,
-    /// Which sample of which pixel is being traced (set by the render loop): what chapter
-    /// 10's area lights draw their points from.
-    pub sample: SampleIndex,
+    /// Which sample of which pixel is being traced: what chapter 10's area lights draw
+    /// their points from, and what the log numbers each primary ray by. Private: only
+    /// [`Tracer::set_sample`] changes it, and it changes both, so the two cannot disagree.
+    sample: SampleIndex,
     /// Chapter 11's `--faithful`: the business card's random numbers, one stream per pixel,
     /// in place of the sampler's; `None` everywhere else.
     pub stream: Option<CRand>,
@@ -77,6 +78,18 @@ impl<'s> Tracer<'s> {
             sample: SampleIndex::FIRST,
             stream: None,
         }
+    }
+
+    /// Which sample of which pixel is being traced.
+    pub fn sample(&self) -> SampleIndex {
+        self.sample
+    }
+
+    /// Starts sample `s`: what every pixel loop (the plain mean, adaptive supersampling,
+    /// the card's own pixel) calls before it traces a primary ray.
+    pub fn set_sample(&mut self, s: SampleIndex) {
+        self.sample = s;
+        self.log.sample = s.k;
     }
 
     /// The same scene and settings with a fresh log, logging or not.

@@ -1000,3 +1000,47 @@ fn no_finite_lens_and_sampler_gives_a_nan_pixel() {
         "only {rendered} of 60 random lenses were accepted"
     );
 }
+
+#[test]
+fn explain_numbers_every_point_adaptive_sampling_traced() {
+    // One source of the current sample: the header of `--explain` counts the primary rays
+    // the pixel traced, and each is listed as its own sample, 0, 1, 2, … in the order
+    // traced. Pixel (15, 16) of the 32 × 24 garden sits on an edge, so adaptive sampling
+    // subdivides it (more than the two right corners a flat pixel traces).
+    let (_, _, out) = common::render_chapter(
+        EXE,
+        "explain_numbers_every_point_adaptive_sampling_traced",
+        &[
+            "--adaptive",
+            "0.05",
+            "--width",
+            "32",
+            "--height",
+            "24",
+            "--explain",
+            "15,16",
+        ],
+    );
+    let header = out
+        .lines()
+        .find(|l| l.starts_with("pixel (15, 16): "))
+        .unwrap_or_else(|| panic!("--explain prints the pixel's header:\n{out}"));
+    let count: u32 = header["pixel (15, 16): ".len()..]
+        .split(' ')
+        .next()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("the header says how many samples: {header}"));
+    let listed: Vec<u32> = out
+        .lines()
+        .filter_map(|l| l.strip_prefix("  sample "))
+        .map(|k| k.trim().parse().expect("a sample number"))
+        .collect();
+    assert_eq!(
+        listed,
+        (0..count).collect::<Vec<_>>(),
+        "adaptive sampling: the header counts {count} samples and --explain lists {} primary \
+         rays; each point traced is a sample of its own, numbered 0, 1, 2, … in order",
+        listed.len()
+    );
+    assert!(count > 4, "pixel (15, 16) must be subdivided: {header}");
+}

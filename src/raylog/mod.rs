@@ -188,8 +188,8 @@ pub struct TraceLog {
     pub max_depth_reached: u32,
     /// Shadow rays blocked by the surface they started on: shadow acne (chapter 4).
     pub self_occluded: u64,
-    /// The sample being traced (set by the render loop).
-    pub sample: u32,
+    /// The sample being traced (set with the tracer's, by [`crate::tracer::Tracer::set_sample`]).
+    pub(crate) sample: u32,
     /// `Some` only while a probe pixel is traced.
     pub rays: Option<RayLog>,
     /// While logging: the log index of the latest ray recorded at each depth, the path from
