@@ -366,10 +366,11 @@ fn fresnel_reflected_and_transmitted_energy_add_to_one() {
 
 #[test]
 fn schlicks_largest_error_is_as_measured() {
-    // Hard case (docs/numerics.md): Schlick's largest error against the exact formula is 0.036 for 1 → 1.5 and
-    // 0.074 for 1 → 2.42. Swept over 10 001 angles; the figures are quoted to ±0.002.
+    // Hard case (docs/numerics.md): Schlick's largest error against the exact formula is
+    // 0.0357 for 1 → 1.5 and 0.0757 for 1 → 2.42 (an f64 sweep of 100 001 angles gives
+    // 0.035693 and 0.075691). Swept here in f32 over 10 001 angles; held to ±0.002.
     let mut text = String::new();
-    for (eta_out, want) in [(1.5f32, 0.036), (2.42, 0.074)] {
+    for (eta_out, want) in [(1.5f32, 0.0357), (2.42, 0.0757)] {
         let worst = (0..=10_000)
             .map(|k| {
                 let c = k as f32 / 10_000.0;

@@ -443,8 +443,10 @@ fn error_falls_as_the_inverse_square_root_for_random_points_and_faster_when_stra
     // jittered rays per pixel, RMSE at 4, 16, 64 and 256 rays per pixel. Random points are
     // independent: the error of a mean of n falls as n^(−1/2), a slope of −0.5 on log–log
     // axes (−0.35 to −0.65 allows for the noise of a fit through four points). Jittered
-    // points on an edge fall as n^(−3/4) in theory, and low-discrepancy ones (R2, Halton)
-    // close to n^(−1) up to logarithms; each of the three must be steeper than −0.65.
+    // points on an edge fall as n^(−3/4) in theory, and no placement of n points does
+    // better than about n^(−3/4) on an edge at an angle (Beck's bound for half-planes), so
+    // low-discrepancy ones (R2, Halton, Sobol) land near −0.75 too, not at the −1 they reach
+    // on axis-aligned boxes; each of the four must be steeper than −0.65.
     // (Measured here: random −0.48, jitter −0.73, R2 −0.80, Halton −0.74.)
     let scene = with_edge(flat_view(Vec3::ZERO));
     let at = |sampler, spp| {

@@ -132,7 +132,8 @@ pub const BK7: Medium = Medium {
 
 /// BK7 by Cauchy's two terms, `A = 1.5046`, `B = 0.00420 μm²`: the fit tabulated in the
 /// "Cauchy's equation" article of the English Wikipedia: within 1.1e-4 of the Sellmeier
-/// formula from 400 to 700 nm, 3.2e-4 at 380 and 780 nm (tests/ch09_dispersion.rs).
+/// formula from 400 to 700 nm (largest at 700 nm), 5.9e-5 at 380 nm and 3.2e-4 at 780 nm
+/// (tests/ch09_dispersion.rs).
 pub const BK7_CAUCHY: Medium = Medium {
     name: "bk7-cauchy",
     title: "BK7 by Cauchy's two-term fit",

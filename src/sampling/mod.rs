@@ -11,12 +11,19 @@
 //! | sampler | points | error on an edge, against `n` |
 //! |---|---|---|
 //! | `center` | the pixel centre, every time | does not fall: one point, `n` times |
-//! | `grid` | the centres of `n` cells of equal area that tile the pixel (an `m × m` grid for `n = m²`; rows of `⌊n/r⌋` or `⌈n/r⌉` cells, `r = round(√n)`, otherwise) | falls like `1/n` once `n` is large, but the same in every pixel: an edge at a cell's angle aliases |
+//! | `grid` | the centres of `n` cells of equal area that tile the pixel (an `m × m` grid for `n = m²`; rows of `⌊n/r⌋` or `⌈n/r⌉` cells, `r = round(√n)`, otherwise) | about `n^(−3/4)` on an edge at an angle, but the same in every pixel: an edge at a cell's angle aliases |
 //! | `jitter` | one random point in each grid cell | about `n^(−3/4)` on an edge |
 //! | `random` | independent random points | `n^(−1/2)` |
-//! | `r2` | Roberts' R2 low-discrepancy sequence ([`crate::camera::sample_offset`], chapter 1's), the same in every pixel | close to `1/n` |
-//! | `halton` | the Halton sequence in bases 2 and 3, shifted by a random offset per pixel (Cranley–Patterson rotation) | close to `1/n` |
-//! | `sobol` | Sobol's sequence, its first eight dimensions (four pairs) taken together, each scrambled per pixel by a nested (Owen) permutation ([`sobol`]) | close to `1/n`, and about `n^(−3/4)` where the pixel, lens and light meet in one edge |
+//! | `r2` | Roberts' R2 low-discrepancy sequence ([`crate::camera::sample_offset`], chapter 1's), the same in every pixel | about `n^(−3/4)` on an edge (measured −0.80) |
+//! | `halton` | the Halton sequence in bases 2 and 3, shifted by a random offset per pixel (Cranley–Patterson rotation) | about `n^(−3/4)` on an edge (measured −0.74) |
+//! | `sobol` | Sobol's sequence, its first eight dimensions (four pairs) taken together, each scrambled per pixel by a nested (Owen) permutation ([`sobol`]) | about `n^(−3/4)` on an edge (measured −0.72), and also where the pixel, lens and light meet in one edge, which the padded samplers do not stratify jointly |
+//!
+//! No placement of `n` points does better than about `n^(−3/4)` on an edge at an arbitrary
+//! angle: Beck's theorem bounds the discrepancy of any `n` points with respect to
+//! half-planes from below by a constant times `n^(−3/4)` (J. Beck and W. W. L. Chen,
+//! *Irregularities of Distribution*, 1987). The `1/n` (up to logarithms) that the
+//! low-discrepancy sequences reach holds for boxes aligned with the axes, not for an edge
+//! at an angle; chapter 10's test measures slopes of −0.72 to −0.80 for all four.
 //!
 //! Every point is a function of the pixel, the sample index, the dimension and the seed
 //! (`--seed`) only, through a hash ([`hash`]): the same command gives the same image,

@@ -136,7 +136,9 @@ pub fn sobol(k: u32, j: usize) -> u32 {
 /// `nested_scramble(sobol(k, 2p), seeds.0)` and its twin, made faster. It works with the
 /// bits reversed throughout (the XOR of reversed numbers is the reversed XOR), both
 /// dimensions in one word, and turns them back once, at the end; `k`'s six low bits come
-/// from a table (the card asks for some 20 million points, at most 64 to a pixel).
+/// from a table (the card asks for some 47 million points at 512×512, at most 64 samples
+/// to a pixel: a pixel and a lens point for each of its 16.8 million samples, and a light
+/// point for each of its 13.1 million shadow rays).
 #[inline]
 pub fn scrambled_pair(k: u32, p: usize, seeds: (u32, u32)) -> (u32, u32) {
     let mut xy = LOW[p][(k & 63) as usize];

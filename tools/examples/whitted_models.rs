@@ -117,14 +117,21 @@ fn main() {
         e.rmse, e.max
     );
 
-    // Whitted's bounding volumes, the workbook's way: chapter 8's tree over three objects.
+    // Whitted's bounding volumes, the workbook's way: `--bvh sah`. Over three objects no tree
+    // is built (up to 16 bounded objects are tested one by one, which is faster there), so
+    // this measures only the cost of asking: the node count says so.
     let tree = render(TraceSettings {
         bvh: Some(BvhKind::Sah),
         ..settings(Model::Paper, false)
     });
+    let nodes = whitted1980()
+        .with_bvh(BvhKind::Sah)
+        .tree()
+        .map_or(0, |b| b.node_count());
     println!();
     println!(
-        "paper, SAH tree over the 3 objects: {:.1} ms against {:.1} ms without (identical image: {})",
+        "paper, --bvh sah over the 3 objects: {nodes} tree nodes (none is built for so few), \
+         {:.1} ms against {:.1} ms without (identical image: {})",
         tree.seconds * 1e3,
         paper.seconds * 1e3,
         tree.image.bytes == paper.image.bytes
