@@ -7,8 +7,9 @@ use glam::Vec2;
 
 use super::trim_number;
 use super::{Anchor, Area, Canvas, Drawing, Figure, LABEL_SIZE, Pen, Swatch, palette};
-use crate::light::Light;
+use crate::light::{Light, RectLight};
 use crate::ray::RayKind;
+use crate::raylog::RayLog;
 use crate::scenes::card::LENS_SIDE;
 
 const LENS: Area = (40.0, 120.0, 380.0, 460.0);
@@ -28,8 +29,19 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
         return canvas.into_figure();
     };
     let log = &probe.log;
+    let rays = lens(&mut canvas, d, log);
+    if let Some(Light::Rect(light)) = d.scene.lights.first() {
+        light_points(&mut canvas, light, log);
+    }
+    tree(&mut canvas, d, log);
+    legend(&mut canvas, log, rays);
+    canvas.into_figure()
+}
+
+/// The lens, from the front (u to the right, v up, in scene units from the eye), with the
+/// point each of the pixel's rays left it from; returns how many rays that is.
+fn lens(canvas: &mut Canvas, d: &Drawing, log: &RayLog) -> usize {
     let faithful = d.faithful;
-    // The lens, from the front: u to the right, v up, in scene units from the eye.
     let primaries: Vec<Vec2> = (log.nodes.iter())
         .filter(|n| n.kind == RayKind::Primary)
         .map(|n| {
@@ -67,40 +79,45 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
             trim_number(d.settings.sampling.lens.aperture)
         )
     };
-    caption(&mut canvas, &lens_name, LENS);
-    // The light, from above: where each hit's shadow ray aimed.
-    if let Some(Light::Rect(light)) = d.scene.lights.first() {
-        let (lo, hi) = (light.corner, light.corner + light.u + light.v);
-        let pad = Vec2::splat(0.15);
-        let (lo2, hi2) = (Vec2::new(lo.x, lo.y), Vec2::new(hi.x, hi.y));
-        canvas.set_view(lo2 - pad, hi2 + pad, LIGHT);
-        let corners = [
-            lo2,
-            Vec2::new(hi2.x, lo2.y),
-            hi2,
-            Vec2::new(lo2.x, hi2.y),
-            lo2,
-        ];
-        canvas.polygon(&corners[..4], palette::rgb(255, 222, 120));
-        for pair in corners.windows(2) {
-            canvas.line(pair[0], pair[1], OUTLINE);
-        }
-        for note in log.lights.iter().filter(|n| n.n_dot_l >= 0.0) {
-            let l = note.to_light;
-            let t = (light.corner.z - note.point.z) / l.z;
-            let at = note.point + t * l;
-            let color = if note.shadowed { BLOCKED } else { LIT };
-            canvas.dot(Vec2::new(at.x, at.y), 4.0, color);
-        }
-        canvas.frame(LIGHT);
-        caption(&mut canvas, "the light: 1 × 1, at height 16", LIGHT);
-        let aimed: Vec<_> = log.lights.iter().filter(|n| n.n_dot_l >= 0.0).collect();
-        let lit = aimed.iter().filter(|n| !n.shadowed).count();
-        let text = format!("{lit} of the {} points lit", aimed.len());
-        let at = Vec2::new(LIGHT.0, LIGHT.3 + 20.0);
-        canvas.text_px(&text, LABEL_SIZE, at, Anchor::Left, palette::BLACK);
+    caption(canvas, &lens_name, LENS);
+    primaries.len()
+}
+
+/// The light, from above: where each hit's shadow ray aimed, lit or blocked.
+fn light_points(canvas: &mut Canvas, light: &RectLight, log: &RayLog) {
+    let (lo, hi) = (light.corner, light.corner + light.u + light.v);
+    let pad = Vec2::splat(0.15);
+    let (lo2, hi2) = (Vec2::new(lo.x, lo.y), Vec2::new(hi.x, hi.y));
+    canvas.set_view(lo2 - pad, hi2 + pad, LIGHT);
+    let corners = [
+        lo2,
+        Vec2::new(hi2.x, lo2.y),
+        hi2,
+        Vec2::new(lo2.x, hi2.y),
+        lo2,
+    ];
+    canvas.polygon(&corners[..4], palette::rgb(255, 222, 120));
+    for pair in corners.windows(2) {
+        canvas.line(pair[0], pair[1], OUTLINE);
     }
-    // The first sample's tree, as text.
+    for note in log.lights.iter().filter(|n| n.n_dot_l >= 0.0) {
+        let l = note.to_light;
+        let t = (light.corner.z - note.point.z) / l.z;
+        let at = note.point + t * l;
+        let color = if note.shadowed { BLOCKED } else { LIT };
+        canvas.dot(Vec2::new(at.x, at.y), 4.0, color);
+    }
+    canvas.frame(LIGHT);
+    caption(canvas, "the light: 1 × 1, at height 16", LIGHT);
+    let aimed: Vec<_> = log.lights.iter().filter(|n| n.n_dot_l >= 0.0).collect();
+    let lit = aimed.iter().filter(|n| !n.shadowed).count();
+    let text = format!("{lit} of the {} points lit", aimed.len());
+    let at = Vec2::new(LIGHT.0, LIGHT.3 + 20.0);
+    canvas.text_px(&text, LABEL_SIZE, at, Anchor::Left, palette::BLACK);
+}
+
+/// The first sample's ray tree, as text, ray by ray.
+fn tree(canvas: &mut Canvas, d: &Drawing, log: &RayLog) {
     let keys = log.keys();
     canvas.text_px(
         "sample 0's rays:",
@@ -128,7 +145,10 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
         }
         y += 22.0;
     }
-    let rays = primaries.len();
+}
+
+/// The legend: the lens points, and the lit and blocked light points where any were drawn.
+fn legend(canvas: &mut Canvas, log: &RayLog, rays: usize) {
     let entries = [
         (
             Swatch::Dot(LENS_POINT),
@@ -155,7 +175,6 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
         .map(|(s, t)| (s.clone(), t.as_str()))
         .collect();
     canvas.legend(Vec2::new(40.0, 560.0), &drawn);
-    canvas.into_figure()
 }
 
 /// A caption over a panel.

@@ -60,22 +60,11 @@ pub fn bundle(d: &Drawing) -> Vec<(Ray, Option<Vec3>)> {
 
 /// Draws part 2 into `area`; returns its legend entries.
 pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String)> {
-    let (x, y) = d.probe();
-    let camera = d.camera;
     let run = d.settings.sampling.lens;
     let lens = shown_lens(run);
-    let what = if run.aperture > 0.0 {
-        format!("aperture {}", trim_number(lens.aperture))
-    } else {
-        format!(
-            "this run is a pinhole (aperture 0); drawn with --aperture {}",
-            trim_number(lens.aperture)
-        )
-    };
-    canvas.heading(
-        &format!("2 · the lens from the side: {BUNDLE} rays through pixel ({x}, {y}), {what}"),
-        area.1 - 22.0,
-    );
+    heading(canvas, d, run, lens, area);
+    let camera = d.camera;
+    let (x, y) = d.probe();
     let centre = camera.ray_at(x as f32 + 0.5, y as f32 + 0.5);
     // The plane across the camera's right vector u; in it, "up" is the world's up where
     // the camera is level (the camera's own up where it is not), forward is level.
@@ -102,6 +91,37 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
     let margin = Vec2::new(0.4, 0.15);
     canvas.set_view(min - margin, max + margin, area);
     let reach = (max - min).length() + 1.0;
+    objects(canvas, d, &section, reach);
+    let top_y = max.y + margin.y - 20.0 / canvas.scale();
+    focus_plane(canvas, d, lens, &section, (reach, top_y));
+    rays_drawn(canvas, d, &rays, &section, reach);
+    lens_and_spread(canvas, d, lens, &rays, &section);
+    canvas.scale_bar();
+    canvas.frame(area);
+    legend(d, &rays)
+}
+
+/// The part's heading: the pixel, and the lens drawn (the run's, or the one shown for a
+/// pinhole run).
+fn heading(canvas: &mut Canvas, d: &Drawing, run: Lens, lens: Lens, area: Area) {
+    let (x, y) = d.probe();
+    let what = if run.aperture > 0.0 {
+        format!("aperture {}", trim_number(lens.aperture))
+    } else {
+        format!(
+            "this run is a pinhole (aperture 0); drawn with --aperture {}",
+            trim_number(lens.aperture)
+        )
+    };
+    canvas.heading(
+        &format!("2 · the lens from the side: {BUNDLE} rays through pixel ({x}, {y}), {what}"),
+        area.1 - 22.0,
+    );
+}
+
+/// The scene's objects as the section cuts them: spheres as discs (named inside the view),
+/// planes and triangles as lines.
+fn objects(canvas: &mut Canvas, d: &Drawing, section: &Section, reach: f32) {
     for object in d.scene.objects() {
         let color = object.material.color;
         match object.shape() {
@@ -137,7 +157,18 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
             }
         }
     }
-    // The plane of focus, as the section cuts it.
+}
+
+/// The plane of focus, as the section cuts it, named near the top of the view (`top_y`)
+/// where the line leaves it.
+fn focus_plane(
+    canvas: &mut Canvas,
+    d: &Drawing,
+    lens: Lens,
+    section: &Section,
+    (reach, top_y): (f32, f32),
+) {
+    let camera = d.camera;
     let focus_point = camera.position() + lens.focus_distance * camera.w();
     if let Some((foot, dir)) = section.cut_plane(focus_point, camera.w()) {
         canvas.line(foot - dir * reach, foot + dir * reach, FOCUS_PEN);
@@ -145,8 +176,6 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
             "plane of focus, {} along the view",
             trim_number(lens.focus_distance)
         );
-        // Named near the top of the view, where the line leaves it.
-        let top_y = max.y + margin.y - 20.0 / canvas.scale();
         let top = foot + dir * ((top_y - foot.y) / dir.y);
         let beside = [
             (Vec2::new(-8.0, 14.0), Anchor::Right),
@@ -154,15 +183,24 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
         ];
         canvas.label(&text, top, &beside, palette::GREEN);
     }
-    // The bundle, each ray to its hit (or out of the view), and the hits.
+}
+
+/// The bundle, each ray to its hit (or out of the view), the hits, and over them the
+/// primary rays this run traced for the pixel.
+fn rays_drawn(
+    canvas: &mut Canvas,
+    d: &Drawing,
+    rays: &[(Ray, Option<Vec3>)],
+    section: &Section,
+    reach: f32,
+) {
     let end = |(ray, hit): &(Ray, Option<Vec3>)| section.project(hit.unwrap_or(ray.at(reach)));
-    for r in &rays {
+    for r in rays {
         canvas.line(section.project(r.0.origin), end(r), BUNDLE_PEN);
     }
     for r in rays.iter().filter(|r| r.1.is_some()) {
         canvas.dot(end(r), 2.5, HIT);
     }
-    // The primary rays this run traced for the pixel.
     if let Some(probe) = d.probes.first() {
         for n in probe
             .log
@@ -178,8 +216,19 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
             );
         }
     }
-    // The lens: its disc across the view, seen edge on.
-    let rim = section.project(camera.position() + half * camera.v());
+}
+
+/// The lens, its disc across the view seen edge on, and how far the bundle's hits spread:
+/// the blur the lens gives a point at that depth.
+fn lens_and_spread(
+    canvas: &mut Canvas,
+    d: &Drawing,
+    lens: Lens,
+    rays: &[(Ray, Option<Vec3>)],
+    section: &Section,
+) {
+    let camera = d.camera;
+    let rim = section.project(camera.position() + lens.aperture / 2.0 * camera.v());
     canvas.line(-rim, rim, LENS_PEN);
     let beside = [
         (Vec2::new(14.0, 0.0), Anchor::Left),
@@ -191,7 +240,6 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
         &beside,
         palette::BLACK,
     );
-    // How far the hits spread: the blur the lens gives a point at that depth.
     let hits: Vec<Vec2> = rays
         .iter()
         .filter_map(|r| r.1)
@@ -217,8 +265,10 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, area: Area) -> Vec<(Swatch, String
         ];
         canvas.label(&text, far, &below, HIT);
     }
-    canvas.scale_bar();
-    canvas.frame(area);
+}
+
+/// The legend entries of what was drawn.
+fn legend(d: &Drawing, rays: &[(Ray, Option<Vec3>)]) -> Vec<(Swatch, String)> {
     let hit_any = rays.iter().any(|r| r.1.is_some());
     let traced = d.probes.first().is_some_and(|p| !p.log.nodes.is_empty());
     [

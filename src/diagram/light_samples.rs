@@ -59,35 +59,8 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, top: f32) -> Vec<(Swatch, String)>
     let areas = (d.scene.lights.iter().enumerate()).filter(|(_, l)| l.has_area());
     for (panel, (index, light)) in areas.take(PANELS).enumerate() {
         let left = 40.0 + (SIDE + GAP) * panel as f32;
-        let area = (left, top + 24.0, left + SIDE, top + 24.0 + SIDE);
-        let mine: Vec<&&LightNote> = notes.iter().filter(|n| n.light == index).collect();
-        let hidden = mine.iter().filter(|n| n.shadowed).count();
-        let aimed = mine.iter().filter(|n| n.n_dot_l > 0.0).count();
-        let kind = match light {
-            Light::Rect(_) => "a rectangle",
-            _ => "a ball",
-        };
-        let text = if aimed == 0 {
-            format!("light {index}, {kind}: behind the surface, no rays")
-        } else {
-            format!("light {index}, {kind}: {hidden} of {aimed} blocked")
-        };
-        let at = Vec2::new(left, top + 6.0);
-        canvas.reserve(Canvas::text_box(&text, 17.0, at, Anchor::Left));
-        canvas.text_px(&text, 17.0, at, Anchor::Left, palette::BLACK);
-        let view = View::towards(hit.point, light);
-        draw_panel(canvas, d, &view, light, (origin, t_min), area);
-        for note in mine {
-            let color = if note.n_dot_l <= 0.0 {
-                BEHIND
-            } else if note.shadowed {
-                BLOCKED
-            } else {
-                CLEAR
-            };
-            canvas.dot(view.place(note.to_light), 5.0, color);
-        }
-        canvas.frame(area);
+        let at = (hit.point, origin, t_min);
+        light_panel(canvas, d, (index, light), &notes, at, (left, top));
     }
     // The legend names the kinds of sample drawn, and only those.
     let lit = notes.iter().any(|n| n.n_dot_l > 0.0 && !n.shadowed);
@@ -114,6 +87,49 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, top: f32) -> Vec<(Swatch, String)>
     .filter(|(drawn, ..)| *drawn)
     .map(|(_, swatch, text)| (swatch, text.to_string()))
     .collect()
+}
+
+/// One light's panel: its heading (how many of the hit's shadow rays to it were blocked),
+/// the light seen from the hit, and each sample's point, lit, blocked or behind the surface.
+/// `at` is the hit's point, and where its shadow rays start and from which `t`; the panel
+/// is drawn below its heading at `(left, top)`.
+fn light_panel(
+    canvas: &mut Canvas,
+    d: &Drawing,
+    (index, light): (usize, &Light),
+    notes: &[&LightNote],
+    (point, origin, t_min): (Vec3, Vec3, f32),
+    (left, top): (f32, f32),
+) {
+    let area = (left, top + 24.0, left + SIDE, top + 24.0 + SIDE);
+    let mine: Vec<&&LightNote> = notes.iter().filter(|n| n.light == index).collect();
+    let hidden = mine.iter().filter(|n| n.shadowed).count();
+    let aimed = mine.iter().filter(|n| n.n_dot_l > 0.0).count();
+    let kind = match light {
+        Light::Rect(_) => "a rectangle",
+        _ => "a ball",
+    };
+    let text = if aimed == 0 {
+        format!("light {index}, {kind}: behind the surface, no rays")
+    } else {
+        format!("light {index}, {kind}: {hidden} of {aimed} blocked")
+    };
+    let at = Vec2::new(left, top + 6.0);
+    canvas.reserve(Canvas::text_box(&text, 17.0, at, Anchor::Left));
+    canvas.text_px(&text, 17.0, at, Anchor::Left, palette::BLACK);
+    let view = View::towards(point, light);
+    draw_panel(canvas, d, &view, light, (origin, t_min), area);
+    for note in mine {
+        let color = if note.n_dot_l <= 0.0 {
+            BEHIND
+        } else if note.shadowed {
+            BLOCKED
+        } else {
+            CLEAR
+        };
+        canvas.dot(view.place(note.to_light), 5.0, color);
+    }
+    canvas.frame(area);
 }
 
 /// The light's own colour in the panel.

@@ -13,9 +13,7 @@
 use glam::{Vec2, Vec3};
 use tiny_skia::Color;
 
-use super::{
-    Anchor, Area, Canvas, Drawing, Figure, Pen, Section, Swatch, hit_labels, palette, tint,
-};
+use super::{Anchor, Area, Canvas, Drawing, Figure, Pen, Section, hit_labels, palette, tint};
 use crate::camera::Camera;
 use crate::intersection::Shape;
 use crate::ray::{RayKind, TRange};
@@ -23,6 +21,9 @@ use crate::raylog::PixelLog;
 use crate::scene::{DiagramCut, Scene};
 pub use hit_labels::Labels;
 use hit_labels::{Drawn, Noted};
+
+mod legend;
+use legend::legend;
 
 const PLOT: Area = (24.0, 56.0, 860.0, 780.0);
 
@@ -347,101 +348,6 @@ fn draw_rays(canvas: &mut Canvas, section: &Section, rays: &[Drawn]) {
         let p = canvas.px(section.project(h.point));
         canvas.reserve((p.x - 6.0, p.y - 6.0, p.x + 6.0, p.y + 6.0));
     }
-}
-
-/// The legend: the styles drawn, and what the labels mean.
-fn legend(
-    canvas: &mut Canvas,
-    probe: &PixelLog,
-    rays: &[Drawn],
-    (labels, noted, (clear, blocked)): (Labels, Noted, (bool, bool)),
-) {
-    let line = |kind, probe, miss| Swatch::Line(pen_for(kind, probe, miss));
-    // The other pixels' primary rays, as drawn: to a hit, or missing everything.
-    let other_primary = |miss: bool| {
-        (rays.iter()).any(|(i, n)| *i != 0 && n.kind == RayKind::Primary && n.hit.is_none() == miss)
-    };
-    let mut legend = Vec::new();
-    for (miss, text) in [
-        (false, "primary ray, to its hit"),
-        (true, "primary ray that misses"),
-    ] {
-        if other_primary(miss) {
-            legend.push((line(RayKind::Primary, false, miss), text.to_string()));
-        }
-    }
-    legend.push((
-        line(RayKind::Primary, true, false),
-        format!("probe pixel ({}, {})", probe.x, probe.y),
-    ));
-    let drawn = |kind| rays.iter().any(|(_, n)| n.kind == kind);
-    let paper = labels == Labels::Paper;
-    let (reflected, refracted) = match paper {
-        true => ("reflected ray, along R", "refracted ray, along P"),
-        false => ("reflected ray", "refracted ray"),
-    };
-    for (kind, text) in [
-        (RayKind::Reflection, reflected),
-        (RayKind::Refraction, refracted),
-    ] {
-        if drawn(kind) {
-            legend.push((line(kind, false, false), text.to_string()));
-        }
-    }
-    // A reflected or refracted ray that meets nothing is drawn dashed in its own colour:
-    // the swatch shows the first such ray's.
-    let missing = (rays.iter()).find(|(_, n)| n.kind != RayKind::Primary && n.hit.is_none());
-    if let Some((i, n)) = missing {
-        let dashed = Swatch::Line(pen_for(n.kind, *i == 0, true));
-        legend.push((dashed, "dashed: meets nothing".to_string()));
-    }
-    let hit_text = match labels {
-        Labels::HitDistances => "hit point, with its t",
-        Labels::Weights | Labels::Paper => "hit point",
-    };
-    if clear || blocked {
-        legend.push((
-            Swatch::Dot(palette::ORANGE),
-            "light (projected)".to_string(),
-        ));
-    }
-    if clear {
-        let text = match paper {
-            true => "shadow ray along L_j",
-            false => "shadow ray to a light",
-        };
-        legend.push((Swatch::Line(SHADOW_CLEAR), text.to_string()));
-    }
-    if blocked {
-        let text = "shadow ray, blocked";
-        legend.push((Swatch::Line(SHADOW_BLOCKED), text.to_string()));
-    }
-    legend.push((Swatch::Dot(palette::BLACK), hit_text.to_string()));
-    let normal = Swatch::Arrow(Pen::solid(palette::GREEN, 2.0));
-    legend.push((normal, "outward normal N".to_string()));
-    let cut = Swatch::Fill(palette::LIGHT_GREY);
-    legend.push((cut, "object cut by the plane".to_string()));
-    let note = || Swatch::Line(Pen::solid(palette::WHITE, 0.1));
-    if noted.weights {
-        legend.push((note(), "w: weight of the bounce".to_string()));
-    }
-    if noted.angles {
-        legend.push((note(), "θ: angle of incidence".to_string()));
-        legend.push((note(), "R: Fresnel reflectance".to_string()));
-    }
-    if noted.paper {
-        legend.push((note(), "S, T: light along R, P".to_string()));
-        legend.push((note(), "k_s, k_t: constants".to_string()));
-        legend.push((note(), "w: weight from the eye".to_string()));
-    }
-    if labels != Labels::HitDistances && drawn(RayKind::Refraction) {
-        legend.push((note(), format!("weight < {MIN_DRAWN_WEIGHT}: not drawn")));
-    }
-    let entries: Vec<(Swatch, &str)> = legend
-        .iter()
-        .map(|(s, t)| (s.clone(), t.as_str()))
-        .collect();
-    canvas.legend(Vec2::new(878.0, 56.0), &entries);
 }
 
 /// Thirteen pixels for a refraction bundle: along the probe's row across the sphere the
