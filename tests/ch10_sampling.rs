@@ -1046,3 +1046,24 @@ fn explain_numbers_every_point_adaptive_sampling_traced() {
     );
     assert!(count > 4, "pixel (15, 16) must be subdivided: {header}");
 }
+
+#[test]
+fn help_names_every_sampler() {
+    // The samplers `--sampler` accepts are SAMPLERS; the help must name each (it once
+    // lacked sobol), in chapters 10 and 11 alike.
+    for exe in [EXE, env!("CARGO_BIN_EXE_ch11_card")] {
+        let out = common::run_chapter(exe, &["--help"]);
+        let help = String::from_utf8_lossy(&out.stdout);
+        let line = help
+            .lines()
+            .find(|l| l.trim_start().starts_with("--sampler"))
+            .unwrap_or_else(|| panic!("{exe} --help has a --sampler line:\n{help}"));
+        for s in SAMPLERS {
+            assert!(
+                line.contains(s.name()),
+                "{exe} --help: the --sampler line must name {}: {line}",
+                s.name()
+            );
+        }
+    }
+}

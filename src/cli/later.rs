@@ -154,7 +154,7 @@ pub const LATER: [Later; 21] = [
         opt: Opt::Sampler,
         flag: "--sampler",
         value: "NAME",
-        help: "where a pixel's rays go: center, grid, jitter, random, r2, halton",
+        help: "where a pixel's rays go: center, grid, jitter, random, r2, halton, sobol",
         arrives: "ch10_sampling",
         idea: "sampling",
     },
