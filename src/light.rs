@@ -71,8 +71,10 @@ impl Light {
 
     // ANCHOR: light_point
     /// The point of the light that sample `u ∈ [0, 1)²` stands for, seen from `from`: on a
-    /// ball, a point of the disk of its radius facing `from` (the ball's outline as `from`
-    /// sees it), spread evenly over that disk; on a rectangle, `corner + u.x·u + u.y·v`.
+    /// ball, a point of the disk through its centre, of its radius, facing `from`, spread
+    /// evenly over that disk (an approximation of the ball's outline as `from` sees it: at
+    /// distance D the ball subtends asin(R/D), the disk atan(R/D), 30° against 26.6° at
+    /// D = 2R, within 1 % beyond D = 7R); on a rectangle, `corner + u.x·u + u.y·v`.
     pub fn point(&self, from: Vec3, u: glam::DVec2) -> Vec3 {
         match self {
             Light::Point(p) => p.position,

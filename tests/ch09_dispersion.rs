@@ -145,16 +145,16 @@ fn minimum_deviation_found_by_sweeping_refract_matches_the_prism_formula() {
 
 #[test]
 fn a_thin_prism_spreads_f_and_c_by_the_index_difference_times_the_apex() {
-    // A thin prism at normal incidence deviates by δ = asin(n·sin A) − A ≈ (n − 1)·A, so the
-    // F and C rays leave (n_F − n_C)·A apart. The next term of the series is
-    // (n³ − n)·A³/6, which makes the relative error of the approximation about
-    // (3n² − 1)·A²/6: 0.2 % for SF11 at A = 2°. 0.5 % is the test's tolerance.
+    // A thin prism deviates by δ ≈ (n − 1)·A, so the F and C rays leave (n_F − n_C)·A
+    // apart. At normal incidence δ = asin(n·sin A) − A, whose next term makes the relative
+    // error of the spread about (3n² − 1)·A²/6 (0.18 % for SF11 at A = 2°); at minimum
+    // deviation it is (3n² − 1)·A²/24 (0.044 %). Here the rays come in at A/2 on the first
+    // face, between the two: 0.086 % for SF11 (worked in f64). 0.5 % is the tolerance.
     let apex = 2f32.to_radians();
     for m in [&BK7, &SF11, &FUSED_SILICA] {
         let (n_f, n_c) = (m.index(LINE_F), m.index(LINE_C));
         let spread = deviation_through_refract(apex, n_f, apex / 2.0).unwrap()
             - deviation_through_refract(apex, n_c, apex / 2.0).unwrap();
-        // (Incidence A/2 on the first face is normal incidence on a face tilted by A/2.)
         let thin = (n_f - n_c) * apex;
         assert!(
             ((spread - thin) / thin).abs() < 0.005,

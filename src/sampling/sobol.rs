@@ -21,9 +21,13 @@
 //! hash with that property (Laine and Karras's, with Burley's constants; Burley,
 //! "Practical hash-based Owen scrambling", JCGT 9(4), 2020).
 
-/// The dimensions whose direction numbers the table holds: four pairs, the pixel, the lens
-/// and the light at the first two hits. A pair past these (a light three or more bounces
-/// deep) reuses dimensions 0 and 1 with its own scramble and its own order of the points.
+/// The dimensions whose direction numbers the table holds: four pairs, `2 + j` for `j` in
+/// 0..2 after the pixel (pair 0) and the lens (pair 1). Who asks for pairs 2 and 3 is the
+/// chapter's trace: chapter 10's area lights take pair `2 + index`, the lights 0 and 1 at
+/// every bounce ([`crate::tracer::Tracer::light_point`]); chapter 11's card takes pair
+/// `2 + depth`, its one light at the first two hits. A pair past these (a third light, or
+/// the card's light three or more bounces deep) reuses dimensions 0 and 1 with its own
+/// scramble and its own order of the points.
 pub const DIMENSIONS: usize = 8;
 
 /// Joe and Kuo's `(s, a, m)` for dimensions 1 to 7: the degree `s` of the primitive
