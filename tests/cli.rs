@@ -517,8 +517,17 @@ fn the_your_scene_example_runs_with_the_full_command_line() {
         ],
     );
     assert_eq!(code, Some(0), "the example should run: {stderr}");
+    // What the page shows holds only while the scene is the page's (changing it is the
+    // page's exercise).
+    let pages = common::your_scene_is_the_pages();
+    if !pages {
+        eprintln!(
+            "your_scene: my_scene is yours now (it differs from docs/your_scene.md's), so its \
+             pictures and ray tree are not compared with the page's"
+        );
+    }
     assert!(
-        stdout.contains("hit \"glass ball\""),
+        !pages || stdout.contains("hit \"glass ball\""),
         "--explain of pixel (19, 26) should follow the ray into the glass ball:\n{stdout}"
     );
     assert_eq!(
@@ -538,7 +547,9 @@ fn the_your_scene_example_runs_with_the_full_command_line() {
         ("image.png", "your_scene"),
         ("diagram.png", "your_scene-diagram"),
     ] {
-        common::assert_matches_reference(&full.join(file), reference, common::IMAGE_TOLERANCE);
+        if pages {
+            common::assert_matches_reference(&full.join(file), reference, common::IMAGE_TOLERANCE);
+        }
     }
 }
 

@@ -101,6 +101,17 @@ fn quoted_code_matches_the_source() {
                 .take_while(|l| !l.starts_with("```"))
                 .copied()
                 .collect();
+            // Your own scene is yours to change: the page quotes the one it started as.
+            if spec == "examples/your_scene.rs:my_scene" && quoted.join("\n") != code {
+                assert!(
+                    std::env::var_os("CI").is_none(),
+                    "{page}: in the repository, examples/your_scene.rs's my_scene must be the \
+                     one the page quotes"
+                );
+                eprintln!("{page}: my_scene is yours now; the page quotes the one it started as");
+                quotes += 1;
+                continue;
+            }
             assert_eq!(
                 quoted.join("\n"),
                 code,

@@ -298,3 +298,37 @@ pub fn trace_ray(
     let color = tracer.trace_primary(ray);
     (color, tracer.log)
 }
+
+/// Whether `examples/your_scene.rs`'s `my_scene` is still the one docs/your_scene.md quotes
+/// and shows. Changing it is the page's exercise: then the page's pictures and its ray
+/// tree are not the example's to match, and the tests that hold the example to them say so
+/// and skip that part. In CI (`CI` set) a difference is a failure instead: there the
+/// example must be the page's.
+pub fn your_scene_is_the_pages() -> bool {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let source = std::fs::read_to_string(root.join("examples/your_scene.rs")).unwrap_or_default();
+    let page = std::fs::read_to_string(root.join("docs/your_scene.md")).unwrap_or_default();
+    let between = |text: &str, start: &str, end: &str| -> Vec<String> {
+        text.lines()
+            .skip_while(|l| l.trim() != start)
+            .skip(1)
+            .take_while(|l| l.trim() != end)
+            .map(|l| l.trim().to_string())
+            .collect()
+    };
+    let code = between(&source, "// ANCHOR: my_scene", "// ANCHOR_END: my_scene");
+    let quoted = between(
+        &page,
+        "<!-- quote: examples/your_scene.rs:my_scene -->",
+        "```",
+    );
+    // The quote's first line is its fence.
+    let same = quoted.get(1..).is_some_and(|q| q == code.as_slice());
+    if !same && std::env::var_os("CI").is_some() {
+        panic!(
+            "examples/your_scene.rs's my_scene differs from the one docs/your_scene.md quotes: \
+             in the repository they must be the same (the page shows its pictures)"
+        );
+    }
+    same
+}
