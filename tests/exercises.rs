@@ -70,6 +70,9 @@ fn scratch_copy(name: &str, file: &str, from: &str, to: &str) -> PathBuf {
         "benches",
         "assets",
         "docs",
+        // A workspace member: Cargo loads its manifest, though the workbook's own
+        // `cargo test` builds none of it.
+        "tools",
     ] {
         copy(&Path::new(ROOT).join(entry), &dir.join(entry));
     }
