@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, References, render_chapter};
+use common::render_chapter;
 use whitted::Vec3;
 use whitted::camera::{Camera, CameraError, CameraSettings, sample_offset};
 
@@ -275,14 +275,4 @@ fn probe_pixel_rays_are_as_reviewed() {
         text.push_str(&format!("$ ch01_rays {}\n{stdout}\n", args.join(" ")));
     }
     insta::assert_snapshot!("ch01_probe_rays", text);
-}
-
-#[test]
-fn image_and_diagram_match_the_references() {
-    // The default run of the chapter, exactly as `cargo run --bin ch01_rays` makes it.
-    let (out, diagram, _) = render_chapter(EXE, "ch01_images", &[]);
-    let mut refs = References::default();
-    refs.check(&out, "ch01_rays", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch01_rays-diagram", IMAGE_TOLERANCE);
-    refs.finish();
 }

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, References, Rng, render_chapter};
+use common::{Rng, render_chapter};
 use glam::DVec3;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
@@ -556,15 +556,6 @@ fn probe_pixel_rays_are_as_reviewed() {
         ));
     }
     insta::assert_snapshot!("ch02_probe_rays", text);
-}
-
-#[test]
-fn image_and_diagram_match_the_references() {
-    let (out, diagram, _) = render_chapter(EXE, "ch02_images", &[]);
-    let mut refs = References::default();
-    refs.check(&out, "ch02_intersection", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch02_intersection-diagram", IMAGE_TOLERANCE);
-    refs.finish();
 }
 
 /// Both roots, in `f64`, of the line the `f32` ray really is (its `d` is unit length only to

@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, References, render_chapter};
+use common::render_chapter;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
 use whitted::intersection::{Hit, Shape};
@@ -240,15 +240,6 @@ fn probe_pixel_terms_are_as_reviewed() {
     // r·v ≈ 0.19 gives no highlight. The red channel sums past 1 (the image clamps it).
     let (_, _, stdout) = render_chapter(EXE, "ch03_probe", &["--explain", "100,200"]);
     insta::assert_snapshot!("ch03_probe_terms", stdout);
-}
-
-#[test]
-fn image_and_diagram_match_the_references() {
-    let (out, diagram, _) = render_chapter(EXE, "ch03_images", &[]);
-    let mut refs = References::default();
-    refs.check(&out, "ch03_shading", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch03_shading-diagram", IMAGE_TOLERANCE);
-    refs.finish();
 }
 
 #[test]

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, References, Rng, render_chapter, run_into, scratch_dir};
+use common::{Rng, render_chapter, run_into, scratch_dir};
 use glam::DVec3;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
@@ -353,17 +353,6 @@ fn probe_pixel_shadow_rays_are_as_reviewed() {
     // floor). The blocked light adds nothing.
     let (_, _, stdout) = render_chapter(EXE, "ch04_probe", &["--explain", "250,320"]);
     insta::assert_snapshot!("ch04_probe_rays", stdout);
-}
-
-#[test]
-fn images_and_diagram_match_the_references() {
-    let (out, diagram, _) = render_chapter(EXE, "ch04_images", &[]);
-    let mut refs = References::default();
-    refs.check(&out, "ch04_shadows", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch04_shadows-diagram", IMAGE_TOLERANCE);
-    let (naive, _, _) = render_chapter(EXE, "ch04_images_naive", &["--offset", "none"]);
-    refs.check(&naive, "ch04_shadows-naive", IMAGE_TOLERANCE);
-    refs.finish();
 }
 
 #[test]

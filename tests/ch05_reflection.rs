@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, References, Rng, facing_mirrors, matte_ball, render_chapter};
+use common::{Rng, facing_mirrors, matte_ball, render_chapter};
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
 use whitted::intersection::Shape;
@@ -161,13 +161,4 @@ fn probe_pixel_ray_tree_is_as_reviewed() {
     // sends a shadow ray to each light in front of it.
     let (_, _, stdout) = render_chapter(EXE, "ch05_probe", &["--explain", "340,240"]);
     insta::assert_snapshot!("ch05_probe_tree", stdout);
-}
-
-#[test]
-fn image_and_diagram_match_the_references() {
-    let (out, diagram, _) = render_chapter(EXE, "ch05_images", &[]);
-    let mut refs = References::default();
-    refs.check(&out, "ch05_reflection", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch05_reflection-diagram", IMAGE_TOLERANCE);
-    refs.finish();
 }

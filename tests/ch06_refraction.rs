@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, References, Rng, render_chapter};
+use common::{Rng, render_chapter};
 use glam::DVec3;
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
@@ -527,23 +527,6 @@ fn probe_pixel_ray_tree_is_as_reviewed() {
         &["--explain", "320,240", "--max-depth", "2"],
     );
     insta::assert_snapshot!("ch06_probe_tree", stdout);
-}
-
-#[test]
-fn images_and_diagrams_match_the_references() {
-    let (out, diagram, _) = render_chapter(EXE, "ch06_images", &[]);
-    let mut refs = References::default();
-    refs.check(&out, "ch06_refraction", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch06_refraction-diagram", IMAGE_TOLERANCE);
-    let (out, diagram, _) =
-        render_chapter(EXE, "ch06_images_underwater", &["--scene", "underwater"]);
-    refs.check(&out, "ch06_refraction-underwater", IMAGE_TOLERANCE);
-    refs.check(
-        &diagram,
-        "ch06_refraction-underwater-diagram",
-        IMAGE_TOLERANCE,
-    );
-    refs.finish();
 }
 
 #[test]

@@ -7,10 +7,9 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, References, facing_mirrors, matte_ball, render_chapter};
+use common::{facing_mirrors, matte_ball, render_chapter};
 use whitted::Vec3;
 use whitted::camera::CameraSettings;
-use whitted::cli::beside;
 use whitted::intersection::Shape;
 use whitted::ray::Ray;
 use whitted::raylog::TraceLog;
@@ -305,43 +304,6 @@ fn probe_pixel_tree_is_as_reviewed() {
         "{stdout}"
     );
     insta::assert_snapshot!("ch07_probe_tree", stdout);
-}
-
-#[test]
-fn images_diagrams_and_heat_maps_match_the_references() {
-    let (out, diagram, _) = render_chapter(EXE, "ch07_images", &[]);
-    let mut refs = References::default();
-    refs.check(&out, "ch07_termination", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch07_termination-diagram", IMAGE_TOLERANCE);
-    refs.check(
-        &beside(&out, "depth"),
-        "ch07_termination-depth",
-        IMAGE_TOLERANCE,
-    );
-    refs.check(
-        &beside(&out, "rays"),
-        "ch07_termination-rays",
-        IMAGE_TOLERANCE,
-    );
-    for scene in ["closed", "nested_glass"] {
-        let (out, diagram, _) =
-            render_chapter(EXE, &format!("ch07_images_{scene}"), &["--scene", scene]);
-        refs.check(&out, &format!("ch07_termination-{scene}"), IMAGE_TOLERANCE);
-        refs.check(
-            &beside(&out, "rays"),
-            &format!("ch07_termination-{scene}-rays"),
-            IMAGE_TOLERANCE,
-        );
-        // The closed scene's probe tree is the corridor's chain again; nested glass branches.
-        if scene == "nested_glass" {
-            refs.check(
-                &diagram,
-                "ch07_termination-nested_glass-diagram",
-                IMAGE_TOLERANCE,
-            );
-        }
-    }
-    refs.finish();
 }
 
 /// The per-pixel statistics behind the heat maps are written in place, row by row, from

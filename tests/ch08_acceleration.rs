@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, References, Rng, render_chapter, run_into, scratch_dir};
+use common::{Rng, run_into, scratch_dir};
 use glam::Vec3;
 use whitted::bvh::BvhKind;
 use whitted::intersection::triangle::moller_trumbore;
@@ -558,19 +558,6 @@ fn the_summary_reports_the_tree_and_the_tree_changes_no_pixel() {
         );
     }
     assert!(json_none.contains("\"kind\":\"none\""), "{json_none}");
-}
-
-#[test]
-fn image_diagram_and_heat_map_match_the_references() {
-    let (out, diagram, _) = render_chapter(EXE, "ch08_images", &[]);
-    let mut refs = References::default();
-    refs.check(&out, "ch08_acceleration", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch08_acceleration-diagram", IMAGE_TOLERANCE);
-    let nodes = out.with_file_name("image-nodes.png");
-    refs.check(&nodes, "ch08_acceleration-nodes", IMAGE_TOLERANCE);
-    let (out, _, _) = render_chapter(EXE, "ch08_images_mesh", &["--scene", "mesh"]);
-    refs.check(&out, "ch08_acceleration-mesh", IMAGE_TOLERANCE);
-    refs.finish();
 }
 
 #[test]

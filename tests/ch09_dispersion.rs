@@ -9,7 +9,7 @@
 
 mod common;
 
-use common::{IMAGE_TOLERANCE, References, render_chapter, run_chapter, scratch_dir};
+use common::{run_chapter, scratch_dir};
 use glam::Vec3;
 use whitted::camera::Camera;
 use whitted::dispersion::spectrum::{self, CIE_1931, XYZ_TO_SRGB, cmf, mat_mul};
@@ -460,24 +460,6 @@ fn spectral_light_through_glass_of_one_index_is_the_image_with_dispersion_off() 
         prism_off == render(&plain, settings(Dispersion::Off)),
         "with dispersion off the medium must not matter"
     );
-}
-
-#[test]
-fn images_and_diagram_match_the_references() {
-    // At 320×240 (the default 640×480 takes seconds per mode on two cores).
-    let small = ["--width", "320", "--height", "240"];
-    let mut refs = References::default();
-    let (out, diagram, _) = render_chapter(EXE, "ch09_images", &small);
-    refs.check(&out, "ch09_dispersion", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch09_dispersion-diagram", IMAGE_TOLERANCE);
-    let rgb = [&small[..], &["--dispersion", "rgb"]].concat();
-    let (out, diagram, _) = render_chapter(EXE, "ch09_images_rgb", &rgb);
-    refs.check(&out, "ch09_dispersion-rgb", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch09_dispersion-rgb-diagram", IMAGE_TOLERANCE);
-    let ball = [&small[..], &["--scene", "ball"]].concat();
-    let (out, _, _) = render_chapter(EXE, "ch09_images_ball", &ball);
-    refs.check(&out, "ch09_dispersion-ball", IMAGE_TOLERANCE);
-    refs.finish();
 }
 
 #[test]

@@ -493,22 +493,6 @@ fn error_falls_as_the_inverse_square_root_for_random_points_and_faster_when_stra
 const EXE: &str = env!("CARGO_BIN_EXE_ch10_sampling");
 
 #[test]
-fn images_and_diagram_match_the_references() {
-    // At 320×240: the default (one ray per pixel, 16 points of each area light), and 16 rays
-    // per pixel through a lens of aperture 0.3 focused on the middle sphere.
-    use common::{IMAGE_TOLERANCE, References, render_chapter};
-    let small = ["--width", "320", "--height", "240"];
-    let mut refs = References::default();
-    let (out, diagram, _) = render_chapter(EXE, "ch10_images", &small);
-    refs.check(&out, "ch10_sampling", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch10_sampling-diagram", IMAGE_TOLERANCE);
-    let lens = [&small[..], &["--spp", "16", "--aperture", "0.3"]].concat();
-    let (out, _, _) = render_chapter(EXE, "ch10_images_lens", &lens);
-    refs.check(&out, "ch10_sampling-lens", IMAGE_TOLERANCE);
-    refs.finish();
-}
-
-#[test]
 fn bad_sampling_arguments_get_one_line_exit_2_and_no_file() {
     use common::{run_chapter, scratch_dir};
     let dir = scratch_dir("ch10_bad");

@@ -204,21 +204,6 @@ fn the_cards_rays_by_kind_are_the_cards() {
 }
 
 #[test]
-fn images_and_diagram_match_the_references() {
-    // At 256×256 with 16 rays per pixel: the default, its diagram, and --faithful.
-    use common::{IMAGE_TOLERANCE, References, render_chapter};
-    let small = ["--width", "256", "--height", "256", "--spp", "16"];
-    let mut refs = References::default();
-    let (out, diagram, _) = render_chapter(EXE, "ch11_images", &small);
-    refs.check(&out, "ch11_card", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch11_card-diagram", IMAGE_TOLERANCE);
-    let faithful = [&small[..], &["--faithful"]].concat();
-    let (out, _, _) = render_chapter(EXE, "ch11_images_faithful", &faithful);
-    refs.check(&out, "ch11_card-faithful", IMAGE_TOLERANCE);
-    refs.finish();
-}
-
-#[test]
 fn bad_card_arguments_get_one_line_exit_2_and_no_file() {
     use common::{assert_refused, scratch_dir};
     let dir = scratch_dir("ch11_bad");

@@ -222,31 +222,6 @@ fn where_the_eye_sees_the_floor_both_models_agree() {
 const EXE: &str = env!("CARGO_BIN_EXE_ch12_whitted1980");
 
 #[test]
-fn images_and_diagrams_match_the_references() {
-    // At 320×240: the paper's model with its diagram, and the workbook's.
-    use common::{IMAGE_TOLERANCE, References, render_chapter};
-    let small = ["--width", "320", "--height", "240"];
-    let mut refs = References::default();
-    let (out, diagram, json) =
-        render_chapter(EXE, "ch12_images", &[&small[..], &["--json"]].concat());
-    assert!(
-        json.contains("\"model\":\"paper\""),
-        "the summary names the model: {json}"
-    );
-    refs.check(&out, "ch12_whitted1980", IMAGE_TOLERANCE);
-    refs.check(&diagram, "ch12_whitted1980-diagram", IMAGE_TOLERANCE);
-    let workbook = [&small[..], &["--model", "workbook"]].concat();
-    let (out, diagram, _) = render_chapter(EXE, "ch12_images_workbook", &workbook);
-    refs.check(&out, "ch12_whitted1980-workbook", IMAGE_TOLERANCE);
-    refs.check(
-        &diagram,
-        "ch12_whitted1980-workbook-diagram",
-        IMAGE_TOLERANCE,
-    );
-    refs.finish();
-}
-
-#[test]
 fn bad_model_arguments_get_one_line_exit_2_and_no_file() {
     use common::{assert_refused, scratch_dir};
     let dir = scratch_dir("ch12_bad");

@@ -193,9 +193,9 @@ fn exercises() -> Vec<Exercise> {
             from: "Vec3::new(0.0, 1.0, 6.0), Vec3::new(0.0, 1.0, 0.0), 45.0)",
             to: "Vec3::new(0.0, 1.0, 6.0), Vec3::new(0.0, 1.0, 0.0), 90.0)",
             outcome: Outcome::Fails(
-                "ch01_rays",
+                "pictures",
                 &[
-                    "image_and_diagram_match_the_references",
+                    "ch01_image_and_diagram_match_the_references",
                     "(changed pixels in red)",
                 ],
             ),

@@ -140,7 +140,11 @@ impl References {
     pub fn finish(self) {
         if !self.failures.is_empty() {
             panic!(
-                "{} of the images differ from their references:\n\n{}",
+                "{} of the images differ from their references. First: did a chapter's own \
+                 test fail too? (`cargo test` stops at the first file that fails, and runs \
+                 this one after every chapter's; `cargo test --no-fail-fast` lists every \
+                 failure.) If one did, mend that first: these pictures follow from it, and \
+                 blessing them would hide it.\n\n{}",
                 self.failures.len(),
                 self.failures.join("\n\n")
             );
@@ -202,9 +206,9 @@ fn compare_with_reference(actual: &Path, name: &str, tol: Tolerance) -> Result<(
         return Err(format!(
             "{name}: {outliers} pixels differ from the reference by more than {} levels \
              (at most {allowed} may; the largest difference is {worst}).\n  reference: {}\n  \
-             this run:  {}\n  diff:      {} (changed pixels in red)\nIf the change is \
-             intended, look at both, then run `WHITTED_BLESS=1 cargo test` and say in the \
-             commit why the picture changed.",
+             this run:  {}\n  diff:      {} (changed pixels in red)\nIf every chapter's own \
+             test passes and the change is intended, look at both, then run \
+             `WHITTED_BLESS=1 cargo test` and say in the commit why the picture changed.",
             tol.per_channel,
             reference.display(),
             actual_copy.display(),
