@@ -270,7 +270,11 @@ mod tests {
 
     #[test]
     fn sample_zero_is_the_pixel_centre() {
-        assert_eq!(sample_offset(0), DVec2::splat(0.5));
+        assert_eq!(
+            sample_offset(0),
+            DVec2::splat(0.5),
+            "sample 0 of every pixel is its centre, (0.5, 0.5)"
+        );
     }
 
     #[test]
@@ -285,7 +289,8 @@ mod tests {
             let (px, py) = cam.pixel_of(cam.ray_at(x, y).dir).unwrap();
             assert!(
                 (px - x).abs() < 1e-3 && (py - y).abs() < 1e-3,
-                "({x},{y}) -> ({px},{py})"
+                "pixel_of must undo ray_at: the ray through ({x}, {y}) pierces the image at \
+                 ({px:.6}, {py:.6})"
             );
         }
     }

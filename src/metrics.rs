@@ -60,7 +60,8 @@ mod tests {
                 rmse: 0.0,
                 psnr: f64::INFINITY,
                 max: 0
-            })
+            }),
+            "an image against itself: RMSE 0, PSNR ∞, largest difference 0"
         );
     }
 
@@ -69,8 +70,20 @@ mod tests {
         // Differences 3, 4, 0 and 0, 0, 0 over six values: RMSE = √(25/6) = 2.0412;
         // PSNR = 20·log₁₀(255/2.0412) = 41.93 dB.
         let e = image_error(&image(vec![3, 4, 0, 0, 0, 0]), &image(vec![0; 6])).unwrap();
-        assert!((e.rmse - (25.0f64 / 6.0).sqrt()).abs() < 1e-12);
-        assert!((e.psnr - 41.933).abs() < 1e-3, "{}", e.psnr);
-        assert_eq!(e.max, 4);
+        assert!(
+            (e.rmse - (25.0f64 / 6.0).sqrt()).abs() < 1e-12,
+            "RMSE of differences 3, 4, 0, 0, 0, 0 is √(25/6) = 2.0412, got {}",
+            e.rmse
+        );
+        assert!(
+            (e.psnr - 41.933).abs() < 1e-3,
+            "PSNR = 20·log₁₀(255/2.0412) = 41.933 dB, got {}",
+            e.psnr
+        );
+        assert_eq!(
+            e.max, 4,
+            "the largest difference is 4 levels, got {}",
+            e.max
+        );
     }
 }

@@ -148,12 +148,25 @@ mod tests {
 
     #[test]
     fn srgb_end_points_and_the_linear_toe() {
-        assert_eq!(encode_channel(0.0), 0);
-        assert_eq!(encode_channel(1.0), 255);
+        let (black, white) = (encode_channel(0.0), encode_channel(1.0));
+        assert_eq!(black, 0, "linear 0 must encode to sRGB byte 0, got {black}");
+        assert_eq!(
+            white, 255,
+            "linear 1 must encode to sRGB byte 255, got {white}"
+        );
         // 18 % grey is 118 in sRGB: 1.055 · 0.18^(1/2.4) − 0.055 = 0.4614, · 255 = 117.66.
-        assert_eq!(encode_channel(0.18), 118);
+        let grey = encode_channel(0.18);
+        assert_eq!(
+            grey, 118,
+            "18 % grey must encode to 118 (1.055·0.18^(1/2.4) − 0.055 = 0.4614 of 255), got \
+             {grey}: is the curve applied, with its exponent 1/2.4?"
+        );
         // Below the toe the curve is the line 12.92 c.
-        assert!((linear_to_srgb(0.001) - 0.01292).abs() < 1e-7);
+        let toe = linear_to_srgb(0.001);
+        assert!(
+            (toe - 0.01292).abs() < 1e-7,
+            "below the toe sRGB is the line 12.92·c: 0.001 must give 0.01292, got {toe}"
+        );
     }
 
     #[test]
@@ -163,7 +176,14 @@ mod tests {
             1,
             &[Vec3::ZERO, Vec3::new(f32::NAN, 0.0, 0.0), Vec3::INFINITY],
         );
-        assert_eq!(img.nonfinite_pixels, 2);
-        assert_eq!(&img.bytes[3..6], &NONFINITE_COLOR);
+        assert_eq!(
+            img.nonfinite_pixels, 2,
+            "a NaN pixel and an infinite one must both be counted as not finite"
+        );
+        assert_eq!(
+            &img.bytes[3..6],
+            &NONFINITE_COLOR,
+            "a NaN pixel must be painted in the marker colour, not hidden as black"
+        );
     }
 }

@@ -202,17 +202,34 @@ mod tests {
 
     #[test]
     fn nan_is_never_inside_a_range() {
-        assert!(!TRange::FORWARD.surrounds(f32::NAN));
-        assert!(!TRange::FORWARD.surrounds(f32::INFINITY));
+        assert!(
+            !TRange::FORWARD.surrounds(f32::NAN),
+            "a NaN t is never a hit"
+        );
+        assert!(
+            !TRange::FORWARD.surrounds(f32::INFINITY),
+            "the range is open at ∞: t = ∞ is no hit"
+        );
         assert!(!TRange::FORWARD.surrounds(0.0), "the range is open at 0");
-        assert!(TRange::FORWARD.surrounds(f32::MIN_POSITIVE));
+        assert!(
+            TRange::FORWARD.surrounds(f32::MIN_POSITIVE),
+            "the smallest positive t is inside the forward range"
+        );
     }
 
     #[test]
     fn ray_new_normalises_the_direction() {
         let r = Ray::new(Vec3::ZERO, Vec3::new(0.0, 3.0, 4.0)).unwrap();
-        assert!((r.dir.length() - 1.0).abs() < 1e-7);
-        assert_eq!(r.at(5.0), Vec3::new(0.0, 3.0, 4.0));
+        assert!(
+            (r.dir.length() - 1.0).abs() < 1e-7,
+            "Ray::new must make (0, 3, 4) unit length, got |d| = {}",
+            r.dir.length()
+        );
+        assert_eq!(
+            r.at(5.0),
+            Vec3::new(0.0, 3.0, 4.0),
+            "with |(0, 3, 4)| = 5, the point at t = 5 is (0, 3, 4)"
+        );
     }
 
     #[test]
@@ -231,7 +248,11 @@ mod tests {
                 "length 1e{exponent}: |dir| = {}",
                 r.dir.length()
             );
-            assert!((r.dir - Vec3::new(0.0, -0.6, -0.8)).abs().max_element() < 1e-6);
+            assert!(
+                (r.dir - Vec3::new(0.0, -0.6, -0.8)).abs().max_element() < 1e-6,
+                "length 1e{exponent}: the direction must stay (0, −0.6, −0.8), got {}",
+                r.dir
+            );
         }
     }
 
@@ -251,7 +272,8 @@ mod tests {
         }
         assert_eq!(
             Ray::new(Vec3::new(f32::NAN, 0.0, 0.0), Vec3::X),
-            Err(GeometryError::PointNotFinite)
+            Err(GeometryError::PointNotFinite),
+            "a ray from a NaN origin must be refused"
         );
     }
 }

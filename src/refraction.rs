@@ -273,7 +273,15 @@ mod tests {
         // Glass to air at 60° (past θc = 41.8°).
         let a = 60f32.to_radians();
         let i = Vec3::new(a.sin(), -a.cos(), 0.0);
-        assert_eq!(refract(i, Vec3::Y, 1.5), None);
-        assert_eq!(fresnel_exact(a.cos(), 1.5), 1.0);
+        assert_eq!(
+            refract(i, Vec3::Y, 1.5),
+            None,
+            "glass to air (η = 1.5) at 60°, past the critical angle of 41.8°: no refracted ray"
+        );
+        assert_eq!(
+            fresnel_exact(a.cos(), 1.5),
+            1.0,
+            "past the critical angle everything is reflected: R = 1"
+        );
     }
 }

@@ -53,14 +53,23 @@ fn trees_equal_list(list: &Scene, count: usize, seed: u64) {
             .map(|h| (h.object, h.t.to_bits()));
         let range = TRange::new(1e-4, 30.0 * rng.unit() as f32);
         let blocked = list.any_hit(&r, range).is_some();
+        // Compared bit for bit, printed as numbers.
+        let show = |a: Option<(usize, u32)>| {
+            a.map_or("nothing".to_string(), |(o, t)| {
+                format!("object {o} at t = {}", f32::from_bits(t))
+            })
+        };
         for (kind, tree) in &trees {
-            assert_eq!(
-                closest,
-                tree.closest_hit(&r, TRange::FORWARD)
-                    .map(|h| (h.object, h.t.to_bits())),
-                "ray {n} ({o} → {d}): the {} tree's closest hit differs from the list's; \
-                 the tree must find exactly what testing every object finds",
-                kind.name()
+            let got = tree
+                .closest_hit(&r, TRange::FORWARD)
+                .map(|h| (h.object, h.t.to_bits()));
+            assert!(
+                got == closest,
+                "ray {n} ({o} → {d}): the {} tree finds {}, the list {}; the tree must find \
+                 exactly what testing every object finds",
+                kind.name(),
+                show(got),
+                show(closest)
             );
             assert_eq!(
                 blocked,

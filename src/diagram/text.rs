@@ -99,6 +99,10 @@ mod tests {
             assert!(face.glyph_index(c).is_some(), "font lacks {c:?}");
         }
         // A monospaced font: every glyph advances the same.
-        assert_eq!(super::width("iiii", 20.0), super::width("WWWW", 20.0));
+        assert_eq!(
+            super::width("iiii", 20.0),
+            super::width("WWWW", 20.0),
+            "the diagrams' font is monospaced: \"iiii\" and \"WWWW\" are as wide"
+        );
     }
 }

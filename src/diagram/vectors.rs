@@ -315,7 +315,7 @@ mod tests {
     #[test]
     fn whole_powers_are_written_as_superscripts() {
         assert_eq!(superscript(60.0), "⁶⁰", "the ch03 panel writes (r·v)⁶⁰");
-        assert_eq!(superscript(200.0), "²⁰⁰");
+        assert_eq!(superscript(200.0), "²⁰⁰", "shininess 200 is written ²⁰⁰");
         assert_eq!(
             superscript(2.5),
             "^2.5",
