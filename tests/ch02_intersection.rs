@@ -645,3 +645,35 @@ fn chords_from_the_surface_keep_their_digits() {
     }
     insta::assert_snapshot!("chords_from_the_surface", table);
 }
+
+#[test]
+fn a_spheres_normal_is_unit_length_at_any_radius() {
+    // A sphere of radius 2.5 at (1, −2, 0.5), hit by a ray aimed at the point of its surface
+    // in the direction u = (2, 3, 6)/7 from the centre: the normal there is u itself, of
+    // length 1. (Dividing the radial vector by anything but the radius would give it length
+    // 2.5 or 1/2.5 here, which no unit sphere shows.)
+    let center = Vec3::new(1.0, -2.0, 0.5);
+    let u = Vec3::new(2.0, 3.0, 6.0) / 7.0;
+    let on = center + 2.5 * u;
+    let scene = Scene::new(
+        CameraSettings::look_at(Vec3::new(0.0, 0.0, 9.0), Vec3::ZERO, 45.0),
+        Vec3::ONE,
+    )
+    .with(
+        "ball",
+        Shape::sphere(center, 2.5),
+        Material::matte(Vec3::ONE),
+    );
+    let from = on + 4.0 * u + Vec3::new(0.3, -0.2, 0.1);
+    let r = Ray::new(from, on - from).expect("a direction");
+    let hit = scene
+        .closest_hit(&r, TRange::FORWARD)
+        .expect("the ray is aimed at the sphere");
+    assert!(
+        (hit.normal.length() - 1.0).abs() < 1e-6 && (hit.normal - u).length() < 1e-5,
+        "the normal of a sphere of radius 2.5 at the point c + 2.5·u must be u = {u}, of \
+         length 1: got {} (length {}); it is (p − c)/r",
+        hit.normal,
+        hit.normal.length()
+    );
+}

@@ -294,3 +294,34 @@ fn no_highlight_when_the_mirror_direction_points_away_from_the_eye() {
          positive)",
     );
 }
+
+#[test]
+fn a_coloured_light_tints_the_diffuse_term_once_per_channel() {
+    // A matte white ball (diffuse 0.9, no highlight) lit by one light of colour
+    // (1, 0.5, 0.25) at 60° from the normal, with no ambient light: Lambert's term is
+    // k_d·C·I·(n·l) = 0.9 · 1 · (1, 0.5, 0.25) · cos 60° = (0.45, 0.225, 0.1125). The light's
+    // colour multiplies once: twice would give (0.45, 0.1125, 0.028).
+    let light = Vec3::new(1.0, 0.5, 0.25);
+    let at = Vec3::new(0.0, 1.0, 0.0);
+    let towards = Vec3::new(60f32.to_radians().sin(), 60f32.to_radians().cos(), 0.0);
+    let mut scene = Scene::new(
+        CameraSettings::look_at(Vec3::new(0.0, 5.0, 0.01), Vec3::ZERO, 45.0),
+        Vec3::ZERO,
+    )
+    .with(
+        "ball",
+        Shape::sphere(Vec3::ZERO, 1.0),
+        Material::matte(Vec3::ONE),
+    )
+    .with_light(at + 10.0 * towards, light);
+    scene.ambient = Vec3::ZERO;
+    let mut tracer = Tracer::new(&scene, TraceSettings::DEFAULT);
+    let ray = whitted::ray::Ray::new(Vec3::new(0.0, 5.0, 0.0), Vec3::NEG_Y).expect("a ray");
+    let color = tracer.trace_local(&ray);
+    let expected = 0.9 * 0.5 * light;
+    assert!(
+        (color - expected).abs().max_element() < 1e-5,
+        "white matte ball, light (1, 0.5, 0.25) at 60°: the diffuse term must be \
+         0.9·cos 60°·light = {expected}, got {color}; the light's colour multiplies once"
+    );
+}

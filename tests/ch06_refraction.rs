@@ -591,3 +591,31 @@ fn tinted_glass_filters_both_rays_by_its_colour() {
         s.k_t
     );
 }
+
+#[test]
+fn fresnel_is_fed_the_cosine_of_the_incident_ray_at_an_oblique_angle() {
+    // From air into glass (η = 1/1.5) at 45°: Fresnel's exact reflectance is the mean of
+    // r_s = ((cos θi − 1.5 cos θt)/(cos θi + 1.5 cos θt))² = 0.09202 and
+    // r_p = ((cos θt − 1.5 cos θi)/(cos θt + 1.5 cos θi))² = 0.00847 with cos θt = 0.88192:
+    // R = 0.050240 (f64). Fed the transmitted cosine instead, it would be R(28.1°) = 0.0411.
+    let a = 45f32.to_radians();
+    let d = Vec3::new(a.sin(), -a.cos(), 0.0);
+    let s = whitted::refraction::split(
+        Vec3::ZERO,
+        Vec3::ONE,
+        d,
+        (Vec3::Y, 1.0 / 1.5),
+        whitted::refraction::Fresnel::Exact,
+    );
+    assert!(
+        (s.k_r - Vec3::splat(0.050240)).abs().max_element() < 1e-5,
+        "at 45° from air into glass the reflected share is R = 0.050240 (cos θi = 0.7071 \
+         goes to Fresnel), got {}; 0.0411 would mean the refracted ray's cosine was used",
+        s.k_r
+    );
+    assert!(
+        (s.k_t - Vec3::splat(1.0 - 0.050240)).abs().max_element() < 1e-5,
+        "what is not reflected is refracted: T = 1 − R, got {}",
+        s.k_t
+    );
+}

@@ -1154,3 +1154,101 @@ fn a_scenes_tree_is_always_the_tree_of_its_objects() {
         "without it the first sphere, at z = −10, is hit at t = 9"
     );
 }
+
+/// Objects this thread's tree queries tested while `f` ran.
+fn tests_during(f: impl FnOnce()) -> u64 {
+    let before = whitted::bvh::thread_counts().1;
+    f();
+    whitted::bvh::thread_counts().1 - before
+}
+
+#[test]
+fn after_a_hit_the_tree_searches_only_boxes_nearer_than_it() {
+    // 100 unit spheres in a row down −z, 3 apart, and a ray from the origin along −z: it
+    // hits the first at t = 2, and every box behind it is entered past t = 2. A search that
+    // shrinks its range to the best hit drops them all unopened, so it tests only the
+    // objects of the leaf holding the first sphere: at most 2 × 4 for the SAH's leaves, 4
+    // for the midpoint's. One that kept t_max at ∞ would test every sphere on the ray.
+    let mut list = empty();
+    for k in 0..100 {
+        list = list.with(
+            "sphere",
+            Shape::sphere(Vec3::new(0.0, 0.0, -3.0 * (k as f32 + 1.0) + 1.0), 1.0),
+            whitted::scene::Material::matte(Vec3::ONE),
+        );
+    }
+    let r = ray(Vec3::ZERO, Vec3::NEG_Z);
+    for (kind, most) in [(BvhKind::Sah, 8), (BvhKind::Midpoint, 4)] {
+        let tree = list.clone().with_bvh(kind);
+        let mut hit = None;
+        let tested = tests_during(|| hit = tree.closest_hit(&r, TRange::FORWARD));
+        assert_eq!(
+            hit.map(|h| (h.object, h.t)),
+            Some((0, 1.0)),
+            "the first sphere, centred at z = −2, is hit at t = 1"
+        );
+        assert!(
+            tested <= most,
+            "the {} tree tested {tested} spheres for a ray that hits the first at t = 1; after \
+             a hit, boxes entered beyond it must be dropped (at most {most} tests)",
+            kind.name()
+        );
+    }
+}
+
+#[test]
+fn the_sah_splits_a_flat_mesh_whose_boxes_have_no_volume() {
+    // A flat 16 × 16 heightfield (512 triangles at y = 0): every box has zero height, so
+    // zero volume but a positive area, which is what the surface area heuristic weighs:
+    // the tree must still split them down to small leaves. A ray straight down meets the
+    // triangles of one spot: through the SAH tree it tests the leaves whose boxes hold that
+    // spot (a few of at most 8 triangles), far fewer than 64 of the 512.
+    let field = Mesh::heightfield(16, |_, _| 0.0);
+    let list = empty().with_mesh("field", &field, whitted::scene::Material::matte(Vec3::ONE));
+    let tree = list.with_bvh(BvhKind::Sah);
+    let depth = tree.tree().map_or(0, |b| b.depth);
+    assert!(
+        depth >= 6,
+        "the SAH tree over 512 flat triangles is {depth} levels deep: it must split them \
+         (area, not volume: the boxes have no height)"
+    );
+    let r = ray(Vec3::new(0.13, 1.0, -0.41), Vec3::NEG_Y);
+    let mut hit = None;
+    let tested = tests_during(|| hit = tree.closest_hit(&r, TRange::FORWARD));
+    assert!(hit.is_some(), "the ray meets the field");
+    assert!(
+        tested < 64,
+        "a ray straight down onto the flat field tested {tested} of its 512 triangles"
+    );
+}
+
+#[test]
+fn a_smooth_triangles_normal_is_unit_length_between_its_corners() {
+    // Corner normals 30° apart from +z in three directions; at the centroid the shading
+    // normal is their mean made unit length: normalize(n₀ + n₁ + n₂) = +z here, by symmetry.
+    // Interpolated but not normalised it would be shorter than 1 (cos 30° = 0.866).
+    let tilt = |a: f32| {
+        let a = a.to_radians();
+        Vec3::new(0.5 * a.cos(), 0.5 * a.sin(), 3f32.sqrt() / 2.0)
+    };
+    let p = [0.0f32, 120.0, 240.0].map(|a| {
+        let a = a.to_radians();
+        Vec3::new(a.cos(), a.sin(), 0.0)
+    });
+    let t = Triangle::smooth(p, [tilt(0.0), tilt(120.0), tilt(240.0)]).expect("a triangle");
+    let scene = empty().with(
+        "smooth",
+        Ok(Shape::Triangle(t)),
+        whitted::scene::Material::matte(Vec3::ONE),
+    );
+    let hit = scene
+        .closest_hit(&ray(Vec3::new(0.0, 0.0, 3.0), Vec3::NEG_Z), TRange::FORWARD)
+        .expect("the ray is aimed at the centroid");
+    assert!(
+        (hit.normal - Vec3::Z).length() < 1e-5,
+        "at the centroid the smooth normal is the corner normals' mean made unit length, +z: \
+         got {} (length {})",
+        hit.normal,
+        hit.normal.length()
+    );
+}
