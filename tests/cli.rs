@@ -560,7 +560,7 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
     // is unreadable, so there must be none; a line through a label is drawn under its white
     // halo and allowed, but counted, and the counts are a snapshot so a change shows. And
     // every legend entry names something the diagram drew (its colour and dash).
-    let runs: [(&str, usize, &[&str]); 21] = [
+    let runs: [(&str, usize, &[&str]); 23] = [
         ("ch01_rays", 0, &[]),
         ("ch02_intersection", 1, &[]),
         ("ch03_shading", 2, &[]),
@@ -587,6 +587,17 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
             "ch09_dispersion --dispersion off",
             8,
             &["--width", "320", "--height", "240", "--dispersion", "off"],
+        ),
+        // More wavelengths than the table has rows for: it must still fit the figure.
+        (
+            "ch09_dispersion --wavelengths 32",
+            8,
+            &["--width", "320", "--height", "240", "--wavelengths", "32"],
+        ),
+        (
+            "ch09_dispersion --wavelengths 1024",
+            8,
+            &["--width", "160", "--height", "120", "--wavelengths", "1024"],
         ),
         (
             "ch09_dispersion --scene ball",
@@ -664,6 +675,12 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
             0,
             "{name}: a diagram label sits on another label or a dot; the label placement in \
              src/diagram/labels.rs found no clear spot among the offsets its caller gave"
+        );
+        assert_eq!(
+            count("cut"),
+            0,
+            "{name}: a text of the diagram runs past its edge (a table longer than the figure?): \
+             what is cut off cannot be read, and nothing says it is missing"
         );
         table.push_str(&format!("{name}: {}\n", count("on_lines")));
         let undrawn = stdout

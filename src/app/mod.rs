@@ -267,6 +267,8 @@ struct Written {
     /// Labels of the diagram on another label or a dot, and with a line through them.
     labels_on_marks: usize,
     labels_on_lines: usize,
+    /// Texts of the diagram that run past its edge.
+    texts_cut: usize,
     /// Legend entries naming a style the diagram never drew, and ray-coloured styles drawn
     /// that the legend does not show.
     legend_undrawn: Vec<String>,
@@ -303,6 +305,7 @@ fn write_outputs(
     let figure = draw(&render);
     diagram::write(&figure.pixmap, &options.diagram).map_err(failed(&options.diagram))?;
     let (labels_on_marks, labels_on_lines) = (figure.labels_on_marks, figure.labels_on_lines);
+    let texts_cut = figure.texts_cut;
     let (legend_undrawn, unexplained) = (figure.legend_undrawn, figure.unexplained);
     let mut heat_maps = Vec::new();
     type Field = fn(&PixelStats) -> u32;
@@ -339,6 +342,7 @@ fn write_outputs(
         render,
         nonfinite_pixels,
         labels_on_marks,
+        texts_cut,
         labels_on_lines,
         legend_undrawn,
         unexplained,

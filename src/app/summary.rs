@@ -149,7 +149,7 @@ pub(super) fn summary_json(
     format!(
         "{{\"chapter\":{},\"width\":{},\"height\":{},\"spp\":{},\"threads\":{},\"seconds\":{:.6},\
          \"rays\":{{\"primary\":{},\"shadow\":{},\"reflection\":{},\"refraction\":{},\"total\":{}}},\
-         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{}}},\"diagram_legend_undrawn\":[{}],\"diagram_unexplained\":[{}]{accel}{dispersion}{faithful}{model}}}",
+         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{},\"cut\":{}}},\"diagram_legend_undrawn\":[{}],\"diagram_unexplained\":[{}]{accel}{dispersion}{faithful}{model}}}",
         json_string(chapter),
         render.width,
         render.height,
@@ -169,6 +169,7 @@ pub(super) fn summary_json(
         render.acne_pixels,
         w.labels_on_marks,
         w.labels_on_lines,
+        w.texts_cut,
         json_list(&w.legend_undrawn),
         json_list(&w.unexplained),
     )

@@ -33,6 +33,8 @@ pub struct Canvas {
     pub(super) legend_entries: Vec<(Swatch, String)>,
     /// While the legend draws its swatches (which are not marks of the drawing).
     pub(super) in_legend: bool,
+    /// Texts written with [`Canvas::text_px`] that run past the figure's edge.
+    pub(super) texts_cut: usize,
 }
 
 /// A label asked for: its text and colour, the pixel point it belongs to, where it may go
@@ -60,6 +62,9 @@ pub struct Figure {
     /// Styles drawn in one of the palette's ray colours (vermilion, blue, purple, sky
     /// blue, green, orange) that no legend entry shows, when the figure has a legend.
     pub unexplained: Vec<String>,
+    /// Texts placed (not labels, which are kept inside their view) that run past the
+    /// figure's edge, and are cut: a table longer than the figure, say.
+    pub texts_cut: usize,
 }
 
 fn paint(color: Color) -> Paint<'static> {
@@ -116,6 +121,7 @@ impl Canvas {
             drawn: Vec::new(),
             legend_entries: Vec::new(),
             in_legend: false,
+            texts_cut: 0,
         }
     }
 
@@ -335,6 +341,7 @@ impl Canvas {
             labels_on_lines,
             legend_undrawn,
             unexplained,
+            texts_cut: self.texts_cut,
         }
     }
 }

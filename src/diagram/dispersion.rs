@@ -120,7 +120,18 @@ fn undeviated(
     let (view_lo, view_hi) = canvas.view_bounds();
     let to = section.project(out.ray.origin + white.ray.dir * (view_hi - view_lo).length());
     canvas.line(from, to, UNDEVIATED);
-    let mid = from + (to - from).normalize_or_zero() * (0.25 * (view_hi - view_lo).length());
+    // Named a quarter of the view along the line, or nearer where the line leaves the view
+    // sooner (a label whose point is outside the view would be drawn off the figure).
+    let dir = (to - from).normalize_or_zero();
+    let inside = |p: Vec2| p.cmpge(view_lo).all() && p.cmple(view_hi).all();
+    let mut along = 0.25 * (view_hi - view_lo).length();
+    for _ in 0..24 {
+        if inside(from + dir * along) {
+            break;
+        }
+        along *= 0.5;
+    }
+    let mid = from + dir * along;
     let text = format!("δ from this line: {lo:.2}° to {hi:.2}°");
     canvas.label(&text, mid, &AROUND, palette::BLACK);
 }
@@ -244,6 +255,23 @@ fn draw_objects(canvas: &mut Canvas, d: &Drawing, section: &Section) {
     }
 }
 
+/// The table's row height, and the lowest a row may sit (the figure is 800 pixels high).
+const ROW: f32 = 26.0;
+const FIGURE_BOTTOM: f32 = 784.0;
+
+/// Which of `n` rows a table with room for `fit` lines shows: all of them when they fit;
+/// otherwise `fit − 1` evenly spaced ones, the first and the last among them, leaving the
+/// last line for saying so.
+fn shown_rows(n: usize, fit: usize) -> Vec<usize> {
+    if n <= fit {
+        return (0..n).collect();
+    }
+    let m = fit.saturating_sub(1).max(2).min(n);
+    (0..m)
+        .map(|i| (i * (n - 1) + (m - 1) / 2) / (m - 1))
+        .collect()
+}
+
 /// The legend and the table of deviations, right of the plot.
 fn side_panel(
     canvas: &mut Canvas,
@@ -272,8 +300,13 @@ fn side_panel(
     y += 30.0;
     let head = "    λ nm      η       δ";
     canvas.text_px(head, 17.0, Vec2::new(x, y), Anchor::Left, palette::BLACK);
-    for (lambda, angle) in table.iter().take(20) {
-        y += 26.0;
+    // As many rows as fit above the figure's bottom edge; with more wavelengths than that,
+    // an evenly spaced choice of them, first and last included, and a line saying so.
+    let fit = ((FIGURE_BOTTOM - y) / ROW) as usize;
+    let shown = shown_rows(table.len(), fit);
+    for &i in &shown {
+        let (lambda, angle) = &table[i];
+        y += ROW;
         if let Some(r) = Rect::from_ltrb(x, y - 8.0, x + 22.0, y + 8.0) {
             let swatch = tint(display_color(*lambda), 0.0);
             canvas.fill_px(&PathBuilder::from_rect(r), swatch, false);
@@ -291,19 +324,22 @@ fn side_panel(
             palette::BLACK,
         );
     }
-    if table.len() > 20 {
-        y += 26.0;
-        let more = format!("… and {} more", table.len() - 20);
-        canvas.text_px(&more, 17.0, Vec2::new(x, y), Anchor::Left, palette::BLACK);
+    if shown.len() < table.len() {
+        y += ROW;
+        let more = format!("{} of {} wavelengths shown", shown.len(), table.len());
+        canvas.text_px(&more, 15.0, Vec2::new(x, y), Anchor::Left, palette::GREY);
     }
     if table.is_empty() {
-        let note = "no split: dispersion off, or the ray meets no dispersive glass";
-        canvas.text_px(
-            note,
-            15.0,
-            Vec2::new(x, y + 26.0),
-            Anchor::Left,
-            palette::GREY,
-        );
+        // Two lines: one would run past the figure's edge.
+        for (k, note) in [
+            "no split: dispersion is off, or",
+            "the ray meets no dispersive glass",
+        ]
+        .iter()
+        .enumerate()
+        {
+            let at = Vec2::new(x, y + 26.0 + 20.0 * k as f32);
+            canvas.text_px(note, 15.0, at, Anchor::Left, palette::GREY);
+        }
     }
 }

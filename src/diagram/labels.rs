@@ -30,6 +30,11 @@ impl Canvas {
     /// readable over lines. Not clipped, not checked for overlap.
     pub fn text_px(&mut self, text: &str, size: f32, p: Vec2, anchor: Anchor, color: Color) {
         let b = Canvas::text_box(text, size, p, anchor);
+        // The letters' own extent (the box pads them by 3 to 5 pixels).
+        let (w, h) = (self.size.0 as f32, self.size.1 as f32);
+        if b.0 + 3.0 < 0.0 || b.1 + 4.0 < 0.0 || b.2 - 3.0 > w || b.3 - 5.0 > h {
+            self.texts_cut += 1;
+        }
         let baseline = p.y + text::cap_height(size) / 2.0;
         if let Some(path) = text::path(text, size, b.0 + 3.0, baseline) {
             self.stroke_px(&path, &Pen::solid(Color::WHITE, 4.0), false);
