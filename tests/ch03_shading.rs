@@ -302,22 +302,10 @@ fn a_coloured_light_tints_the_diffuse_term_once_per_channel() {
     // k_d·C·I·(n·l) = 0.9 · 1 · (1, 0.5, 0.25) · cos 60° = (0.45, 0.225, 0.1125). The light's
     // colour multiplies once: twice would give (0.45, 0.1125, 0.028).
     let light = Vec3::new(1.0, 0.5, 0.25);
-    let at = Vec3::new(0.0, 1.0, 0.0);
-    let towards = Vec3::new(60f32.to_radians().sin(), 60f32.to_radians().cos(), 0.0);
-    let mut scene = Scene::new(
-        CameraSettings::look_at(Vec3::new(0.0, 5.0, 0.01), Vec3::ZERO, 45.0),
-        Vec3::ZERO,
-    )
-    .with(
-        "ball",
-        Shape::sphere(Vec3::ZERO, 1.0),
-        Material::matte(Vec3::ONE),
-    )
-    .with_light(at + 10.0 * towards, light);
-    scene.ambient = Vec3::ZERO;
+    let (ball, at) = common::unlit_ball();
+    let scene = ball.with_light(at, light);
     let mut tracer = Tracer::new(&scene, TraceSettings::DEFAULT);
-    let ray = whitted::ray::Ray::new(Vec3::new(0.0, 5.0, 0.0), Vec3::NEG_Y).expect("a ray");
-    let color = tracer.trace_local(&ray);
+    let color = tracer.trace_local(&common::straight_down());
     let expected = 0.9 * 0.5 * light;
     assert!(
         (color - expected).abs().max_element() < 1e-5,

@@ -1059,24 +1059,9 @@ fn a_tiny_ball_of_light_lights_as_the_point_light_at_its_centre() {
     // light (the ball's points are all within 1e-3 of the centre, 10 units away, so cos θ
     // changes by about 1e-4). A sample that carried all of it would make the ball 16 times
     // as bright.
-    let at = Vec3::new(0.0, 1.0, 0.0);
-    let towards = Vec3::new(60f32.to_radians().sin(), 60f32.to_radians().cos(), 0.0);
-    let centre = at + 10.0 * towards;
-    let base = || {
-        let mut s = Scene::new(
-            CameraSettings::look_at(Vec3::new(0.0, 5.0, 0.01), Vec3::ZERO, 45.0),
-            Vec3::ZERO,
-        )
-        .with(
-            "ball",
-            Shape::sphere(Vec3::ZERO, 1.0),
-            Material::matte(Vec3::ONE),
-        );
-        s.ambient = Vec3::ZERO;
-        s
-    };
-    let point = base().with_light(centre, Vec3::ONE);
-    let ball = base().with_area_light(Light::Sphere(SphereLight {
+    let (base, centre) = common::unlit_ball();
+    let point = base.clone().with_light(centre, Vec3::ONE);
+    let ball = base.with_area_light(Light::Sphere(SphereLight {
         center: centre,
         radius: 1e-3,
         color: Vec3::ONE,
@@ -1085,7 +1070,7 @@ fn a_tiny_ball_of_light_lights_as_the_point_light_at_its_centre() {
         light_samples: 16,
         ..TraceSettings::DEFAULT
     };
-    let ray = whitted::ray::Ray::new(Vec3::new(0.0, 5.0, 0.0), Vec3::NEG_Y).expect("a ray");
+    let ray = common::straight_down();
     let lit = |s: &Scene| Tracer::new(s, settings).trace_local(&ray);
     let (p, b) = (lit(&point), lit(&ball));
     assert!(

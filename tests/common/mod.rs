@@ -336,3 +336,28 @@ pub fn your_scene_is_the_pages() -> bool {
     }
     same
 }
+
+/// A matte white unit ball at the origin (diffuse 0.9, no highlight) with no ambient light
+/// and no lights yet, seen from straight above; and the point 10 units from its top,
+/// (0, 1, 0), at 60° from the normal there, where a test puts its light (n·l = cos 60°).
+/// The ray of [`straight_down`] hits the top.
+pub fn unlit_ball() -> (whitted::scene::Scene, whitted::Vec3) {
+    use whitted::Vec3;
+    let towards = Vec3::new(60f32.to_radians().sin(), 60f32.to_radians().cos(), 0.0);
+    let mut scene = whitted::scene::Scene::new(
+        whitted::camera::CameraSettings::look_at(Vec3::new(0.0, 5.0, 0.01), Vec3::ZERO, 45.0),
+        Vec3::ZERO,
+    )
+    .with(
+        "ball",
+        whitted::intersection::Shape::sphere(Vec3::ZERO, 1.0),
+        whitted::scene::Material::matte(Vec3::ONE),
+    );
+    scene.ambient = Vec3::ZERO;
+    (scene, Vec3::Y + 10.0 * towards)
+}
+
+/// The ray from (0, 5, 0) straight down onto the top of [`unlit_ball`]'s ball.
+pub fn straight_down() -> whitted::ray::Ray {
+    whitted::ray::Ray::new(whitted::Vec3::new(0.0, 5.0, 0.0), whitted::Vec3::NEG_Y).expect("a ray")
+}
