@@ -171,9 +171,10 @@ pub fn display_to_linear(c: Vec3) -> Vec3 {
 /// Pixel `(x, y)` the card's way (`--faithful`): C's `rand()` for every random number (in
 /// this order: the lens, the point in the pixel, then the light's point at each hit; the
 /// card's C++ leaves the order of `+`'s operands and of a constructor's arguments
-/// unspecified, so this is one order its source allows, not the only one), a square lens of side 0.198, hits for `t > 0.01`, and the pixel as the
-/// card writes it, `13 + 3.5·Σ colour` over 64 samples (`224/n` each for `n`), cut to a
-/// byte by dropping all but its low 8 bits, as C's `(int)` and `%c` do: past 255 it wraps.
+/// unspecified, so this is one order its source allows, not the only one), a square lens
+/// of side 0.198, hits for `t > 0.01`, and the pixel as the card writes it,
+/// `13 + 3.5·Σ colour` over 64 samples (`224/n` each for `n`), cut to a byte by dropping
+/// all but its low 8 bits, as C's `(int)` and `%c` do: past 255 it wraps.
 /// One generator per pixel, seeded by its index, so that any number of threads gives the
 /// same bytes (the card runs one through the whole image). A render whose sampling seed is
 /// not 0 (a reference that must not share the card's numbers; the command line takes no

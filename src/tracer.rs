@@ -212,15 +212,14 @@ impl TraceSettings {
         }
     }
     // ANCHOR_END: stops
-}
 
-impl TraceSettings {
     /// Whether the tracer can run with these settings, which are public fields and may
     /// have been set to anything: a lens it can trace ([`crate::sampling::Lens::check`]), a
     /// number of wavelengths from 1 to [`crate::dispersion::MAX_WAVELENGTHS`], at least one
     /// point per area light, a weight limit from 0 to 1, a depth of at most [`MAX_DEPTH`].
     /// The reasons, one line, when not. The chapter runner checks here, beside
-    /// [`Scene::check`](crate::scene::Scene::check), and the command line only reports what this says.
+    /// [`Scene::check`](crate::scene::Scene::check), and the command line only reports what
+    /// this says.
     pub fn check(&self) -> Result<(), String> {
         let mut reasons = Vec::new();
         if let Err(e) = self.sampling.lens.check() {
