@@ -8,7 +8,9 @@
 
 use std::process::ExitCode;
 
-use whitted::app::Chapter;
+use whitted::app::SceneFn::Fixed;
+use whitted::app::{Chapter, Plain};
+use whitted::cli::Frame;
 use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
@@ -16,19 +18,19 @@ use whitted::tracer::TraceSettings;
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch01_rays",
+        number: 1,
         title: "the camera and its primary rays",
         // The camera of chapter 2's scene: level, 6 units back, 45° vertical field of view.
-        scenes: &[("three_spheres", scenes::three_spheres)],
+        scenes: &[("three_spheres", Fixed(scenes::three_spheres))],
         settings: TraceSettings::DEFAULT,
-        options: &[],
         // The diagram shows the pixel column through the centre of the image.
         probe: (0.5, 0.5),
-        heat_maps: false,
-    };
-    chapter.run(
-        // trace(): there is nothing to hit yet; a pixel's colour is its ray's direction.
-        |tracer, ray| tracer.trace_direction(ray),
+        leaves_out: &[],
+        frame: Frame::VGA,
         // The diagram: eye, image plane, pixel grid, and a fan of rays down one column.
-        diagram::CAMERA_FAN,
-    )
+        diagram: diagram::CAMERA_FAN,
+        // trace(): there is nothing to hit yet; a pixel's colour is its ray's direction.
+        own: Plain(|tracer, ray| tracer.trace_direction(ray)),
+    };
+    chapter.run()
 }

@@ -9,7 +9,9 @@
 
 use std::process::ExitCode;
 
-use whitted::app::Chapter;
+use whitted::app::SceneFn::Fixed;
+use whitted::app::{Chapter, Plain};
+use whitted::cli::Frame;
 use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
@@ -17,20 +19,20 @@ use whitted::tracer::TraceSettings;
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch02_intersection",
+        number: 2,
         title: "ray–sphere and ray–plane intersection, the closest hit",
         // Three spheres on a floor, seen by a level camera; the stable sphere formula.
-        scenes: &[("three_spheres", scenes::three_spheres)],
+        scenes: &[("three_spheres", Fixed(scenes::three_spheres))],
         settings: TraceSettings::DEFAULT,
-        options: &[],
         // The diagram cuts the scene along the row of the probe pixel: just above the middle,
         // whose rays climb a little, so that those between the spheres miss.
         probe: (0.5, 0.49),
-        heat_maps: false,
-    };
-    chapter.run(
-        // trace(): the first hit of each primary ray: which object, and how it faces the eye.
-        |tracer, ray| tracer.trace_first_hit(ray),
+        leaves_out: &[],
+        frame: Frame::VGA,
         // The diagram: the rays of the probe's row, every hit labelled with its t.
-        diagram::ROW_HITS,
-    )
+        diagram: diagram::ROW_HITS,
+        // trace(): the first hit of each primary ray: which object, and how it faces the eye.
+        own: Plain(|tracer, ray| tracer.trace_first_hit(ray)),
+    };
+    chapter.run()
 }

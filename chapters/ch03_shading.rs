@@ -9,7 +9,9 @@
 
 use std::process::ExitCode;
 
-use whitted::app::Chapter;
+use whitted::app::SceneFn::Fixed;
+use whitted::app::{Chapter, Plain};
+use whitted::cli::Frame;
 use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
@@ -17,23 +19,23 @@ use whitted::tracer::TraceSettings;
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch03_shading",
+        number: 3,
         title: "direct illumination: ambient + Phong diffuse and specular, two lights",
         // Chapter 2's spheres, plastic, with a warm and a cool light.
-        scenes: &[("lit_spheres", scenes::lit_spheres)],
+        scenes: &[("lit_spheres", Fixed(scenes::lit_spheres))],
         // Nothing casts a shadow yet: shadows arrive in chapter 4.
         settings: TraceSettings {
             shadows: false,
             ..TraceSettings::DEFAULT
         },
-        options: &[],
         // Pixel (100, 200) at 640×480: on the red sphere, in the warm light's highlight.
         probe: (0.15625, 0.4167),
-        heat_maps: false,
-    };
-    chapter.run(
-        // trace(): the first hit, lit by every light in front of it.
-        |tracer, ray| tracer.trace_local(ray),
+        leaves_out: &[],
+        frame: Frame::VGA,
         // The diagram: N, L, V and R at the probe's hit, with the numbers of each term.
-        diagram::VECTORS,
-    )
+        diagram: diagram::VECTORS,
+        // trace(): the first hit, lit by every light in front of it.
+        own: Plain(|tracer, ray| tracer.trace_local(ray)),
+    };
+    chapter.run()
 }

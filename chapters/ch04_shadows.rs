@@ -9,8 +9,9 @@
 
 use std::process::ExitCode;
 
-use whitted::app::Chapter;
-use whitted::cli::Opt;
+use whitted::app::SceneFn::Fixed;
+use whitted::app::{Chapter, Plain};
+use whitted::cli::Frame;
 use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
@@ -18,21 +19,21 @@ use whitted::tracer::TraceSettings;
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch04_shadows",
+        number: 4,
         title: "shadows: in_shadow with t_max, and where shadow rays start",
         // The same scene as chapter 3, so that the cost of shadows reads off the summaries.
-        scenes: &[("lit_spheres", scenes::lit_spheres)],
+        scenes: &[("lit_spheres", Fixed(scenes::lit_spheres))],
         // Shadows on, from error-bound ray origins (`--offset` picks another policy).
         settings: TraceSettings::DEFAULT,
-        options: &[Opt::Offset],
         // Pixel (250, 320) at 640×480: on the floor, in the red sphere's shadow from the warm
         // light, lit by the cool one.
         probe: (0.3907, 0.6667),
-        heat_maps: false,
-    };
-    chapter.run(
-        // trace(): chapter 3's, with a shadow ray to each light in front of the surface.
-        |tracer, ray| tracer.trace_local(ray),
+        leaves_out: &[],
+        frame: Frame::VGA,
         // The diagram: the shadow rays of the probe's hit, clear or blocked, with t_max.
-        diagram::SHADOW_RAYS,
-    )
+        diagram: diagram::SHADOW_RAYS,
+        // trace(): chapter 3's, with a shadow ray to each light in front of the surface.
+        own: Plain(|tracer, ray| tracer.trace_local(ray)),
+    };
+    chapter.run()
 }

@@ -9,8 +9,9 @@
 
 use std::process::ExitCode;
 
-use whitted::app::Chapter;
-use whitted::cli::Opt;
+use whitted::app::SceneFn::Fixed;
+use whitted::app::{Chapter, Plain};
+use whitted::cli::Frame;
 use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
@@ -18,23 +19,23 @@ use whitted::tracer::TraceSettings;
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch05_reflection",
+        number: 5,
         title: "recursive trace with reflected rays, to a fixed depth",
         // A chrome sphere between two facing mirrors.
-        scenes: &[("mirrors", scenes::mirrors)],
+        scenes: &[("mirrors", Fixed(scenes::mirrors))],
         // Depth 3, as the course suggests ("3 is often enough").
         settings: TraceSettings {
             max_depth: 3,
             ..TraceSettings::DEFAULT
         },
-        options: &[Opt::Offset, Opt::MaxDepth],
         // Pixel (340, 240) at 640×480: the chrome sphere, then right, left and right mirror.
         probe: (0.53125, 0.5),
-        heat_maps: false,
-    };
-    chapter.run(
-        // trace(): the recursive trace, following the reflected ray from every hit.
-        |tracer, ray| tracer.trace_primary(ray),
+        leaves_out: &[],
+        frame: Frame::VGA,
         // The diagram: the probe's reflection path, bounce by bounce, with each weight.
-        diagram::REFLECTION_PATH,
-    )
+        diagram: diagram::REFLECTION_PATH,
+        // trace(): the recursive trace, following the reflected ray from every hit.
+        own: Plain(|tracer, ray| tracer.trace_primary(ray)),
+    };
+    chapter.run()
 }

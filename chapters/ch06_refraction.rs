@@ -9,8 +9,9 @@
 
 use std::process::ExitCode;
 
-use whitted::app::Chapter;
-use whitted::cli::Opt;
+use whitted::app::SceneFn::Fixed;
+use whitted::app::{Chapter, Plain};
+use whitted::cli::Frame;
 use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
@@ -18,24 +19,27 @@ use whitted::tracer::TraceSettings;
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch06_refraction",
+        number: 6,
         title: "refraction: Snell's law, total internal reflection, Fresnel",
         // Glass, water and diamond spheres; under water, looking up through the surface.
-        scenes: &[("glass", scenes::glass), ("underwater", scenes::underwater)],
+        scenes: &[
+            ("glass", Fixed(scenes::glass)),
+            ("underwater", Fixed(scenes::underwater)),
+        ],
         // A ray through a sphere needs two refractions to come out, and then meets the floor:
         // depth 6 leaves room for that and a reflection or two (see the depth table).
         settings: TraceSettings {
             max_depth: 6,
             ..TraceSettings::DEFAULT
         },
-        options: &[Opt::Offset, Opt::MaxDepth, Opt::Fresnel],
         // The centre pixel: the glass sphere (or, under water, straight up the middle).
         probe: (0.5, 0.5),
-        heat_maps: false,
-    };
-    chapter.run(
-        // trace(): the same recursive trace; at glass it adds the refracted ray.
-        |tracer, ray| tracer.trace_primary(ray),
+        leaves_out: &[],
+        frame: Frame::VGA,
         // The diagram: a bundle of rays through what the probe sees.
-        diagram::REFRACTION_BUNDLE,
-    )
+        diagram: diagram::REFRACTION_BUNDLE,
+        // trace(): the same recursive trace; at glass it adds the refracted ray.
+        own: Plain(|tracer, ray| tracer.trace_primary(ray)),
+    };
+    chapter.run()
 }

@@ -11,19 +11,22 @@
 use std::process::ExitCode;
 
 use whitted::app::Chapter;
-use whitted::cli::Opt;
+use whitted::app::SceneFn::Fixed;
+use whitted::cli::Frame;
 use whitted::diagram;
+use whitted::reflection::Termination;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
 
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch07_termination",
+        number: 7,
         title: "termination: fixed depth, material stopping, and the weight rule",
         scenes: &[
-            ("facing_mirrors", scenes::facing_mirrors),
-            ("closed", scenes::mirrored_sphere),
-            ("nested_glass", scenes::nested_glass),
+            ("facing_mirrors", Fixed(scenes::facing_mirrors)),
+            ("closed", Fixed(scenes::mirrored_sphere)),
+            ("nested_glass", Fixed(scenes::nested_glass)),
         ],
         // All three rules: weight below 0.01 (the course's threshold), the material, and a
         // depth of 64 as a backstop only.
@@ -32,22 +35,15 @@ fn main() -> ExitCode {
             min_weight: 0.01,
             ..TraceSettings::DEFAULT
         },
-        options: &[
-            Opt::Offset,
-            Opt::MaxDepth,
-            Opt::Fresnel,
-            Opt::MinWeight,
-            Opt::MaterialStop,
-        ],
         // Pixel (400, 96) at 640×480: up the corridor between the mirrors, 43 bounces.
         probe: (0.625, 0.2),
-        // Beside the image: heat maps of the depth reached and the rays traced per pixel.
-        heat_maps: true,
-    };
-    chapter.run(
-        // trace(): the recursive trace, stopped by depth, material and weight.
-        |tracer, ray| tracer.trace_primary(ray),
+        leaves_out: &[],
+        frame: Frame::VGA,
         // The diagram: the probe's whole ray tree, each node's weight, the branches cut.
-        diagram::RAY_TREE,
-    )
+        diagram: diagram::RAY_TREE,
+        // trace(): the recursive trace, stopped by depth, material and weight; beside the
+        // image, heat maps of the depth reached and the rays traced per pixel.
+        own: Termination,
+    };
+    chapter.run()
 }

@@ -12,20 +12,24 @@
 use std::process::ExitCode;
 
 use whitted::app::Chapter;
+use whitted::app::SceneFn::{Fixed, FromOptions};
 use whitted::bvh::BvhKind;
-use whitted::cli::Opt;
+use whitted::cli::Frame;
 use whitted::diagram;
-use whitted::scenes;
+use whitted::scenes::{self, acceleration::Acceleration};
 use whitted::tracer::TraceSettings;
 
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch08_acceleration",
+        number: 8,
         title: "a spatial data structure: boxes, a BVH, triangle meshes",
+        // The field of spheres (--count) and the mesh (--mesh) are built from the chapter's
+        // own options.
         scenes: &[
-            ("spheres", scenes::many_spheres),
-            ("mesh", scenes::glass_mesh),
-            ("glass", scenes::glass),
+            ("spheres", FromOptions(Acceleration::spheres)),
+            ("mesh", FromOptions(Acceleration::mesh)),
+            ("glass", Fixed(scenes::glass)),
         ],
         // Chapter 6's tracer, with the objects in a tree built by the surface area
         // heuristic.
@@ -34,25 +38,14 @@ fn main() -> ExitCode {
             bvh: Some(BvhKind::Sah),
             ..TraceSettings::DEFAULT
         },
-        options: &[
-            Opt::Offset,
-            Opt::MaxDepth,
-            Opt::Fresnel,
-            Opt::MinWeight,
-            Opt::MaterialStop,
-            Opt::Bvh,
-            Opt::Count,
-            Opt::Mesh,
-        ],
         // Pixel (330, 240) at 640×480: a sphere in the middle of the field.
         probe: (0.515625, 0.5),
-        heat_maps: false,
+        leaves_out: &[],
+        frame: Frame::VGA,
+        diagram: diagram::BVH_BOXES,
+        // trace(): chapter 6's, unchanged; only the search for the closest hit is new. Its
+        // own options: --count and --mesh.
+        own: Acceleration::DEFAULT,
     };
-    chapter.run_with(
-        // trace(): chapter 6's, unchanged; only the search for the closest hit is new.
-        |tracer, ray| tracer.trace_primary(ray),
-        diagram::BVH_BOXES,
-        // The scenes, with --count and --mesh.
-        scenes::acceleration,
-    )
+    chapter.run()
 }

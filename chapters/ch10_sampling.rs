@@ -12,8 +12,10 @@
 
 use std::process::ExitCode;
 
+use whitted::adaptive::Supersampling;
 use whitted::app::Chapter;
-use whitted::cli::Opt;
+use whitted::app::SceneFn::Fixed;
+use whitted::cli::Frame;
 use whitted::diagram;
 use whitted::sampling::{Filter, Lens, Sampler, Sampling};
 use whitted::scenes::sampling::{FOCUS_DISTANCE, garden};
@@ -22,8 +24,9 @@ use whitted::tracer::TraceSettings;
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch10_sampling",
+        number: 10,
         title: "sampling: where a pixel's rays go, soft shadows, a lens",
-        scenes: &[("garden", garden)],
+        scenes: &[("garden", Fixed(garden))],
         // Chapter 6's tracer; each area light lights a hit from 16 of its points, placed
         // by Halton's sequence; a pinhole until --aperture opens the lens.
         settings: TraceSettings {
@@ -40,19 +43,14 @@ fn main() -> ExitCode {
             },
             ..TraceSettings::DEFAULT
         },
-        #[rustfmt::skip]
-        options: &[
-            Opt::Offset, Opt::MaxDepth, Opt::Fresnel, Opt::MinWeight, Opt::MaterialStop, Opt::Bvh,
-            Opt::Sampler, Opt::Seed, Opt::Filter, Opt::LightSamples, Opt::Aperture,
-            Opt::FocusDistance, Opt::Adaptive, Opt::MaxLevel,
-        ],
         // Pixel (300, 330) at 640×480: the floor in the middle sphere's soft shadow.
         probe: (0.47, 0.69),
-        heat_maps: false,
+        leaves_out: &[],
+        frame: Frame::VGA,
+        diagram: diagram::SAMPLING,
+        // trace(): chapter 6's, whose direct illumination now samples area lights; its own
+        // option: Whitted's adaptive supersampling (--adaptive, --max-level).
+        own: Supersampling::OFF,
     };
-    chapter.run(
-        // trace(): chapter 6's, whose direct illumination now samples area lights.
-        |tracer, ray| tracer.trace_primary(ray),
-        diagram::SAMPLING,
-    )
+    chapter.run()
 }

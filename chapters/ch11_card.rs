@@ -12,8 +12,9 @@
 
 use std::process::ExitCode;
 
-use whitted::app::{Chapter, Extras};
-use whitted::card;
+use whitted::app::Chapter;
+use whitted::app::SceneFn::Fixed;
+use whitted::card::{self, Card};
 use whitted::cli::{Frame, Opt};
 use whitted::diagram;
 use whitted::scenes::card::card;
@@ -21,28 +22,30 @@ use whitted::scenes::card::card;
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch11_card",
+        number: 11,
         title: "the business card: Kensler's ray tracer from the workbook's parts",
-        scenes: &[("card", card)],
+        scenes: &[("card", Fixed(card))],
         // No limit on depth, a SAH tree over the 49 spheres, Sobol's points, and a round
         // lens of the card's square lens's area, focused where the card's is.
         settings: card::settings(),
-        #[rustfmt::skip]
-        options: &[
-            Opt::Offset, Opt::MaxDepth, Opt::MinWeight, Opt::Bvh, Opt::Sampler, Opt::Seed,
-            Opt::Aperture, Opt::FocusDistance, Opt::Faithful,
-        ],
         // Pixel (266, 397) at 512×512: the floor in the soft edge of the "e"'s shadow.
         probe: (0.52, 0.777),
-        heat_maps: false,
-    };
-    let extras = Extras {
+        // The card has no glass, one point of its light per hit and a box filter.
+        leaves_out: &[
+            Opt::Fresnel,
+            Opt::MaterialStop,
+            Opt::LightSamples,
+            Opt::Filter,
+        ],
+        // The card's image: 512×512, 64 rays per pixel.
         frame: Frame {
             width: 512,
             height: 512,
             spp: 64,
         },
-        faithful: Some(card::faithful_pixel),
-        ..Extras::NONE
+        diagram: diagram::CARD,
+        // trace(): the card's; its own option: --faithful, the card's own pixels.
+        own: Card { faithful: false },
     };
-    chapter.run_extended(card::trace, diagram::CARD, extras)
+    chapter.run()
 }

@@ -12,27 +12,34 @@
 use std::process::ExitCode;
 
 use whitted::app::Chapter;
-use whitted::cli::Opt;
+use whitted::app::SceneFn::Fixed;
+use whitted::cli::{Frame, Opt};
 use whitted::diagram;
 use whitted::scenes::whitted1980::whitted1980;
-use whitted::whitted1980;
+use whitted::whitted1980::{self, Whitted1980};
 
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "ch12_whitted1980",
+        number: 12,
         title: "Whitted 1980: the paper's illumination model beside the workbook's",
-        scenes: &[("whitted1980", whitted1980)],
-        // The paper's model with the fixed t_min, depth 6, no tree.
+        scenes: &[("whitted1980", Fixed(whitted1980))],
+        // The paper's fixed t_min, depth 6, no tree.
         settings: whitted1980::settings(),
-        #[rustfmt::skip]
-        options: &[
-            Opt::Model, Opt::Offset, Opt::MaxDepth, Opt::MinWeight, Opt::Bvh, Opt::Adaptive,
-            Opt::MaxLevel,
-        ],
         // Pixel (258, 240) at 640×480: the mirror sphere, where it reflects the glass
         // sphere, which sends S back to the mirror and T through itself.
         probe: (0.404, 0.5),
-        heat_maps: false,
+        // The paper's model has no Fresnel split and point lights through a pinhole.
+        #[rustfmt::skip]
+        leaves_out: &[
+            Opt::Fresnel, Opt::MaterialStop, Opt::Sampler, Opt::Seed, Opt::LightSamples,
+            Opt::Aperture, Opt::FocusDistance, Opt::Filter,
+        ],
+        frame: Frame::VGA,
+        diagram: diagram::WHITTED1980,
+        // trace(): the paper's model, or with --model workbook chapter 6's; and Whitted's
+        // adaptive supersampling (--adaptive, --max-level).
+        own: Whitted1980::PAPER,
     };
-    chapter.run(whitted1980::trace, diagram::WHITTED1980)
+    chapter.run()
 }

@@ -8,9 +8,10 @@
 use std::process::ExitCode;
 
 use whitted::Vec3;
-use whitted::app::Chapter;
+use whitted::app::SceneFn::Fixed;
+use whitted::app::{Chapter, Plain};
 use whitted::camera::CameraSettings;
-use whitted::cli::Opt;
+use whitted::cli::Frame;
 use whitted::diagram;
 use whitted::intersection::Shape;
 use whitted::refraction::index;
@@ -44,23 +45,24 @@ fn my_scene() -> Scene {
 fn main() -> ExitCode {
     let chapter = Chapter {
         name: "your_scene",
+        // Chapter 6's options: --offset, --max-depth, --fresnel.
+        number: 6,
         title: "a scene of your own",
-        scenes: &[("mine", my_scene)],
+        scenes: &[("mine", Fixed(my_scene))],
         // Glass needs depth: in, out, and a bounce or two after.
         settings: TraceSettings {
             max_depth: 6,
             ..TraceSettings::DEFAULT
         },
-        options: &[Opt::Offset, Opt::MaxDepth, Opt::Fresnel],
         // The pixel the diagram and --explain show by default (as a fraction of the width
         // and height): one on the glass ball.
         probe: (0.3, 0.55),
-        heat_maps: false,
-    };
-    chapter.run(
+        leaves_out: &[],
+        frame: Frame::VGA,
+        diagram: diagram::REFLECTION_PATH,
         // The whole recursive trace() of chapters 5 and 6.
-        |tracer, ray| tracer.trace_primary(ray),
-        diagram::REFLECTION_PATH,
-    )
+        own: Plain(|tracer, ray| tracer.trace_primary(ray)),
+    };
+    chapter.run()
 }
 // ANCHOR_END: main

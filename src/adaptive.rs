@@ -9,9 +9,11 @@
 
 use glam::Vec3;
 
+use crate::app::OwnFlag;
 use crate::camera::Camera;
+use crate::render::{PixelRule, RowRule, Trace};
 use crate::sampling::SampleIndex;
-use crate::tracer::{TraceFn, Tracer};
+use crate::tracer::Tracer;
 
 /// `--adaptive T --max-level N`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,7 +43,7 @@ impl Adaptive {
         &self,
         tracer: &mut Tracer,
         camera: &Camera,
-        trace: TraceFn,
+        trace: Trace,
         (x, y): (u32, u32),
         left: &mut LeftCorners,
     ) -> Vec3 {
@@ -108,4 +110,185 @@ impl Adaptive {
         sum / 4.0
     }
     // ANCHOR_END: adaptive_pixel
+}
+
+impl PixelRule for Adaptive {
+    fn row(&self) -> Box<dyn RowRule + '_> {
+        Box::new(AdaptiveRow {
+            rule: self,
+            left: None,
+        })
+    }
+
+    /// A pixel takes as many rays as its corners ask for: no fixed number.
+    fn reported_spp(&self, _: u32) -> u32 {
+        0
+    }
+}
+
+/// Adaptive supersampling along one row: the corners the pixel to the left traced.
+struct AdaptiveRow<'a> {
+    rule: &'a Adaptive,
+    left: LeftCorners,
+}
+
+impl RowRule for AdaptiveRow<'_> {
+    fn pixel(
+        &mut self,
+        tracer: &mut Tracer,
+        camera: &Camera,
+        trace: Trace,
+        pixel: (u32, u32),
+        _spp: u32,
+    ) -> (Vec3, u32) {
+        let color = self
+            .rule
+            .pixel(tracer, camera, trace, pixel, &mut self.left);
+        // The points are numbered from 0: the last one's number says how many were traced.
+        (color, tracer.sample().k + 1)
+    }
+}
+
+/// `--max-level` when `--adaptive` is given alone.
+pub const DEFAULT_MAX_LEVEL: u32 = 3;
+
+/// `--adaptive T` and `--max-level N` as read, before they are checked together.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AdaptiveArgs {
+    pub threshold: Option<f32>,
+    pub max_level: Option<u32>,
+    /// The rule, once [`AdaptiveArgs::finish`] has checked the two together.
+    rule: Option<Adaptive>,
+}
+
+/// A chapter that offers adaptive supersampling (chapters 10 and 12) keeps its
+/// [`AdaptiveArgs`] where [`flags`] can reach them.
+pub trait WithAdaptive {
+    fn adaptive(&mut self) -> &mut AdaptiveArgs;
+}
+
+/// The two flags, for a chapter's own table.
+pub fn flags<O: WithAdaptive>() -> [OwnFlag<O>; 2] {
+    [
+        OwnFlag {
+            flag: "--adaptive",
+            value: "T",
+            help: "Whitted's adaptive supersampling: split where corners differ by more than T (0 < T <= 1)",
+            default: |_| "off".to_string(),
+            set: |o, value| {
+                let t: f32 = crate::cli::number("--adaptive", value, "a number in (0, 1]")?;
+                if !(t > 0.0 && t <= 1.0) {
+                    return Err(format!(
+                        "--adaptive expects a number in (0, 1], got {value}"
+                    ));
+                }
+                o.adaptive().threshold = Some(t);
+                Ok(())
+            },
+        },
+        OwnFlag {
+            flag: "--max-level",
+            value: "N",
+            help: "the deepest split with --adaptive (0..=8)",
+            default: |_| DEFAULT_MAX_LEVEL.to_string(),
+            set: |o, value| {
+                let n = crate::cli::in_range("--max-level", value, 0, u64::from(MAX_LEVEL))?;
+                o.adaptive().max_level = Some(n as u32);
+                Ok(())
+            },
+        },
+    ]
+}
+
+impl AdaptiveArgs {
+    /// Neither flag given.
+    pub const OFF: AdaptiveArgs = AdaptiveArgs {
+        threshold: None,
+        max_level: None,
+        rule: None,
+    };
+
+    /// Checks the two flags together and against the run: adaptive sampling places its own
+    /// rays, through a pinhole.
+    pub fn finish(&mut self, run: &crate::cli::Options) -> Result<(), String> {
+        match (self.threshold, self.max_level) {
+            (None, Some(_)) => Err("--max-level is used with --adaptive only".to_string()),
+            (Some(_), _) if run.spp != 1 => {
+                Err("--adaptive places its own rays: give it without --spp".to_string())
+            }
+            (Some(_), _) if run.settings.sampling.lens.aperture > 0.0 => {
+                Err("--adaptive traces through a pinhole: give it without --aperture".to_string())
+            }
+            (Some(threshold), level) => {
+                self.rule = Some(Adaptive {
+                    threshold,
+                    max_level: level.unwrap_or(DEFAULT_MAX_LEVEL),
+                });
+                Ok(())
+            }
+            (None, None) => Ok(()),
+        }
+    }
+
+    /// The rule, when `--adaptive` was given (after [`AdaptiveArgs::finish`]).
+    pub fn rule(&self) -> Option<&Adaptive> {
+        self.rule.as_ref()
+    }
+
+    /// The default file name's part: `adaptive-0.05-level-3`.
+    pub fn name_part(&self) -> Option<String> {
+        self.rule
+            .map(|a| format!("adaptive-{}-level-{}", a.threshold, a.max_level))
+    }
+}
+
+/// What chapter 10 brings of its own: chapter 6's `trace()` (whose direct illumination
+/// now samples area lights, and whose primary rays the sampling places), and Whitted's
+/// adaptive supersampling when `--adaptive` asks for it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Supersampling {
+    pub adaptive: AdaptiveArgs,
+}
+
+impl Supersampling {
+    /// No adaptive sampling unless `--adaptive` asks.
+    pub const OFF: Supersampling = Supersampling {
+        adaptive: AdaptiveArgs::OFF,
+    };
+}
+
+impl WithAdaptive for Supersampling {
+    fn adaptive(&mut self) -> &mut AdaptiveArgs {
+        &mut self.adaptive
+    }
+}
+
+static FLAGS: std::sync::LazyLock<[OwnFlag<Supersampling>; 2]> = std::sync::LazyLock::new(flags);
+
+impl crate::app::Own for Supersampling {
+    #[inline]
+    fn trace(&self, tracer: &mut Tracer, ray: &crate::ray::Ray) -> Vec3 {
+        tracer.trace_primary(ray)
+    }
+
+    fn flags() -> &'static [OwnFlag<Self>] {
+        &*FLAGS
+    }
+
+    fn finish(
+        &mut self,
+        run: &mut crate::cli::Options,
+        _: &str,
+        _: &dyn Fn(&str) -> bool,
+    ) -> Result<(), String> {
+        self.adaptive.finish(run)
+    }
+
+    fn name_parts(&self) -> Vec<String> {
+        self.adaptive.name_part().into_iter().collect()
+    }
+
+    fn pixels(&self) -> Option<&dyn PixelRule> {
+        self.adaptive.rule().map(|a| a as &dyn PixelRule)
+    }
 }

@@ -1,7 +1,7 @@
 //! Chapter 11 — Andrew Kensler's business-card ray tracer, rebuilt from the workbook's
 //! parts: the scene ([`crate::scenes::card`]) is the workbook's spheres and plane, found by
 //! chapter 8's tree; the light is chapter 10's rectangle, the lens chapter 10's; only the
-//! shading is the card's own, in [`Tracer::trace_card`].
+//! shading is the card's own, in [`trace_card`].
 //!
 //! The card's model, per hit:
 //!
@@ -20,18 +20,22 @@
 
 use glam::{DVec2, Vec3};
 
+use crate::app::{Own, OwnFlag};
 use crate::bvh::BvhKind;
 use crate::camera::Camera;
+use crate::cli::Options;
+use crate::diagram::{Diagram, Drawing, Figure};
 use crate::intersection::Shape;
 use crate::offset::{OffsetPolicy, spawn_ray};
 use crate::output::srgb_to_linear;
 use crate::random::CRand;
 use crate::ray::{Branch, Ray, RayKind, TRange};
 use crate::raylog::LightNote;
+use crate::render::{PixelRule, RowRule, Trace};
 use crate::sampling::{Filter, Lens, SampleIndex, Sampler, Sampling};
 use crate::scenes::card::{FOCUS, LENS_SIDE};
 use crate::shading::reflect;
-use crate::tracer::{MAX_DEPTH, TraceFn, TraceSettings, Tracer};
+use crate::tracer::{MAX_DEPTH, TraceSettings, Tracer};
 
 /// The card's own `t_min`: every hit counts for `t > 0.01`.
 pub const CARD_T_MIN: f32 = 0.01;
@@ -69,96 +73,120 @@ pub fn checker(p: Vec3) -> Vec3 {
     }
 }
 
-impl Tracer<'_> {
-    // ANCHOR: trace_card
-    /// The card's `trace()`: the colour seen along `ray`, in the card's units (a pixel is
-    /// `13 + 224 × the mean of its samples`).
-    pub fn trace_card(&mut self, ray: &Ray, range: TRange, branch: Branch) -> Vec3 {
-        let hit = self.card_hit(ray, range);
-        self.log.ray(branch, ray, range, hit.as_ref());
-        let Some(hit) = hit else {
-            return self.scene.sky.color(ray.dir);
-        };
-        // One point of the light, jittered, and Lambert's term towards it: 0 where the
-        // light is behind the surface or hidden.
-        let light = self.scene.lights[0];
-        let target = light.point(hit.point, self.card_uniforms(branch.depth));
-        let l = (target - hit.point).normalize();
-        let n = hit.normal;
-        let n_dot_l = n.dot(l);
-        let facing = n_dot_l >= 0.0;
-        let shadowed = facing && self.in_shadow(&hit, target);
-        let b = if facing && !shadowed { n_dot_l } else { 0.0 };
-        let r = reflect(-ray.dir, n);
-        let highlight = if b > 0.0 { l.dot(r).powi(99) } else { 0.0 };
-        self.log.light(|| LightNote {
-            ray: None,
-            light: 0,
-            light_sample: 0,
-            point: hit.point,
-            normal: n,
-            view: -ray.dir,
-            to_light: l,
-            n_dot_l,
-            r_dot_v: l.dot(r),
-            diffuse: Vec3::splat(b),
-            specular: Vec3::splat(highlight),
-            shadowed,
-        });
-        if let Shape::Plane(_) = self.scene.objects()[hit.object].shape() {
-            // The floor: its checker, dimly lit.
-            return checker(hit.point) * (0.2 * b + 0.1);
-        }
-        // A sphere: the highlight, and half of what the mirror direction sees.
-        let k = Vec3::splat(0.5);
-        let child = branch.child(RayKind::Reflection, k);
-        if let Some(rule) = self.settings.stops(branch.depth, child.weight) {
-            self.log
-                .pruned(branch.depth, RayKind::Reflection, child.weight, rule);
-            return Vec3::splat(highlight);
-        }
-        let (reflected, range) = spawn_ray(&hit, r, self.settings.offset);
-        Vec3::splat(highlight) + k * self.trace_card(&reflected, range, child)
-    }
-    // ANCHOR_END: trace_card
+/// Where the card's light points come from: the render's sampler (the workbook's way), or
+/// the card's own `rand()` stream under `--faithful`, one per pixel.
+pub enum Numbers<'r> {
+    Sampler,
+    Rand(&'r mut CRand),
+}
 
-    // ANCHOR: card_hit
-    /// The card's first hit: like [`Scene::closest_hit`](crate::scene::Scene::closest_hit),
-    /// except that a sphere counts only from outside. The card takes a sphere's nearer root
-    /// alone, so a ray that starts inside a sphere (the spheres of "aek" overlap) passes
-    /// through its wall; the workbook's spheres are hit from inside too (glass needs that),
-    /// and a mirror ray caught inside one would bounce there to the depth limit.
-    fn card_hit(&self, ray: &Ray, range: TRange) -> Option<crate::intersection::Hit> {
-        let mut range = range;
-        loop {
-            let hit = self.scene.closest_hit(ray, range)?;
-            let sphere = matches!(self.scene.objects()[hit.object].shape(), Shape::Sphere(_));
-            let inside_sphere = !hit.front_face && sphere;
-            if !inside_sphere {
-                return Some(hit);
-            }
-            // Past that wall, and look again.
-            range.min = f32::from_bits(hit.t.to_bits() + 1);
-        }
-    }
-    // ANCHOR_END: card_hit
-
+impl Numbers<'_> {
     /// Two numbers in `[0, 1]` for the light's point at a hit `depth` bounces deep: the
-    /// card's own `rand()` under `--faithful`, else the render's sampler in dimension
-    /// `2 + depth` (one dimension per bounce, so that the bounces do not share points).
-    fn card_uniforms(&mut self, depth: u32) -> DVec2 {
-        match &mut self.stream {
-            Some(rand) => DVec2::new(f64::from(rand.next_f32()), f64::from(rand.next_f32())),
-            None => (self.settings.sampling.sampler).point(self.sample(), 2 + depth),
+    /// card's own `rand()`, or the render's sampler in dimension `2 + depth` (one dimension
+    /// per bounce, so that the bounces do not share points).
+    fn light_uniforms(&mut self, tracer: &Tracer, depth: u32) -> DVec2 {
+        match self {
+            Numbers::Rand(rand) => {
+                DVec2::new(f64::from(rand.next_f32()), f64::from(rand.next_f32()))
+            }
+            Numbers::Sampler => {
+                (tracer.settings.sampling.sampler).point(tracer.sample(), 2 + depth)
+            }
         }
     }
 }
+
+// ANCHOR: trace_card
+/// The card's `trace()`: the colour seen along `ray`, in the card's units (a pixel is
+/// `13 + 224 × the mean of its samples`); the light's points come from `numbers`.
+pub fn trace_card(
+    t: &mut Tracer,
+    numbers: &mut Numbers,
+    ray: &Ray,
+    range: TRange,
+    branch: Branch,
+) -> Vec3 {
+    let hit = card_hit(t, ray, range);
+    t.log.ray(branch, ray, range, hit.as_ref());
+    let Some(hit) = hit else {
+        return t.scene.sky.color(ray.dir);
+    };
+    // One point of the light, jittered, and Lambert's term towards it: 0 where the light
+    // is behind the surface or hidden.
+    let light = t.scene.lights[0];
+    let target = light.point(hit.point, numbers.light_uniforms(t, branch.depth));
+    let l = (target - hit.point).normalize();
+    let n = hit.normal;
+    let n_dot_l = n.dot(l);
+    let facing = n_dot_l >= 0.0;
+    let shadowed = facing && t.in_shadow(&hit, target);
+    let b = if facing && !shadowed { n_dot_l } else { 0.0 };
+    let r = reflect(-ray.dir, n);
+    let highlight = if b > 0.0 { l.dot(r).powi(99) } else { 0.0 };
+    t.log.light(|| LightNote {
+        ray: None,
+        light: 0,
+        light_sample: 0,
+        point: hit.point,
+        normal: n,
+        view: -ray.dir,
+        to_light: l,
+        n_dot_l,
+        r_dot_v: l.dot(r),
+        diffuse: Vec3::splat(b),
+        specular: Vec3::splat(highlight),
+        shadowed,
+    });
+    if let Shape::Plane(_) = t.scene.objects()[hit.object].shape() {
+        // The floor: its checker, dimly lit.
+        return checker(hit.point) * (0.2 * b + 0.1);
+    }
+    // A sphere: the highlight, and half of what the mirror direction sees.
+    let k = Vec3::splat(0.5);
+    let child = branch.child(RayKind::Reflection, k);
+    if let Some(rule) = t.settings.stops(branch.depth, child.weight) {
+        t.log
+            .pruned(branch.depth, RayKind::Reflection, child.weight, rule);
+        return Vec3::splat(highlight);
+    }
+    let (reflected, range) = spawn_ray(&hit, r, t.settings.offset);
+    Vec3::splat(highlight) + k * trace_card(t, numbers, &reflected, range, child)
+}
+// ANCHOR_END: trace_card
+
+// ANCHOR: card_hit
+/// The card's first hit: like [`Scene::closest_hit`](crate::scene::Scene::closest_hit),
+/// except that a sphere counts only from outside. The card takes a sphere's nearer root
+/// alone, so a ray that starts inside a sphere (the spheres of "aek" overlap) passes
+/// through its wall; the workbook's spheres are hit from inside too (glass needs that),
+/// and a mirror ray caught inside one would bounce there to the depth limit.
+fn card_hit(t: &Tracer, ray: &Ray, range: TRange) -> Option<crate::intersection::Hit> {
+    let mut range = range;
+    loop {
+        let hit = t.scene.closest_hit(ray, range)?;
+        let sphere = matches!(t.scene.objects()[hit.object].shape(), Shape::Sphere(_));
+        let inside_sphere = !hit.front_face && sphere;
+        if !inside_sphere {
+            return Some(hit);
+        }
+        // Past that wall, and look again.
+        range.min = f32::from_bits(hit.t.to_bits() + 1);
+    }
+}
+// ANCHOR_END: card_hit
 
 /// The chapter's `trace()` in the workbook's way: the card's colour of one sample, mapped
 /// as the card maps a pixel (`13 + 224·c` of 255) and read as sRGB, so that the render's
 /// mean is taken in linear light and written back as sRGB.
 pub fn trace(tracer: &mut Tracer, ray: &Ray) -> Vec3 {
-    display_to_linear(tracer.trace_card(ray, TRange::FORWARD, Branch::PRIMARY))
+    let card = trace_card(
+        tracer,
+        &mut Numbers::Sampler,
+        ray,
+        TRange::FORWARD,
+        Branch::PRIMARY,
+    );
+    display_to_linear(card)
 }
 
 /// The card's colour `c` of one sample as the linear light whose sRGB code is the card's
@@ -179,13 +207,7 @@ pub fn display_to_linear(c: Vec3) -> Vec3 {
 /// same bytes (the card runs one through the whole image). A render whose sampling seed is
 /// not 0 (a reference that must not share the card's numbers; the command line takes no
 /// `--seed` with `--faithful`) seeds each pixel's generator from a hash of both instead.
-pub fn faithful_pixel(
-    tracer: &mut Tracer,
-    camera: &Camera,
-    _trace: TraceFn,
-    (x, y): (u32, u32),
-    spp: u32,
-) -> Vec3 {
+pub fn faithful_pixel(tracer: &mut Tracer, camera: &Camera, (x, y): (u32, u32), spp: u32) -> Vec3 {
     let index = y * camera.width() + x + 1;
     let mut rand = match tracer.settings.sampling.seed {
         0 => CRand::new(index),
@@ -203,9 +225,8 @@ pub fn faithful_pixel(
         let lens = DVec2::new(f64::from(rand.next_f32()), f64::from(rand.next_f32()));
         let in_pixel = (rand.next_f32(), rand.next_f32());
         let ray = card_ray(camera, (x, y), in_pixel, lens);
-        tracer.stream = Some(rand);
-        let c = tracer.trace_card(&ray, TRange::FORWARD, Branch::PRIMARY);
-        rand = tracer.stream.take().expect("the stream was put back");
+        let numbers = &mut Numbers::Rand(&mut rand);
+        let c = trace_card(tracer, numbers, &ray, TRange::FORWARD, Branch::PRIMARY);
         sum += (224.0 / spp as f32) * c;
     }
     sum.map(|c| srgb_to_linear(f32::from(wrap_to_byte(c)) / 255.0))
@@ -232,5 +253,103 @@ pub fn card_ray(camera: &Camera, (x, y): (u32, u32), in_pixel: (f32, f32), lens:
     Ray {
         origin,
         dir: (focus - origin).normalize(),
+    }
+}
+
+/// The card's own pixels ([`faithful_pixel`]), as a rule the render loop follows.
+pub struct Faithful;
+
+impl PixelRule for Faithful {
+    fn row(&self) -> Box<dyn RowRule + '_> {
+        Box::new(Faithful)
+    }
+}
+
+impl RowRule for Faithful {
+    /// The card's own pixel: its own primary rays and `trace_card`, not the chapter's.
+    fn pixel(
+        &mut self,
+        t: &mut Tracer,
+        camera: &Camera,
+        _: Trace,
+        p: (u32, u32),
+        spp: u32,
+    ) -> (Vec3, u32) {
+        (faithful_pixel(t, camera, p, spp), spp)
+    }
+}
+
+/// What chapter 11 brings of its own: the card's `trace()`, and `--faithful`, which makes
+/// each pixel the card's way and draws the card's square lens.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Card {
+    pub faithful: bool,
+}
+
+const FLAGS: &[OwnFlag<Card>] = &[OwnFlag {
+    flag: "--faithful",
+    value: "",
+    help: "the card's own choices: C's rand(), a square lens, bytes that wrap past 255",
+    default: |_| "off: the workbook's samplers, lens and sRGB".to_string(),
+    set: |o, _| {
+        o.faithful = true;
+        Ok(())
+    },
+}];
+
+impl Own for Card {
+    #[inline]
+    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
+        trace(tracer, ray)
+    }
+
+    fn flags() -> &'static [OwnFlag<Self>] {
+        FLAGS
+    }
+
+    /// The card's own choices leave nothing for the workbook's to choose.
+    fn finish(
+        &mut self,
+        _: &mut Options,
+        _: &str,
+        given: &dyn Fn(&str) -> bool,
+    ) -> Result<(), String> {
+        let own = [
+            "--sampler",
+            "--seed",
+            "--aperture",
+            "--focus-distance",
+            "--offset",
+        ];
+        match own.iter().find(|f| self.faithful && given(f)) {
+            Some(flag) => Err(format!(
+                "--faithful uses the card's own random numbers, lens and t > 0.01: give it without {flag}"
+            )),
+            None => Ok(()),
+        }
+    }
+
+    fn json(&self) -> String {
+        let faithful = if self.faithful {
+            ",\"faithful\":true"
+        } else {
+            ""
+        };
+        faithful.to_string()
+    }
+
+    fn name_parts(&self) -> Vec<String> {
+        self.faithful
+            .then(|| "faithful".to_string())
+            .into_iter()
+            .collect()
+    }
+
+    fn pixels(&self) -> Option<&dyn PixelRule> {
+        self.faithful.then_some(&Faithful as &dyn PixelRule)
+    }
+
+    fn draw(&self, d: &Drawing, _: &Diagram) -> Figure {
+        crate::diagram::card_figure(d, self.faithful)
     }
 }

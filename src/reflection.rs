@@ -37,15 +37,11 @@
 //! A ray that one of these rules stops is noted in the ray log with the rule, so that the
 //! diagrams can show where the tree was pruned and why.
 //!
-//! ## Dispersion (chapter 9)
-//!
-//! At the first surface on a white ray's path whose index depends on the wavelength,
-//! [`Tracer::trace_dispersed`] splits the refracted light into one ray per band of the
-//! [`Dispersion`] mode, each carrying its wavelength from then on ([`crate::dispersion`]).
+//! Chapter 9's `trace()` ([`crate::dispersion::trace`]) is this one with one case more: a
+//! white ray meeting glass whose index depends on the wavelength splits there.
 
 use glam::Vec3;
 
-use crate::dispersion::{Dispersion, jitter};
 use crate::intersection::Hit;
 use crate::offset::spawn_ray;
 use crate::ray::{Ray, RayKind, TRange};
@@ -69,12 +65,6 @@ impl Tracer<'_> {
 
         // Direct illumination: what the lights do here.
         let mut color = self.direct_illumination(&hit, -ray.dir);
-
-        // Chapter 9: white light meeting glass whose index depends on the wavelength splits
-        // into rays of one wavelength each.
-        if self.disperses(&hit, branch) {
-            return color + self.trace_dispersed(&hit, ray, branch);
-        }
 
         // How much is reflected (k_r) and refracted (k_t), and where the refracted ray goes.
         let Split {
@@ -106,7 +96,7 @@ impl Tracer<'_> {
     /// deep, or it could change the pixel too little. `parent` is the branch of the ray
     /// that found `hit`.
     #[inline]
-    pub(crate) fn trace_secondary(
+    pub fn trace_secondary(
         &mut self,
         hit: &Hit,
         dir: Vec3,
@@ -138,7 +128,7 @@ impl Tracer<'_> {
     /// With the material rule off (chapter 7 measures what it saves), an opaque surface
     /// also works out the refracted ray it gives no weight, so that it is traced.
     #[inline]
-    pub(crate) fn split(&self, hit: &Hit, d: Vec3, wavelength: Option<f32>) -> Split {
+    pub fn split(&self, hit: &Hit, d: Vec3, wavelength: Option<f32>) -> Split {
         let m = &self.scene.objects()[hit.object].material;
         let at_wavelength;
         let m = match (wavelength, m.medium) {
@@ -157,47 +147,31 @@ impl Tracer<'_> {
     }
 }
 
-// Chapter 9: where `trace()` splits white light into wavelengths (the indices and the
-// colour of each band are in `crate::dispersion`).
-impl Tracer<'_> {
-    /// Whether the ray on `branch` that found `hit` splits there: dispersion is on, the ray
-    /// is still white, and the surface lets light through with an index that depends on the
-    /// wavelength.
+/// What chapter 7 brings of its own: chapter 5's `trace()`, and heat maps of the depth each
+/// pixel reached and the rays it traced, beside the image.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Termination;
+
+impl crate::app::Own for Termination {
     #[inline]
-    pub fn disperses(&self, hit: &Hit, branch: Branch) -> bool {
-        self.settings.dispersion != Dispersion::Off
-            && branch.wavelength.is_none()
-            && self.scene.objects()[hit.object].material.medium.is_some()
+    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
+        tracer.trace_primary(ray)
     }
 
-    // ANCHOR: trace_dispersed
-    /// The reflected and refracted light at `hit`, the first surface on the white ray `ray`'s
-    /// path whose index depends on the wavelength: one refracted ray for each band of the
-    /// dispersion mode, with that band's wavelength and weight; one reflected ray, still
-    /// white, with the bands' reflected shares added up.
-    pub fn trace_dispersed(&mut self, hit: &Hit, ray: &Ray, branch: Branch) -> Vec3 {
-        let mode = self.settings.dispersion;
-        let u = jitter(ray, self.sample().k);
-        let band_at = |i| mode.band(i, u);
-        // Each band's split: the reflected shares are added into one white ray.
-        let mut k_r = Vec3::ZERO;
-        for i in 0..mode.rays() {
-            let band = band_at(i);
-            k_r += band.weight * self.split(hit, ray.dir, Some(band.wavelength)).k_r;
-        }
-        let mirror = reflect(-ray.dir, hit.facing_normal());
-        let mut color = self.trace_secondary(hit, mirror, branch, RayKind::Reflection, k_r);
-        // One refracted ray per band, which keeps its wavelength from here on.
-        for i in 0..mode.rays() {
-            let band = band_at(i);
-            let split = self.split(hit, ray.dir, Some(band.wavelength));
-            if let Some(refracted) = split.refracted {
-                let parent = branch.with_wavelength(band.wavelength);
-                let k_t = band.weight * split.k_t;
-                color += self.trace_secondary(hit, refracted, parent, RayKind::Refraction, k_t);
-            }
-        }
-        color
+    fn heat_maps(&self) -> &'static [crate::app::HeatMap] {
+        &[
+            crate::app::HeatMap {
+                suffix: "depth",
+                field: |s| s.depth,
+                title: "depth reached per pixel",
+                unit: "bounces",
+            },
+            crate::app::HeatMap {
+                suffix: "rays",
+                field: |s| s.rays,
+                title: "rays traced per pixel (all kinds)",
+                unit: "rays",
+            },
+        ]
     }
-    // ANCHOR_END: trace_dispersed
 }

@@ -12,14 +12,14 @@ use std::time::Instant;
 use glam::Vec3;
 use rayon::prelude::*;
 
-use crate::adaptive::Adaptive;
 use crate::camera::Camera;
+use crate::ray::Ray;
 use crate::raylog::{PixelLog, RayCounts, TraceLog};
 use crate::sampling::SampleIndex;
-use crate::tracer::{TraceFn, Tracer};
+use crate::tracer::Tracer;
 
 /// How to render, apart from the scene and the camera.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct RenderOptions<'a> {
     /// Rays per pixel, at least 1.
     pub spp: u32,
@@ -29,18 +29,44 @@ pub struct RenderOptions<'a> {
     pub probes: Vec<(u32, u32)>,
     /// Counts finished rows, for a progress indicator; `None` for no progress.
     pub progress: Option<&'a AtomicUsize>,
-    /// Keep each pixel's ray count and deepest ray (for chapter 7's heat maps).
+    /// Keep each pixel's ray count, deepest ray and tree nodes (for the heat maps).
     pub pixel_stats: bool,
-    /// Chapter 10: Whitted's adaptive supersampling in place of `spp` rays per pixel.
-    pub adaptive: Option<Adaptive>,
-    /// Chapter 11's `--faithful`: a pixel made the business card's way in place of `spp`
-    /// rays placed by the workbook's sampling.
-    pub own_pixel: Option<PixelFn>,
+    /// How a pixel is made from its rays, when not as the mean of `spp` rays placed by the
+    /// sampling ([`mean_of_samples`]): a chapter's own [`PixelRule`].
+    pub pixels: Option<&'a dyn PixelRule>,
 }
 
-/// A pixel made its own way: the colour of pixel `(x, y)` from `spp` rays, traced with the
-/// chapter's `trace()` by the pixel's tracer (which logs, for a probe pixel).
-pub type PixelFn = fn(&mut Tracer, &Camera, TraceFn, (u32, u32), u32) -> Vec3;
+/// A chapter's `trace()` of a primary ray, as the pixel rules call it.
+pub type Trace<'t> = &'t (dyn Fn(&mut Tracer, &Ray) -> Vec3 + Sync);
+
+/// A way of making a pixel from primary rays other than the mean of `spp` samples (Whitted's
+/// adaptive supersampling, the business card's own pixel).
+pub trait PixelRule: Sync {
+    /// The rule for one row, made afresh at the start of each (so that rows are
+    /// independent and any number of threads gives the same bytes); it may remember what
+    /// the pixel to its left traced.
+    fn row(&self) -> Box<dyn RowRule + '_>;
+
+    /// The rays per pixel the render reports for `spp` asked: 0 for a rule whose pixels
+    /// take as many as they need.
+    fn reported_spp(&self, spp: u32) -> u32 {
+        spp
+    }
+}
+
+/// A [`PixelRule`] within one row.
+pub trait RowRule {
+    /// The colour of pixel `(x, y)` from `spp` asked, traced with `trace` by the pixel's
+    /// tracer (which logs, for a probe pixel), and how many samples it took.
+    fn pixel(
+        &mut self,
+        tracer: &mut Tracer,
+        camera: &Camera,
+        trace: Trace,
+        pixel: (u32, u32),
+        spp: u32,
+    ) -> (Vec3, u32);
+}
 
 impl Default for RenderOptions<'_> {
     fn default() -> Self {
@@ -50,8 +76,7 @@ impl Default for RenderOptions<'_> {
             probes: Vec::new(),
             progress: None,
             pixel_stats: false,
-            own_pixel: None,
-            adaptive: None,
+            pixels: None,
         }
     }
 }
@@ -61,8 +86,8 @@ impl Default for RenderOptions<'_> {
 pub struct Render {
     pub width: u32,
     pub height: u32,
-    /// Rays per pixel; 0 for chapter 10's adaptive supersampling, whose pixels take as many
-    /// as they need.
+    /// Rays per pixel; 0 under a [`PixelRule`] whose pixels take as many as they need
+    /// (adaptive supersampling).
     pub spp: u32,
     /// Row-major, top row first, linear RGB.
     pub pixels: Vec<Vec3>,
@@ -106,34 +131,27 @@ pub struct PixelStats {
 
 // ANCHOR: compute_image
 /// The course's `computeImage()`: for every pixel, `spp` primary rays from the camera, each
-/// followed by the chapter's `trace`, and the mean of their colours (or, with chapter 10's
-/// `adaptive`, Whitted's corners and subdivision). Rows are rendered in parallel, each with
-/// a tracer of its own.
+/// followed by the chapter's `trace`, and the mean of their colours (or the chapter's own
+/// [`PixelRule`], such as Whitted's adaptive corners and subdivision). Rows are rendered in
+/// parallel, each with a tracer of its own.
 pub fn compute_image(
     camera: &Camera,
     tracer: &Tracer,
     options: &RenderOptions,
-    trace: TraceFn,
+    trace: impl Fn(&mut Tracer, &Ray) -> Vec3 + Sync,
 ) -> Render {
     let start = Instant::now();
     let spp = options.spp.max(1);
     let mut image = Image::new(camera.width(), camera.height(), options.pixel_stats);
     let rows = in_parallel(options.threads, image.rows(), |y, mut row| {
         let mut tally = RowTally::new(tracer, &options.probes, y);
-        // Chapter 10's adaptive sampling: the corners the pixel to the left traced.
-        let mut left = None;
+        let mut rule = options.pixels.map(|rule| rule.row());
         for x in 0..camera.width() {
             // The row's tracer, or for a probe pixel one that logs every ray.
             let pixel = tally.start_pixel(x);
-            let (color, samples) = match (&options.adaptive, options.own_pixel) {
-                // Adaptive sampling numbers the points it traces from 0: the last one's
-                // number says how many it traced.
-                (Some(adaptive), _) => {
-                    let color = adaptive.pixel(pixel, camera, trace, (x, y), &mut left);
-                    (color, pixel.sample().k + 1)
-                }
-                (None, Some(own)) => (own(pixel, camera, trace, (x, y), spp), spp),
-                (None, None) => (mean_of_samples(pixel, camera, trace, (x, y), spp), spp),
+            let (color, samples) = match rule.as_mut() {
+                Some(rule) => rule.pixel(pixel, camera, &trace, (x, y), spp),
+                None => (mean_of_samples(pixel, camera, &trace, (x, y), spp), spp),
             };
             row.set(x, color, tally.end_pixel((x, y, samples), color));
         }
@@ -142,18 +160,17 @@ pub fn compute_image(
         }
         tally
     });
-    // An adaptive render has no fixed number of rays per pixel: its `spp` is 0.
-    let spp = if options.adaptive.is_some() { 0 } else { spp };
+    let spp = options.pixels.map_or(spp, |rule| rule.reported_spp(spp));
     image.finish(rows, spp, start.elapsed().as_secs_f64())
 }
 
 /// The mean colour of `spp` primary rays through pixel `(x, y)`, each placed by the
 /// tracer's sampling (chapter 1's R2 through a pinhole until chapter 10), traced, and
 /// weighted by the sampling's filter (all alike until chapter 10).
-fn mean_of_samples(
+pub fn mean_of_samples(
     pixel: &mut Tracer,
     camera: &Camera,
-    trace: TraceFn,
+    trace: Trace,
     (x, y): (u32, u32),
     spp: u32,
 ) -> Vec3 {

@@ -21,18 +21,14 @@
 use glam::Vec3;
 
 use crate::bvh::BvhKind;
-use crate::dispersion::Dispersion;
-
 use crate::intersection::Hit;
 use crate::offset::OffsetPolicy;
-use crate::random::CRand;
 pub use crate::ray::Branch;
 use crate::ray::{Ray, TRange};
 use crate::raylog::{Pruned, TraceLog};
 use crate::refraction::Fresnel;
 use crate::sampling::{SampleIndex, Sampling};
 use crate::scene::Scene;
-use crate::whitted1980::Model;
 
 /// The scene, the knobs, and the log: everything the course's functions need besides their
 /// own arguments.
@@ -45,17 +41,11 @@ pub struct Tracer<'s> {
     /// their points from, and what the log numbers each primary ray by. Private: only
     /// [`Tracer::set_sample`] changes it, and it changes both, so the two cannot disagree.
     sample: SampleIndex,
-    /// Chapter 11's `--faithful`: the business card's random numbers, one stream per pixel,
-    /// in place of the sampler's; `None` everywhere else.
-    pub stream: Option<CRand>,
 }
 
 /// The deepest recursion a tracer is ever asked for (`--max-depth` accepts up to it); a
 /// chapter whose tracer has no limit (chapter 11's card) uses it as its depth.
 pub const MAX_DEPTH: u32 = 1000;
-
-/// The shape of a chapter's `trace()` as the render loop calls it for a primary ray.
-pub type TraceFn = fn(&mut Tracer, &Ray) -> Vec3;
 
 impl<'s> Tracer<'s> {
     /// A tracer that counts its rays but keeps none.
@@ -65,7 +55,6 @@ impl<'s> Tracer<'s> {
             settings,
             log: TraceLog::counting(),
             sample: SampleIndex::FIRST,
-            stream: None,
         }
     }
 
@@ -76,7 +65,6 @@ impl<'s> Tracer<'s> {
             settings,
             log: TraceLog::logging(),
             sample: SampleIndex::FIRST,
-            stream: None,
         }
     }
 
@@ -170,16 +158,10 @@ pub struct TraceSettings {
     /// Chapter 8: the tree the scene's objects are put in before rendering; `None` puts
     /// them in none and tests every object (chapters 1–7).
     pub bvh: Option<BvhKind>,
-    /// Chapter 9: whether an index that depends on the wavelength splits white light, and
-    /// into how many rays; off before (every material refracts with one index).
-    pub dispersion: Dispersion,
     /// Chapter 10: where primary rays go (sampler, seed, lens; R2 through a pinhole
     /// before), and how many points of each area light a hit is lit from.
     pub sampling: Sampling,
     pub light_samples: u32,
-    /// Chapter 12: the illumination model of chapter 12's `trace()`: the workbook's, or
-    /// Whitted's of 1980 ([`crate::whitted1980`]); the other chapters do not read it.
-    pub model: Model,
 }
 
 impl TraceSettings {
@@ -193,10 +175,8 @@ impl TraceSettings {
         min_weight: 0.0,
         material_stop: true,
         bvh: None,
-        dispersion: Dispersion::Off,
         sampling: Sampling::PINHOLE,
         light_samples: 1,
-        model: Model::Workbook,
     };
 
     // ANCHOR: stops
@@ -214,9 +194,8 @@ impl TraceSettings {
     // ANCHOR_END: stops
 
     /// Whether the tracer can run with these settings, which are public fields and may
-    /// have been set to anything: a lens it can trace ([`crate::sampling::Lens::check`]), a
-    /// number of wavelengths from 1 to [`crate::dispersion::MAX_WAVELENGTHS`], at least one
-    /// point per area light, a weight limit from 0 to 1, a depth of at most [`MAX_DEPTH`].
+    /// have been set to anything: a lens it can trace ([`crate::sampling::Lens::check`]), at
+    /// least one point per area light, a weight limit from 0 to 1, a depth of at most [`MAX_DEPTH`].
     /// The reasons, one line, when not. The chapter runner checks here, beside
     /// [`Scene::check`](crate::scene::Scene::check), and the command line only reports what
     /// this says.
@@ -224,13 +203,6 @@ impl TraceSettings {
         let mut reasons = Vec::new();
         if let Err(e) = self.sampling.lens.check() {
             reasons.push(e);
-        }
-        let max = crate::dispersion::MAX_WAVELENGTHS;
-        match self.dispersion {
-            Dispersion::Spectral(n) if !(1..=max).contains(&n) => reasons.push(format!(
-                "spectral dispersion with {n} wavelengths: it takes 1 to {max}"
-            )),
-            _ => {}
         }
         if self.light_samples == 0 {
             reasons.push("0 light samples: an area light needs at least one point".into());

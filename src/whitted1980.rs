@@ -19,7 +19,7 @@
 //! - `k_t T`: `T`, the light arriving through the surface from the refracted direction `P`
 //!   (Snell's law), weighted by the transmission coefficient `k_t`.
 //!
-//! [`Tracer::trace_whitted1980`] is that sum. It differs from the workbook's
+//! [`trace_whitted1980`] is that sum. It differs from the workbook's
 //! [`Tracer::trace`] in three places, which chapter 12 measures one by one:
 //!
 //! 1. **Constant `k_s` and `k_t`.** The paper's weights are numbers of the material; the
@@ -49,6 +49,13 @@ use crate::ray::{Branch, Ray, RayKind, TRange};
 use crate::raylog::LightNote;
 use crate::refraction::{interface, refract};
 use crate::shading::reflect;
+use std::sync::LazyLock;
+
+use crate::adaptive::{self, AdaptiveArgs, WithAdaptive};
+use crate::app::{Own, OwnFlag};
+use crate::cli::Options;
+use crate::diagram::{Diagram, Drawing, Figure};
+use crate::render::PixelRule;
 use crate::tracer::{TraceSettings, Tracer};
 
 /// Which illumination model the chapter-12 `trace()` uses (`--model`).
@@ -57,7 +64,7 @@ pub enum Model {
     /// The workbook's: chapter 6's [`Tracer::trace`], Fresnel at glass, the Phong highlight.
     #[default]
     Workbook,
-    /// Whitted's 1980 model: [`Tracer::trace_whitted1980`].
+    /// Whitted's 1980 model: [`trace_whitted1980`].
     Paper,
 }
 
@@ -85,7 +92,6 @@ impl Model {
 /// in what the chapter could find of it), no tree (three objects need none).
 pub fn settings() -> TraceSettings {
     TraceSettings {
-        model: Model::Paper,
         offset: Model::Paper.offset(),
         max_depth: 6,
         ..TraceSettings::DEFAULT
@@ -104,110 +110,201 @@ pub fn half_way_highlight(n: Vec3, l: Vec3, v: Vec3, exponent: f32) -> f32 {
     }
 }
 
-impl Tracer<'_> {
-    // ANCHOR: trace_whitted1980
-    /// Whitted's 1980 model: the colour seen along `ray`,
-    /// `I = I_a + k_d Σ (N·L_j) + k_s Σ (N·L'_j)^n + k_s S + k_t T`.
-    pub fn trace_whitted1980(&mut self, ray: &Ray, range: TRange, branch: Branch) -> Vec3 {
-        let hit = self.scene.closest_hit(ray, range);
-        self.log.ray(branch, ray, range, hit.as_ref());
-        let Some(hit) = hit else {
-            return self.scene.sky.color(ray.dir);
+// ANCHOR: trace_whitted1980
+/// Whitted's 1980 model: the colour seen along `ray`,
+/// `I = I_a + k_d Σ (N·L_j) + k_s Σ (N·L'_j)^n + k_s S + k_t T`.
+pub fn trace_whitted1980(t: &mut Tracer, ray: &Ray, range: TRange, branch: Branch) -> Vec3 {
+    let hit = t.scene.closest_hit(ray, range);
+    t.log.ray(branch, ray, range, hit.as_ref());
+    let Some(hit) = hit else {
+        return t.scene.sky.color(ray.dir);
+    };
+    let m = t.scene.objects()[hit.object].material;
+    let color = m.color_at(hit.point);
+    let (n, v) = (hit.facing_normal(), -ray.dir);
+
+    // I_a: the ambient term.
+    let mut i = m.ambient * color * t.scene.ambient;
+
+    // k_d Σ (N·L_j) + k_s Σ (N·L'_j)^n: each light the point sees, from outside.
+    if hit.front_face && (m.diffuse > 0.0 || m.specular > 0.0) {
+        i += lights_1980(t, &hit, v, m.diffuse * color, m.specular, m.shininess);
+    }
+
+    // k_s S: the light from the mirror direction R.
+    let r = reflect(v, n);
+    let k_s = Vec3::splat(m.specular);
+    i += secondary_1980(t, &hit, r, branch, RayKind::Reflection, k_s);
+
+    // k_t T: the light from the refracted direction P, when there is one (past the
+    // critical angle there is none, and T adds nothing).
+    if m.transmission != Vec3::ZERO {
+        let crossing = interface(hit.normal, hit.front_face, m.ior, m.outside_ior);
+        if let Some(p) = refract(ray.dir, crossing.0, crossing.1) {
+            let p = p.normalize();
+            i += secondary_1980(t, &hit, p, branch, RayKind::Refraction, m.transmission);
+        }
+    }
+    i
+}
+// ANCHOR_END: trace_whitted1980
+
+/// `k_d Σ (N·L_j) + k_s Σ (N·L'_j)^n` over the lights (point lights: the paper's), with
+/// a shadow ray to each light in front of the surface.
+fn lights_1980(t: &mut Tracer, hit: &Hit, v: Vec3, k_d: Vec3, k_s: f32, exponent: f32) -> Vec3 {
+    let n = hit.facing_normal();
+    let mut sum = Vec3::ZERO;
+    for (j, light) in t.scene.lights.iter().enumerate() {
+        let target = light.position();
+        let l = (target - hit.point).normalize();
+        let n_dot_l = n.dot(l);
+        let facing = n_dot_l > 0.0;
+        let shadowed = facing && t.settings.shadows && t.in_shadow(hit, target);
+        let (diffuse, specular) = if facing && !shadowed {
+            let highlight = half_way_highlight(n, l, v, exponent);
+            (k_d * n_dot_l, Vec3::splat(k_s * highlight))
+        } else {
+            (Vec3::ZERO, Vec3::ZERO)
         };
-        let m = self.scene.objects()[hit.object].material;
-        let color = m.color_at(hit.point);
-        let (n, v) = (hit.facing_normal(), -ray.dir);
-
-        // I_a: the ambient term.
-        let mut i = m.ambient * color * self.scene.ambient;
-
-        // k_d Σ (N·L_j) + k_s Σ (N·L'_j)^n: each light the point sees, from outside.
-        if hit.front_face && (m.diffuse > 0.0 || m.specular > 0.0) {
-            i += self.lights_1980(&hit, v, m.diffuse * color, m.specular, m.shininess);
-        }
-
-        // k_s S: the light from the mirror direction R.
-        let r = reflect(v, n);
-        let k_s = Vec3::splat(m.specular);
-        i += self.secondary_1980(&hit, r, branch, RayKind::Reflection, k_s);
-
-        // k_t T: the light from the refracted direction P, when there is one (past the
-        // critical angle there is none, and T adds nothing).
-        if m.transmission != Vec3::ZERO {
-            let crossing = interface(hit.normal, hit.front_face, m.ior, m.outside_ior);
-            if let Some(p) = refract(ray.dir, crossing.0, crossing.1) {
-                let p = p.normalize();
-                i += self.secondary_1980(&hit, p, branch, RayKind::Refraction, m.transmission);
-            }
-        }
-        i
+        let intensity = light.color();
+        sum += (diffuse + specular) * intensity;
+        t.log.light(|| LightNote {
+            ray: None,
+            light: j,
+            light_sample: 0,
+            point: hit.point,
+            normal: n,
+            view: v,
+            to_light: l,
+            n_dot_l,
+            r_dot_v: reflect(l, n).dot(v),
+            diffuse: diffuse * intensity,
+            specular: specular * intensity,
+            shadowed,
+        });
     }
-    // ANCHOR_END: trace_whitted1980
+    sum
+}
 
-    /// `k_d Σ (N·L_j) + k_s Σ (N·L'_j)^n` over the lights (point lights: the paper's), with
-    /// a shadow ray to each light in front of the surface.
-    fn lights_1980(&mut self, hit: &Hit, v: Vec3, k_d: Vec3, k_s: f32, exponent: f32) -> Vec3 {
-        let n = hit.facing_normal();
-        let mut sum = Vec3::ZERO;
-        for (j, light) in self.scene.lights.iter().enumerate() {
-            let target = light.position();
-            let l = (target - hit.point).normalize();
-            let n_dot_l = n.dot(l);
-            let facing = n_dot_l > 0.0;
-            let shadowed = facing && self.settings.shadows && self.in_shadow(hit, target);
-            let (diffuse, specular) = if facing && !shadowed {
-                let highlight = half_way_highlight(n, l, v, exponent);
-                (k_d * n_dot_l, Vec3::splat(k_s * highlight))
-            } else {
-                (Vec3::ZERO, Vec3::ZERO)
-            };
-            let intensity = light.color();
-            sum += (diffuse + specular) * intensity;
-            self.log.light(|| LightNote {
-                ray: None,
-                light: j,
-                light_sample: 0,
-                point: hit.point,
-                normal: n,
-                view: v,
-                to_light: l,
-                n_dot_l,
-                r_dot_v: reflect(l, n).dot(v),
-                diffuse: diffuse * intensity,
-                specular: specular * intensity,
-                shadowed,
-            });
-        }
-        sum
+/// `k ·` the light along `dir` from `hit` (`S` or `T`), unless `k` is zero or the
+/// depth and weight rules stop the ray.
+fn secondary_1980(
+    t: &mut Tracer,
+    hit: &Hit,
+    dir: Vec3,
+    parent: Branch,
+    kind: RayKind,
+    k: Vec3,
+) -> Vec3 {
+    if k == Vec3::ZERO {
+        return Vec3::ZERO;
     }
+    let child = parent.child(kind, k);
+    if let Some(rule) = t.settings.stops(parent.depth, child.weight) {
+        t.log.pruned(parent.depth, kind, child.weight, rule);
+        return Vec3::ZERO;
+    }
+    let (ray, range) = spawn_ray(hit, dir, t.settings.offset);
+    k * trace_whitted1980(t, &ray, range, child)
+}
 
-    /// `k ·` the light along `dir` from `hit` (`S` or `T`), unless `k` is zero or the
-    /// depth and weight rules stop the ray.
-    fn secondary_1980(
-        &mut self,
-        hit: &Hit,
-        dir: Vec3,
-        parent: Branch,
-        kind: RayKind,
-        k: Vec3,
-    ) -> Vec3 {
-        if k == Vec3::ZERO {
-            return Vec3::ZERO;
-        }
-        let child = parent.child(kind, k);
-        if let Some(rule) = self.settings.stops(parent.depth, child.weight) {
-            self.log.pruned(parent.depth, kind, child.weight, rule);
-            return Vec3::ZERO;
-        }
-        let (ray, range) = spawn_ray(hit, dir, self.settings.offset);
-        k * self.trace_whitted1980(&ray, range, child)
+/// The paper's `trace()` for a primary ray.
+pub fn trace_paper(tracer: &mut Tracer, ray: &Ray) -> Vec3 {
+    trace_whitted1980(tracer, ray, TRange::FORWARD, Branch::PRIMARY)
+}
+
+/// What chapter 12 brings of its own: `--model`, which picks the `trace()` (and where
+/// spawned rays start unless `--offset` says), and Whitted's adaptive supersampling.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Whitted1980 {
+    pub model: Model,
+    pub adaptive: AdaptiveArgs,
+}
+
+impl Whitted1980 {
+    /// The paper's model, no adaptive sampling: the chapter's default.
+    pub const PAPER: Whitted1980 = Whitted1980 {
+        model: Model::Paper,
+        adaptive: AdaptiveArgs::OFF,
+    };
+}
+
+impl WithAdaptive for Whitted1980 {
+    fn adaptive(&mut self) -> &mut AdaptiveArgs {
+        &mut self.adaptive
     }
 }
 
-/// The chapter's `trace()`: the model `--model` names, for a primary ray.
-pub fn trace(tracer: &mut Tracer, ray: &Ray) -> Vec3 {
-    match tracer.settings.model {
-        Model::Paper => tracer.trace_whitted1980(ray, TRange::FORWARD, Branch::PRIMARY),
-        Model::Workbook => tracer.trace_primary(ray),
+static FLAGS: LazyLock<[OwnFlag<Whitted1980>; 3]> = LazyLock::new(|| {
+    let [threshold, level] = adaptive::flags();
+    [
+        threshold,
+        level,
+        OwnFlag {
+            flag: "--model",
+            value: "M",
+            help: "the illumination model: paper (Whitted 1980; --offset fixed), workbook (Fresnel; --offset bound)",
+            default: |o| o.model.name().to_string(),
+            set: |o, value| {
+                let models = [("paper", Model::Paper), ("workbook", Model::Workbook)];
+                o.model = crate::cli::choice("--model", value, &models)?;
+                Ok(())
+            },
+        },
+    ]
+});
+
+impl Own for Whitted1980 {
+    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
+        match self.model {
+            Model::Paper => trace_paper(tracer, ray),
+            Model::Workbook => tracer.trace_primary(ray),
+        }
+    }
+
+    fn flags() -> &'static [OwnFlag<Self>] {
+        &*FLAGS
+    }
+
+    /// Each model starts its spawned rays its own way unless `--offset` says.
+    fn finish(
+        &mut self,
+        run: &mut Options,
+        _scene: &str,
+        given: &dyn Fn(&str) -> bool,
+    ) -> Result<(), String> {
+        if !given("--offset") {
+            run.settings.offset = self.model.offset();
+        }
+        self.adaptive.finish(run)
+    }
+
+    fn json(&self) -> String {
+        let paper = if self.model == Model::Paper {
+            ",\"model\":\"paper\""
+        } else {
+            ""
+        };
+        paper.to_string()
+    }
+
+    fn baseline(&self, settings: TraceSettings) -> TraceSettings {
+        TraceSettings {
+            offset: self.model.offset(),
+            ..settings
+        }
+    }
+
+    fn name_parts(&self) -> Vec<String> {
+        let model = (self.model != Whitted1980::PAPER.model).then(|| self.model.name().to_string());
+        model.into_iter().chain(self.adaptive.name_part()).collect()
+    }
+
+    fn pixels(&self) -> Option<&dyn PixelRule> {
+        self.adaptive.rule().map(|a| a as &dyn PixelRule)
+    }
+
+    fn draw(&self, d: &Drawing, _: &Diagram) -> Figure {
+        crate::diagram::paper_tree(d, self.model == Model::Paper)
     }
 }

@@ -173,13 +173,11 @@ fn primary(scene: &whitted::scene::Scene, (x, y): (u32, u32), (w, h): (u32, u32)
         .primary_ray(x, y, 0)
 }
 
-fn settings(dispersion: Dispersion) -> TraceSettings {
-    TraceSettings {
-        max_depth: 4,
-        dispersion,
-        ..TraceSettings::DEFAULT
-    }
-}
+/// Chapter 9's settings: depth 4.
+const SETTINGS: TraceSettings = TraceSettings {
+    max_depth: 4,
+    ..TraceSettings::DEFAULT
+};
 
 #[test]
 fn the_chapters_prism_bends_each_wavelength_as_snells_law_says() {
@@ -191,8 +189,8 @@ fn the_chapters_prism_bends_each_wavelength_as_snells_law_says() {
     // white ray and those directions.
     let scene = prism(&SF11);
     let ray = primary(&scene, (320, 240), (640, 480));
-    let mut tracer = Tracer::logging(&scene, settings(Dispersion::Rgb));
-    tracer.trace_primary(&ray);
+    let mut tracer = Tracer::logging(&scene, SETTINGS);
+    whitted::dispersion::trace(&mut tracer, Dispersion::Rgb, &ray);
     let nodes = &tracer.log.rays.as_ref().unwrap().nodes;
     let snell = |i: glam::DVec3, n: glam::DVec3, eta: f64| {
         let c1 = -n.dot(i);
@@ -265,8 +263,8 @@ fn rgb_mode_grows_the_tree_threefold_at_the_first_dispersive_surface_and_not_aga
     let scene = ball(&SF11);
     let ray = primary(&scene, (250, 200), (640, 480));
     let log = |mode| {
-        let mut t = Tracer::logging(&scene, settings(mode));
-        t.trace_primary(&ray);
+        let mut t = Tracer::logging(&scene, SETTINGS);
+        whitted::dispersion::trace(&mut t, mode, &ray);
         t.log.rays.unwrap().nodes
     };
     let (off, rgb) = (log(Dispersion::Off), log(Dispersion::Rgb));
@@ -415,15 +413,17 @@ fn the_rgb_wavelengths_are_the_dominant_wavelengths_of_the_srgb_primaries() {
     );
 }
 
-/// Renders `scene` small, on one thread, with `settings`: linear pixels.
-fn render(scene: &whitted::scene::Scene, settings: TraceSettings) -> Vec<Vec3> {
+/// Renders `scene` small, on one thread, with chapter 9's `trace()` under `mode`: linear
+/// pixels.
+fn render(scene: &whitted::scene::Scene, mode: Dispersion) -> Vec<Vec3> {
     let camera = whitted::camera::Camera::new(&scene.camera, 80, 60).unwrap();
-    let tracer = Tracer::new(scene, settings);
+    let tracer = Tracer::new(scene, SETTINGS);
     let options = whitted::render::RenderOptions {
         threads: 1,
         ..Default::default()
     };
-    whitted::render::compute_image(&camera, &tracer, &options, |t, r| t.trace_primary(r)).pixels
+    let trace = |t: &mut Tracer, r: &Ray| whitted::dispersion::trace(t, mode, r);
+    whitted::render::compute_image(&camera, &tracer, &options, trace).pixels
 }
 
 #[test]
@@ -437,8 +437,8 @@ fn spectral_light_through_glass_of_one_index_is_the_image_with_dispersion_off() 
         formula: Formula::Cauchy { a: 1.78472, b: 0.0 },
     };
     let scene = ball(&FLAT);
-    let off = render(&scene, settings(Dispersion::Off));
-    let spectral = render(&scene, settings(Dispersion::Spectral(16)));
+    let off = render(&scene, Dispersion::Off);
+    let spectral = render(&scene, Dispersion::Spectral(16));
     let worst = (off.iter().zip(&spectral))
         .map(|(a, b)| ((*a - *b).abs() / a.max(Vec3::splat(1e-3))).max_element())
         .fold(0.0f32, f32::max);
@@ -451,13 +451,13 @@ fn spectral_light_through_glass_of_one_index_is_the_image_with_dispersion_off() 
     // image as chapter 6's dielectric of that index.
     let dispersive = Material::dispersive(&SF11);
     assert_eq!(dispersive.ior, SF11.index(LINE_D));
-    let prism_off = render(&prism(&SF11), settings(Dispersion::Off));
+    let prism_off = render(&prism(&SF11), Dispersion::Off);
     let mut plain = prism(&SF11);
     for o in plain.objects_mut() {
         o.material.medium = None;
     }
     assert!(
-        prism_off == render(&plain, settings(Dispersion::Off)),
+        prism_off == render(&plain, Dispersion::Off),
         "with dispersion off the medium must not matter"
     );
 }

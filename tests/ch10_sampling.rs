@@ -551,12 +551,13 @@ fn adaptive_sampling_traces_corners_and_splits_only_where_they_differ() {
     };
     let primaries = |scene: &Scene, max_level: u32| {
         let tracer = Tracer::new(scene, settings);
+        let adaptive = Adaptive {
+            threshold: 0.1,
+            max_level,
+        };
         let options = RenderOptions {
             threads: 1,
-            adaptive: Some(Adaptive {
-                threshold: 0.1,
-                max_level,
-            }),
+            pixels: Some(&adaptive),
             ..Default::default()
         };
         let render = compute_image(&camera(scene, w, h), &tracer, &options, |t, r| {
@@ -923,10 +924,9 @@ fn the_library_refuses_a_lens_or_settings_it_cannot_trace_with_one_line_each() {
     }
     assert_eq!(lens(0.0, 1.0).check(), Ok(()), "a pinhole");
     assert_eq!(lens(8.0, 4.0).check(), Ok(()), "an aperture of exactly 2F");
-    let mut settings = TraceSettings::DEFAULT;
-    settings.dispersion = whitted::dispersion::Dispersion::Spectral(0);
     assert!(
-        settings.check().is_err(),
+        whitted::dispersion::Dispersive::check(whitted::dispersion::Dispersion::Spectral(0))
+            .is_err(),
         "spectral dispersion with 0 wavelengths drops the refracted light: refuse it"
     );
     let mut settings = TraceSettings::DEFAULT;

@@ -16,7 +16,7 @@ use whitted::raylog::RayLog;
 use whitted::scene::{Material, Scene};
 use whitted::scenes::whitted1980::{GLASS, whitted1980};
 use whitted::tracer::{TraceSettings, Tracer};
-use whitted::whitted1980::{Model, settings};
+use whitted::whitted1980::{Model, settings, trace_paper, trace_whitted1980};
 
 /// A scene of one sphere of `material` at the origin (radius 1) under a black sky, lit by
 /// `lights`, with the ambient light `ambient`.
@@ -35,14 +35,13 @@ fn one_sphere(material: Material, lights: &[(Vec3, Vec3)], ambient: Vec3) -> Sce
 /// The colour of `ray` and the rays it spawned, under `model`.
 fn traced(scene: &Scene, model: Model, ray: &Ray) -> (Vec3, RayLog) {
     let s = TraceSettings {
-        model,
         offset: model.offset(),
         max_depth: 6,
         ..TraceSettings::DEFAULT
     };
     let mut tracer = Tracer::logging(scene, s);
     let color = match model {
-        Model::Paper => tracer.trace_whitted1980(ray, TRange::FORWARD, Branch::PRIMARY),
+        Model::Paper => trace_whitted1980(&mut tracer, ray, TRange::FORWARD, Branch::PRIMARY),
         Model::Workbook => tracer.trace(ray, TRange::FORWARD, Branch::PRIMARY),
     };
     (
@@ -188,8 +187,7 @@ fn where_the_eye_sees_the_floor_both_models_agree() {
     let floor = (scene.objects().iter())
         .position(|o| o.name == "floor")
         .expect("a floor");
-    let s = |model| TraceSettings {
-        model,
+    let s = TraceSettings {
         offset: Model::Workbook.offset(),
         ..settings()
     };
@@ -201,12 +199,8 @@ fn where_the_eye_sees_the_floor_both_models_agree() {
             if first.is_none_or(|h| h.object != floor) {
                 continue;
             }
-            let paper = Tracer::new(&scene, s(Model::Paper)).trace_whitted1980(
-                &ray,
-                TRange::FORWARD,
-                Branch::PRIMARY,
-            );
-            let workbook = Tracer::new(&scene, s(Model::Workbook)).trace_primary(&ray);
+            let paper = trace_paper(&mut Tracer::new(&scene, s), &ray);
+            let workbook = Tracer::new(&scene, s).trace_primary(&ray);
             worst = worst.max((paper - workbook).abs().max_element());
             compared += 1;
         }

@@ -451,7 +451,8 @@ fn default_names_carry_the_scene_and_the_settings_and_the_diagram_follows_the_im
     run(CHAPTERS[5], &["--scene", "underwater"]);
     run(CHAPTERS[3], &["--offset", "none", "--spp", "2"]);
     run(CHAPTERS[4], &["--max-depth", "3"]); // the chapter's own default: no suffix
-    // Chapter 12: the model, and the offset only where it is not the model's own.
+    // Chapter 12: the model, and the offset only where it is not the model's own. A
+    // chapter's own options (the model) are named after the shared settings.
     run(CHAPTERS[11], &["--model", "workbook"]);
     run(CHAPTERS[11], &["--model", "workbook", "--offset", "fixed"]);
     assert_eq!(
@@ -465,9 +466,9 @@ fn default_names_carry_the_scene_and_the_settings_and_the_diagram_follows_the_im
             "ch06_refraction-underwater-diagram.png",
             "ch06_refraction-underwater.png",
             "ch06_refraction.png",
+            "ch12_whitted1980-offset-fixed-workbook-diagram.png",
+            "ch12_whitted1980-offset-fixed-workbook.png",
             "ch12_whitted1980-workbook-diagram.png",
-            "ch12_whitted1980-workbook-offset-fixed-diagram.png",
-            "ch12_whitted1980-workbook-offset-fixed.png",
             "ch12_whitted1980-workbook.png",
         ],
         "the default names should follow the scene and the settings"

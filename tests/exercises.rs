@@ -387,7 +387,7 @@ fn exercises() -> Vec<Exercise> {
         Exercise {
             page: "ch09_dispersion.md",
             number: 3,
-            file: "src/reflection.rs",
+            file: "src/dispersion/trace.rs",
             from: "let k_t = band.weight * split.k_t;",
             to: "let k_t = split.k_t;",
             outcome: Outcome::Fails(

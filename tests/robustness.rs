@@ -461,7 +461,8 @@ fn the_runner_refuses_a_scene_that_refused_something_and_writes_nothing() {
     // A student's scene with a sphere of radius −1: the runner says why (exit 1, one line)
     // instead of rendering a picture with a hole in it.
     use std::process::ExitCode;
-    use whitted::app::{Chapter, run};
+    use whitted::app::SceneFn::Fixed;
+    use whitted::app::{Chapter, Plain, run};
     fn broken() -> Scene {
         Scene::new(
             CameraSettings::look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 45.0),
@@ -475,12 +476,15 @@ fn the_runner_refuses_a_scene_that_refused_something_and_writes_nothing() {
     }
     let chapter = Chapter {
         name: "my_scene",
+        number: 6,
         title: "a scene with a mistake",
-        scenes: &[("broken", broken)],
+        scenes: &[("broken", Fixed(broken))],
         settings: TraceSettings::DEFAULT,
-        options: &[],
         probe: (0.5, 0.5),
-        heat_maps: false,
+        leaves_out: &[],
+        frame: whitted::cli::Frame::VGA,
+        diagram: whitted::diagram::RAY_TREE,
+        own: Plain(|t, r| t.trace_primary(r)),
     };
     let dir = common::scratch_dir("refused_scene");
     let out = dir.join("image.png");
@@ -488,12 +492,7 @@ fn the_runner_refuses_a_scene_that_refused_something_and_writes_nothing() {
         .map(std::ffi::OsString::from)
         .into_iter()
         .chain([dir.join("diagram.png").into_os_string()]);
-    let code = run(
-        &chapter,
-        |t, r| t.trace_primary(r),
-        whitted::diagram::RAY_TREE,
-        args,
-    );
+    let code = run(&chapter, args);
     assert_eq!(
         code,
         ExitCode::FAILURE,

@@ -8,119 +8,78 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-use crate::adaptive::Adaptive;
 use crate::camera::Camera;
-use crate::cli::{self, ChapterCli, Command, Frame, Opt, Options, SceneArgs, beside};
+use crate::cli::{self, ChapterCli, Command, Frame, Opt, Options, beside};
 use crate::diagram::{self, Diagram, Drawing};
 use crate::output::{self, PngColor};
 use crate::raylog;
-use crate::render::{PixelFn, PixelStats, Render, RenderOptions, compute_image};
+use crate::render::{PixelStats, Render, RenderOptions, compute_image};
 use crate::scene::Scene;
-use crate::tracer::{TraceFn, TraceSettings, Tracer};
+use crate::tracer::{TraceSettings, Tracer};
 
+mod own;
 mod summary;
+pub use own::{HeatMap, Own, OwnFlag, Plain, SceneFn};
 use summary::summary_json;
 pub use summary::summary_line;
 
-/// A scene a chapter can render: its name for `--scene`, and the function that builds it.
-pub type NamedScene = (&'static str, fn() -> Scene);
+/// A scene a chapter can render: its name for `--scene`, and how it is made.
+pub type NamedScene<O> = (&'static str, SceneFn<O>);
 
-/// Builds the scene `--scene` names from what else the command line says of it (chapter
-/// 8's `--count` and `--mesh`); the reason, when the arguments cannot make a scene.
-pub type SceneBuilder = fn(&str, &SceneArgs) -> Result<Scene, String>;
-
-/// What a chapter may ask beyond the usual: its own image size and rays per pixel, a scene
-/// built from the command line (chapter 8), and pixels made its own way under
-/// `--faithful` (chapter 11).
-#[derive(Clone, Copy)]
-pub struct Extras {
-    pub frame: Frame,
-    pub build: Option<SceneBuilder>,
-    pub faithful: Option<PixelFn>,
-}
-
-impl Extras {
-    /// Nothing beyond the usual.
-    pub const NONE: Extras = Extras {
-        frame: Frame::DEFAULT,
-        build: None,
-        faithful: None,
-    };
-}
-
-/// A chapter, as its binary declares it: the shared runner does the rest.
-#[derive(Clone, Copy)]
-pub struct Chapter {
+/// A chapter, as its binary declares it: the shared runner does the rest. What is the
+/// chapter's own beyond these declarations (its `trace()`, its own options, its own pixels,
+/// heat maps or way of drawing) is in `own` ([`Own`]).
+#[derive(Clone)]
+pub struct Chapter<O: Own> {
     /// The binary's name, e.g. `ch02_intersection`.
     pub name: &'static str,
+    /// The chapter's number: it accepts the shared options that arrived by it.
+    pub number: u32,
     /// One line for `--help`.
     pub title: &'static str,
     /// The chapter's scenes, by name; the first is the default, `--scene NAME` picks another.
-    pub scenes: &'static [NamedScene],
+    pub scenes: &'static [NamedScene<O>],
     /// The tracer's settings unless the command line changes them.
     pub settings: TraceSettings,
-    /// The options of later chapters that this one accepts (`--offset`, `--max-depth`, …).
-    pub options: &'static [Opt],
+    /// The shared options that arrived by this chapter and that it does not use (chapter
+    /// 11's card has no glass, so no `--fresnel`).
+    pub leaves_out: &'static [Opt],
     /// The pixel the diagram and `--explain` show when none is named, as a fraction of the
     /// image's width and height.
     pub probe: (f32, f32),
-    /// Chapter 7: heat maps of depth and rays per pixel beside the image.
-    pub heat_maps: bool,
+    /// The image size and rays per pixel unless the command line says.
+    pub frame: Frame,
+    /// The ray diagram.
+    pub diagram: Diagram,
+    /// What the chapter brings of its own.
+    pub own: O,
 }
 
-impl Chapter {
+impl<O: Own> Chapter<O> {
     /// The default probe pixel for an image of `width × height`.
     pub fn default_probe(&self, width: u32, height: u32) -> (u32, u32) {
         let at = |f: f32, n: u32| ((f * n as f32) as u32).min(n - 1);
         (at(self.probe.0, width), at(self.probe.1, height))
     }
 
-    /// Runs the chapter with the process's arguments: renders with `trace`, draws `diagram`.
-    pub fn run(&self, trace: TraceFn, diagram: Diagram) -> ExitCode {
-        run(self, trace, diagram, std::env::args_os().skip(1))
-    }
-
-    /// As [`Chapter::run`], with the scene made by `build` from its name and the command
-    /// line's scene arguments (chapter 8); the chapter's `scenes` name the choices.
-    pub fn run_with(&self, trace: TraceFn, diagram: Diagram, build: SceneBuilder) -> ExitCode {
-        let extras = Extras {
-            build: Some(build),
-            ..Extras::NONE
-        };
-        run_built(self, trace, diagram, extras, std::env::args_os().skip(1))
-    }
-
-    /// As [`Chapter::run`], with what `extras` asks beyond the usual.
-    pub fn run_extended(&self, trace: TraceFn, diagram: Diagram, extras: Extras) -> ExitCode {
-        run_built(self, trace, diagram, extras, std::env::args_os().skip(1))
+    /// Runs the chapter with the process's arguments.
+    pub fn run(&self) -> ExitCode {
+        run(self, std::env::args_os().skip(1))
     }
 }
 
 /// Runs a chapter with the given arguments: 0 done, 1 an output could not be written, 2 bad
 /// arguments (nothing written).
-pub fn run<I: IntoIterator<Item = std::ffi::OsString>>(
-    chapter: &Chapter,
-    trace: TraceFn,
-    diagram: Diagram,
+pub fn run<O: Own, I: IntoIterator<Item = std::ffi::OsString>>(
+    chapter: &Chapter<O>,
     args: I,
 ) -> ExitCode {
-    run_built(chapter, trace, diagram, Extras::NONE, args)
-}
-
-/// [`run`], with what `extras` asks beyond the usual.
-pub fn run_built<I: IntoIterator<Item = std::ffi::OsString>>(
-    chapter: &Chapter,
-    trace: TraceFn,
-    diagram: Diagram,
-    extras: Extras,
-    args: I,
-) -> ExitCode {
-    let build = extras.build;
-    let options = match parse_options(chapter, extras.frame, args) {
+    let mut own = chapter.own.clone();
+    let options = match parse_options(chapter, &mut own, args) {
         Ok(o) => o,
         Err(code) => return code,
     };
-    let (scene, camera) = match build_scene(chapter, &options, build) {
+    let (scene, camera) = match build_scene(chapter, &own, &options) {
         Ok(built) => built,
         Err(code) => return code,
     };
@@ -131,59 +90,64 @@ pub fn run_built<I: IntoIterator<Item = std::ffi::OsString>>(
     let render_options = RenderOptions {
         spp: options.spp,
         threads: options.threads,
-        probes: probes(&scene, &camera, probe, diagram),
+        probes: probes(&scene, &camera, probe, chapter.diagram),
         progress: Some(&rows_done),
-        pixel_stats: chapter.heat_maps || options.settings.bvh.is_some(),
-        adaptive: options.adaptive.map(|threshold| Adaptive {
-            threshold,
-            max_level: options.max_level.unwrap_or(cli::DEFAULT_MAX_LEVEL),
-        }),
-        own_pixel: extras.faithful.filter(|_| options.faithful),
+        pixel_stats: !own.heat_maps().is_empty() || options.settings.bvh.is_some(),
+        pixels: own.pixels(),
     };
     let tracer = Tracer::new(&scene, options.settings);
     let show = !options.quiet && std::io::stderr().is_terminal();
     let render = with_progress(chapter.name, camera.height(), &rows_done, show, || {
-        compute_image(&camera, &tracer, &render_options, trace)
+        compute_image(
+            &camera,
+            &tracer,
+            &render_options,
+            |t: &mut Tracer, r: &crate::ray::Ray| own.trace(t, r),
+        )
     });
     let drawing = |render: &Render| {
-        (diagram.draw)(&Drawing {
-            chapter: chapter.name,
-            scene: &scene,
-            camera: &camera,
-            settings: &options.settings,
-            faithful: options.faithful,
-            probes: &render.probes,
-        })
+        own.draw(
+            &Drawing {
+                chapter: chapter.name,
+                scene: &scene,
+                camera: &camera,
+                settings: &options.settings,
+                probes: &render.probes,
+            },
+            &chapter.diagram,
+        )
     };
-    match write_outputs(chapter, render, &options, drawing) {
+    match write_outputs(own.heat_maps(), render, &options, drawing) {
         Ok(written) => {
-            report(chapter, &written, &options, &scene);
+            report(chapter.name, &written, &options, &scene, &own.json());
             ExitCode::SUCCESS
         }
-        Err((path, e)) => write_failed(chapter, &path, e),
+        Err((path, e)) => write_failed(chapter.name, &path, e),
     }
 }
 
 /// Reads the command line: the options to run with, or the exit code to stop with (0 after
 /// `--help`, 2 for bad arguments, with the reason printed). Nothing is written but `out/`.
-fn parse_options<I: IntoIterator<Item = std::ffi::OsString>>(
-    chapter: &Chapter,
-    frame: Frame,
+fn parse_options<O: Own, I: IntoIterator<Item = std::ffi::OsString>>(
+    chapter: &Chapter<O>,
+    own: &mut O,
     args: I,
 ) -> Result<Options, ExitCode> {
     let scene_names: Vec<&str> = chapter.scenes.iter().map(|(name, _)| *name).collect();
     let cli = ChapterCli {
         name: chapter.name,
+        number: chapter.number,
         title: chapter.title,
-        accepts: chapter.options,
+        leaves_out: chapter.leaves_out,
         scenes: &scene_names,
         settings: &chapter.settings,
-        frame,
+        frame: chapter.frame,
     };
-    let options = match cli::parse(&cli, args) {
+    let chapter = chapter.name;
+    let options = match cli::parse(&cli, own, args) {
         Ok(Command::Run(o)) => o,
         Ok(Command::Help) => {
-            print!("{}", cli::help(&cli));
+            print!("{}", cli::help(&cli, own));
             return Err(ExitCode::SUCCESS);
         }
         Err(reason) => return Err(bad_arguments(chapter, &reason)),
@@ -207,25 +171,25 @@ fn parse_options<I: IntoIterator<Item = std::ffi::OsString>>(
 
 /// The scene `--scene` names (or the chapter's first) and its camera for the image's size;
 /// exit code 1, with the reason printed, when either is unusable.
-fn build_scene(
-    chapter: &Chapter,
+fn build_scene<O: Own>(
+    chapter: &Chapter<O>,
+    own: &O,
     options: &Options,
-    build: Option<SceneBuilder>,
 ) -> Result<(Scene, Camera), ExitCode> {
     let named = options
         .scene
         .as_deref()
         .and_then(|name| chapter.scenes.iter().find(|(n, _)| *n == name))
         .or(chapter.scenes.first());
-    let Some(&(name, make)) = named else {
+    let Some((_, make)) = named else {
         eprintln!("{}: the chapter declares no scene", chapter.name);
         return Err(ExitCode::FAILURE);
     };
-    let scene = match build {
-        None => make(),
-        // What the arguments name (an OBJ file) may be missing or malformed: bad input.
-        Some(build) => build(name, &options.scene_args).map_err(|e| bad_arguments(chapter, &e))?,
-    };
+    // What the chapter's own options name (an OBJ file) may be missing or malformed: bad
+    // input.
+    let scene = make
+        .make(own)
+        .map_err(|e| bad_arguments(chapter.name, &e))?;
     let scene = match options.settings.bvh {
         Some(kind) => scene.with_bvh(kind),
         None => scene,
@@ -244,8 +208,8 @@ fn build_scene(
 }
 
 /// The one line and exit status 2 for bad arguments.
-fn bad_arguments(chapter: &Chapter, reason: &str) -> ExitCode {
-    eprintln!("{}: {reason} (see --help)", chapter.name);
+fn bad_arguments(chapter: &str, reason: &str) -> ExitCode {
+    eprintln!("{chapter}: {reason} (see --help)");
     ExitCode::from(2)
 }
 
@@ -276,11 +240,12 @@ struct Written {
     heat_maps: Vec<PathBuf>,
 }
 
-/// Writes the image, the diagram and (chapter 7) the heat maps. Each large buffer is
+/// Writes the image, the diagram and the heat maps (the chapter's own `heat_maps`, and the
+/// tree nodes visited per pixel when there is a tree). Each large buffer is
 /// dropped as soon as it is written, so that no two are held at once (peak memory at
 /// 1920×1080: docs/performance.md).
 fn write_outputs(
-    chapter: &Chapter,
+    own_maps: &[HeatMap],
     mut render: Render,
     options: &Options,
     draw: impl Fn(&Render) -> diagram::Figure,
@@ -308,35 +273,20 @@ fn write_outputs(
     let texts_cut = figure.texts_cut;
     let (legend_undrawn, unexplained) = (figure.legend_undrawn, figure.unexplained);
     let mut heat_maps = Vec::new();
-    type Field = fn(&PixelStats) -> u32;
-    let mut maps: Vec<(&str, Field, &str, &str)> = Vec::new();
-    if chapter.heat_maps {
-        let depth: Field = |s| s.depth;
-        let rays: Field = |s| s.rays;
-        for (suffix, field, title, unit) in [
-            ("depth", depth, "depth reached per pixel", "bounces"),
-            ("rays", rays, "rays traced per pixel (all kinds)", "rays"),
-        ] {
-            maps.push((suffix, field, title, unit));
-        }
-    }
-    if options.settings.bvh.is_some() {
-        let nodes: Field = |s| s.nodes;
-        maps.push((
-            "nodes",
-            nodes,
-            "tree nodes visited per pixel (all rays)",
-            "nodes",
-        ));
-    }
-    {
-        for (suffix, field, title, unit) in maps {
-            let values: Vec<u32> = render.pixel_stats.iter().map(field).collect();
-            let path = beside(&options.out, suffix);
-            let map = diagram::heatmap::draw(&values, render.width, render.height, title, unit);
-            diagram::write(&map, &path).map_err(failed(&path))?;
-            heat_maps.push(path);
-        }
+    let nodes = HeatMap {
+        suffix: "nodes",
+        field: |s: &PixelStats| s.nodes,
+        title: "tree nodes visited per pixel (all rays)",
+        unit: "nodes",
+    };
+    let tree = options.settings.bvh.is_some().then_some(&nodes);
+    for map in own_maps.iter().chain(tree) {
+        let values: Vec<u32> = render.pixel_stats.iter().map(map.field).collect();
+        let path = beside(&options.out, map.suffix);
+        let (w, h) = (render.width, render.height);
+        let picture = diagram::heatmap::draw(&values, w, h, map.title, map.unit);
+        diagram::write(&picture, &path).map_err(failed(&path))?;
+        heat_maps.push(path);
     }
     Ok(Written {
         render,
@@ -351,7 +301,7 @@ fn write_outputs(
 }
 
 /// Prints what `--explain`, `--json` and the summary line ask for.
-fn report(chapter: &Chapter, w: &Written, options: &Options, scene: &Scene) {
+fn report(chapter: &str, w: &Written, options: &Options, scene: &Scene, own_json: &str) {
     let render = &w.render;
     if options.explain.is_some() {
         if let Some(p) = render.probes.first() {
@@ -365,10 +315,13 @@ fn report(chapter: &Chapter, w: &Written, options: &Options, scene: &Scene) {
         }
     }
     if options.json {
-        println!("{}", summary_json(chapter.name, w, options, scene.tree()));
+        println!(
+            "{}",
+            summary_json(chapter, w, options, scene.tree(), own_json)
+        );
     }
     if !options.quiet {
-        eprintln!("{}", summary_line(chapter.name, render, w.nonfinite_pixels));
+        eprintln!("{}", summary_line(chapter, render, w.nonfinite_pixels));
         if let Some(bvh) = scene.tree() {
             eprintln!("{}", summary::accel_line(bvh, render));
         }
@@ -387,8 +340,8 @@ fn report(chapter: &Chapter, w: &Written, options: &Options, scene: &Scene) {
 }
 
 /// The one line and the exit status for an output that could not be written.
-fn write_failed(chapter: &Chapter, path: &Path, e: std::io::Error) -> ExitCode {
-    eprintln!("{}: could not write {}: {e}", chapter.name, path.display());
+fn write_failed(chapter: &str, path: &Path, e: std::io::Error) -> ExitCode {
+    eprintln!("{chapter}: could not write {}: {e}", path.display());
     ExitCode::FAILURE
 }
 

@@ -27,7 +27,7 @@ pub fn summary_line(chapter: &str, render: &Render, nonfinite: usize) -> String 
         String::new()
     };
     let per_pixel = match render.spp {
-        // Chapter 10's adaptive supersampling: as many as each pixel needed.
+        // A pixel rule whose pixels take as many as they need (adaptive supersampling).
         0 => format!(
             "adaptive, {:.2} primary rays/pixel",
             c.primary as f64 / (f64::from(render.width) * f64::from(render.height))
@@ -88,7 +88,7 @@ fn per_ray(render: &Render) -> (f64, f64) {
     )
 }
 
-/// Chapter 8: what the tree is and what it saved, for the summary line.
+/// What the tree is and what it saved, for the summary line.
 pub fn accel_line(bvh: &Bvh, render: &Render) -> String {
     let (nodes, tests) = per_ray(render);
     format!(
@@ -100,7 +100,7 @@ pub fn accel_line(bvh: &Bvh, render: &Render) -> String {
     )
 }
 
-/// Chapter 8's `accel` member of the JSON summary (empty without a tree).
+/// The `accel` member of the JSON summary (empty without a tree).
 fn accel_json(bvh: Option<&Bvh>, render: &Render) -> String {
     let Some(bvh) = bvh else {
         return String::new();
@@ -121,35 +121,15 @@ pub(super) fn summary_json(
     w: &Written,
     options: &Options,
     bvh: Option<&Bvh>,
+    own: &str,
 ) -> String {
     let (render, nonfinite) = (&w.render, w.nonfinite_pixels);
     let c = &render.counts;
     let accel = accel_json(bvh, render);
-    // Chapter 9: how white light was split, when it was.
-    let dispersion = match options.settings.dispersion {
-        crate::dispersion::Dispersion::Off => String::new(),
-        mode => format!(
-            ",\"dispersion\":{{\"mode\":{},\"rays_per_split\":{}}}",
-            json_string(mode.name()),
-            mode.rays()
-        ),
-    };
-    // Chapter 11: made the card's way.
-    let faithful = if options.faithful {
-        ",\"faithful\":true"
-    } else {
-        ""
-    };
-    // Chapter 12: the illumination model.
-    let model = if options.settings.model == crate::whitted1980::Model::Paper {
-        ",\"model\":\"paper\""
-    } else {
-        ""
-    };
     format!(
         "{{\"chapter\":{},\"width\":{},\"height\":{},\"spp\":{},\"threads\":{},\"seconds\":{:.6},\
          \"rays\":{{\"primary\":{},\"shadow\":{},\"reflection\":{},\"refraction\":{},\"total\":{}}},\
-         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{},\"cut\":{}}},\"diagram_legend_undrawn\":[{}],\"diagram_unexplained\":[{}]{accel}{dispersion}{faithful}{model}}}",
+         \"rays_per_second\":{:.0},\"max_depth_reached\":{},\"image\":{},\"diagram\":{},\"nonfinite_pixels\":{},\"acne_pixels\":{},\"diagram_labels\":{{\"on_marks\":{},\"on_lines\":{},\"cut\":{}}},\"diagram_legend_undrawn\":[{}],\"diagram_unexplained\":[{}]{accel}{own}}}",
         json_string(chapter),
         render.width,
         render.height,

@@ -1,21 +1,25 @@
 //! The command line every chapter binary shares.
 //!
-//! One parser for all chapters, so that every chapter behaves the same. A chapter declares
-//! which of the later options it accepts ([`Opt`]); one it does not accept is an error that
-//! says where that option arrives ([`LATER`], one table for all), never silently ignored. Every error is one line;
-//! the binary prints it with a `--help` hint and exits with status 2 before writing anything.
+//! One parser for all chapters, so that every chapter behaves the same. A chapter accepts
+//! the shared options that have arrived by it ([`LATER`], one table for all), except those
+//! it leaves out, and its own ([`OwnFlag`](crate::app::OwnFlag), from its [`Own`] part); one it does not accept
+//! is an error that says where that option arrives, never silently ignored. Every error is
+//! one line; the binary prints it with a `--help` hint and exits with status 2 before
+//! writing anything.
 
 use std::ffi::OsString;
 use std::path::PathBuf;
 
+mod flags;
 mod later;
 mod paths;
 
-pub use crate::scenes::SceneArgs;
-pub use later::{DEFAULT_MAX_LEVEL, LATER, Later, Opt};
+use flags::{Flag, apply, flag_of};
+pub use later::{CHAPTERS, ELSEWHERE, LATER, Later, MAX_LIGHT_SAMPLES, Opt};
 pub use paths::beside;
 use paths::name_suffix;
 
+use crate::app::Own;
 use crate::tracer::TraceSettings;
 
 /// The largest image side accepted: 16384 pixels.
@@ -29,13 +33,16 @@ pub const MAX_THREADS: usize = 256;
 /// The deepest recursion accepted for `--max-depth`.
 pub use crate::tracer::MAX_DEPTH;
 
-/// What the parser needs to know of a chapter: its name, the later options it accepts,
-/// its scenes (the first is the default) and its settings (for the defaults `--help` shows).
+/// What the parser needs to know of a chapter: its name and number, the shared options it
+/// leaves out, its scenes (the first is the default) and its settings (for the defaults
+/// `--help` shows).
 #[derive(Clone, Copy, Debug)]
 pub struct ChapterCli<'a> {
     pub name: &'a str,
+    /// The chapter's number: the shared options that arrived by it are its own to accept.
+    pub number: u32,
     pub title: &'a str,
-    pub accepts: &'a [Opt],
+    pub leaves_out: &'a [Opt],
     pub scenes: &'a [&'a str],
     pub settings: &'a TraceSettings,
     /// The image size and rays per pixel unless `--width`, `--height`, `--spp` say.
@@ -51,8 +58,8 @@ pub struct Frame {
 }
 
 impl Frame {
-    /// Every chapter's but the business card's: 640×480, one ray per pixel.
-    pub const DEFAULT: Frame = Frame {
+    /// 640×480, one ray per pixel.
+    pub const VGA: Frame = Frame {
         width: 640,
         height: 480,
         spp: 1,
@@ -80,21 +87,7 @@ pub struct Options {
     pub threads: usize,
     pub json: bool,
     pub quiet: bool,
-    /// Chapter 8: `--count N` and `--mesh FILE.obj`, for the scene to be built with.
-    pub scene_args: SceneArgs,
-    /// Chapter 9's `--wavelengths N`, applied to `settings.dispersion` once every option
-    /// is read (it needs `--dispersion spectral`, given before or after it).
-    pub wavelengths: Option<u32>,
-    /// Chapter 10's `--adaptive T` and `--max-level N` (checked together once every option
-    /// is read).
-    pub adaptive: Option<f32>,
-    pub max_level: Option<u32>,
-    /// Chapter 11's `--faithful`: the business card's own choices.
-    pub faithful: bool,
 }
-
-/// The most spheres `--count` accepts: a million (about 0.3 GB with their tree).
-pub const MAX_COUNT: u32 = 1_000_000;
 
 /// What the command line asks for.
 #[derive(Clone, Debug, PartialEq)]
@@ -105,8 +98,8 @@ pub enum Command {
     Help,
 }
 
-/// The help text of a chapter.
-pub fn help(chapter: &ChapterCli) -> String {
+/// The help text of a chapter whose own part is `own`.
+pub fn help<O: Own>(chapter: &ChapterCli, own: &O) -> String {
     let name = chapter.name;
     let mut s = format!(
         "{name} — {}\n\n\
@@ -121,14 +114,17 @@ pub fn help(chapter: &ChapterCli) -> String {
          --explain X,Y      print the ray tree of pixel (X,Y) and draw it in the diagram\n",
         chapter.title, chapter.frame.width, chapter.frame.height, chapter.frame.spp,
     );
-    for later in LATER.iter().filter(|l| chapter.accepts.contains(&l.opt)) {
-        let flag = format!("{} {}", later.flag, later.value);
+    let mut line = |flag: &str, value: &str, help: &str, default: String| {
+        let flag = format!("{flag} {value}");
         let flag = flag.trim_end();
-        s.push_str(&format!(
-            "  {flag:<18} {} (default {})\n",
-            later.help,
-            later.default_in(chapter.settings)
-        ));
+        s.push_str(&format!("  {flag:<18} {help} (default {default})\n"));
+    };
+    for later in LATER.iter().filter(|l| chapter.accepts(l)) {
+        let default = later.default_in(chapter.settings);
+        line(later.flag, later.value, later.help, default);
+    }
+    for f in O::flags() {
+        line(f.flag, f.value, f.help, (f.default)(own));
     }
     if chapter.scenes.len() > 1 {
         s.push_str(&format!(
@@ -147,14 +143,25 @@ pub fn help(chapter: &ChapterCli) -> String {
     s
 }
 
-fn number<T: std::str::FromStr>(name: &str, value: &str, what: &str) -> Result<T, String> {
+impl ChapterCli<'_> {
+    /// Whether the chapter accepts the shared option `later`: it has arrived by this
+    /// chapter, and the chapter does not leave it out.
+    pub fn accepts(&self, later: &Later) -> bool {
+        later.arrives <= self.number && !self.leaves_out.contains(&later.opt)
+    }
+}
+
+/// `value` read as a `T`, or the one-line reason naming the flag `name` and `what` it
+/// expects.
+pub fn number<T: std::str::FromStr>(name: &str, value: &str, what: &str) -> Result<T, String> {
     value
         .trim()
         .parse::<T>()
         .map_err(|_| format!("{name} expects {what}, got \"{value}\""))
 }
 
-fn in_range(name: &str, value: &str, lo: u64, hi: u64) -> Result<u64, String> {
+/// `value` as a whole number from `lo` to `hi`, or the reason.
+pub fn in_range(name: &str, value: &str, lo: u64, hi: u64) -> Result<u64, String> {
     let what = format!("a whole number from {lo} to {hi}");
     let n: i128 = number(name, value, &what)?;
     if n < i128::from(lo) || n > i128::from(hi) {
@@ -176,46 +183,8 @@ fn png_path(name: &str, value: &str) -> Result<PathBuf, String> {
     Ok(path)
 }
 
-/// Does the option `name` take a value? An error when the chapter does not accept it.
-fn takes_value(chapter: &ChapterCli, name: &str) -> Result<bool, String> {
-    match name {
-        "--width" | "--height" | "--spp" | "--out" | "--diagram" | "--explain" | "--threads" => {
-            return Ok(true);
-        }
-        "--json" | "--quiet" => return Ok(false),
-        "--scene" if chapter.scenes.len() > 1 => return Ok(true),
-        "--scene" => {
-            return Err(format!(
-                "{} has one scene only; {name} is not used",
-                chapter.name
-            ));
-        }
-        _ => {}
-    }
-    let later = LATER
-        .iter()
-        .find(|l| l.flag == name)
-        .ok_or_else(|| format!("unknown option {name}"))?;
-    if chapter.accepts.contains(&later.opt) {
-        // A flag with no placeholder for a value (`--faithful`) takes none.
-        Ok(!later.value.is_empty())
-    } else if chapter.name > later.arrives {
-        // A later chapter that leaves it out (chapter 9 has no field of spheres to count,
-        // chapter 11's card no glass).
-        Err(format!(
-            "{name} is not used by {}: {} arrives in {}, and this chapter leaves it out",
-            chapter.name, later.idea, later.arrives
-        ))
-    } else {
-        Err(format!(
-            "{name} is not used by {}: {} arrives in {}",
-            chapter.name, later.idea, later.arrives
-        ))
-    }
-}
-
 /// One of the words `choices` lists, as the value it stands for.
-fn choice<T: Copy>(name: &str, value: &str, choices: &[(&str, T)]) -> Result<T, String> {
+pub fn choice<T: Copy>(name: &str, value: &str, choices: &[(&str, T)]) -> Result<T, String> {
     choices
         .iter()
         .find(|(word, _)| *word == value)
@@ -233,39 +202,6 @@ fn choice<T: Copy>(name: &str, value: &str, choices: &[(&str, T)]) -> Result<T, 
         })
 }
 
-/// Sets what option `name` with `value` asks for in `o` (the settings overrides in
-/// `o.settings`); `explain` keeps `--explain`'s text until the image size is known.
-fn apply(
-    o: &mut Options,
-    explain: &mut Option<String>,
-    chapter: &ChapterCli,
-    name: &str,
-    value: String,
-) -> Result<(), String> {
-    let side = |v: &str| in_range(name, v, 1, u64::from(MAX_SIDE)).map(|n| n as u32);
-    match name {
-        "--width" => o.width = side(&value)?,
-        "--height" => o.height = side(&value)?,
-        "--spp" => o.spp = in_range(name, &value, 1, u64::from(MAX_SPP))? as u32,
-        "--out" => o.out = png_path(name, &value)?,
-        "--diagram" => o.diagram = png_path(name, &value)?,
-        "--explain" => *explain = Some(value),
-        "--threads" => o.threads = in_range(name, &value, 0, MAX_THREADS as u64)? as usize,
-        "--scene" => {
-            o.scene = Some(
-                choice(
-                    name,
-                    &value,
-                    &chapter.scenes.iter().map(|&n| (n, n)).collect::<Vec<_>>(),
-                )?
-                .to_string(),
-            )
-        }
-        _ => later::apply(o, name, value)?,
-    }
-    Ok(())
-}
-
 /// The pixel `--explain X,Y` names, checked against the final image size.
 fn explain_pixel(text: &str, width: u32, height: u32) -> Result<(u32, u32), String> {
     let bad = || {
@@ -280,8 +216,8 @@ fn explain_pixel(text: &str, width: u32, height: u32) -> Result<(u32, u32), Stri
     Ok((x, y))
 }
 
-/// Parses the arguments after the program name.
-pub fn parse<I>(chapter: &ChapterCli, args: I) -> Result<Command, String>
+/// Parses the arguments after the program name, the chapter's own options into `own`.
+pub fn parse<O: Own, I>(chapter: &ChapterCli, own: &mut O, args: I) -> Result<Command, String>
 where
     I: IntoIterator<Item = OsString>,
 {
@@ -299,11 +235,6 @@ where
         threads: 0,
         json: false,
         quiet: false,
-        scene_args: SceneArgs::default(),
-        wavelengths: None,
-        adaptive: None,
-        max_level: None,
-        faithful: false,
     };
     let (mut seen, mut explain) = (Vec::<String>::new(), None);
     let mut args = args.into_iter();
@@ -323,23 +254,14 @@ where
             Some((n, v)) => (n.to_string(), Some(v.to_string())),
             None => (arg.clone(), None),
         };
-        let takes = takes_value(chapter, &flag)?;
+        let kind = flag_of::<O>(chapter, &flag)?;
         if seen.contains(&flag) {
             return Err(format!("{flag} is given twice"));
         }
         seen.push(flag.clone());
-        if !takes {
-            if inline.is_some() {
-                return Err(format!("{flag} takes no value"));
-            }
-            match flag.as_str() {
-                "--json" => o.json = true,
-                "--faithful" => o.faithful = true,
-                _ => o.quiet = true,
-            }
-            continue;
-        }
         let value = match inline {
+            Some(_) if !kind.takes_value() => return Err(format!("{flag} takes no value")),
+            None if !kind.takes_value() => String::new(),
             Some(v) => v,
             None => match args.next().map(OsString::into_string) {
                 // No value: the end of the line, or the next option.
@@ -353,16 +275,21 @@ where
                 }
             },
         };
-        apply(&mut o, &mut explain, chapter, &flag, value)?;
+        match kind {
+            Flag::Common(c) => apply(&mut o, &mut explain, chapter, (c, &flag), value)?,
+            Flag::Shared(opt) => later::apply(&mut o.settings, opt, &flag, &value)?,
+            Flag::Own(f) => (f.set)(own, &value)?,
+        }
     }
-    finish(o, explain, &seen, chapter)
+    finish(o, own, explain, &seen, chapter)
 }
 
 /// The checks that need every option: the image size, `--explain` within it, the two
 /// output files apart; and the default file names, which follow the settings (the image
 /// under `out/`, the diagram beside the image unless `--diagram` names it).
-fn finish(
+fn finish<O: Own>(
     mut o: Options,
+    own: &mut O,
     explain: Option<String>,
     seen: &[String],
     chapter: &ChapterCli,
@@ -377,33 +304,17 @@ fn finish(
     o.explain = explain
         .map(|t| explain_pixel(&t, o.width, o.height))
         .transpose()?;
-    later::finish(&mut o)?;
+    later::finish(&o.settings)?;
     let given = |flag: &str| seen.iter().any(|f| f == flag);
-    // Chapter 11: the card's own choices leave nothing for the workbook's to choose.
-    if o.faithful {
-        let own = [
-            "--sampler",
-            "--seed",
-            "--aperture",
-            "--focus-distance",
-            "--offset",
-        ];
-        if let Some(flag) = own.iter().find(|f| given(f)) {
-            return Err(format!(
-                "--faithful uses the card's own random numbers, lens and t > 0.01: give it without {flag}"
-            ));
-        }
-    }
-    // Chapter 12: each model starts its spawned rays its own way unless --offset says.
-    if given("--model") && !given("--offset") {
-        o.settings.offset = o.settings.model.offset();
-    }
+    let scene = o.scene.clone();
+    let scene = scene.as_deref().or(chapter.scenes.first().copied());
+    own.finish(&mut o, scene.unwrap_or_default(), &given)?;
     o.default_paths = !given("--out");
     if !given("--out") {
         o.out = PathBuf::from(format!(
             "out/{}{}.png",
             chapter.name,
-            name_suffix(&o, chapter)
+            name_suffix(&o, chapter, own)
         ));
     }
     if !given("--diagram") {

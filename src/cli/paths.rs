@@ -4,14 +4,14 @@
 use std::path::{Path, PathBuf};
 
 use super::{ChapterCli, Options};
-use crate::dispersion::Dispersion;
+use crate::app::Own;
+use crate::tracer::TraceSettings;
 
 /// What a run's default file names carry after the chapter's name: the scene, when it is
 /// not the first, and every setting the command line changed (`-underwater`,
 /// `-offset-none`, `-depth-10`, `-spp-4`), so that no run with other settings silently
 /// overwrites another's pictures.
-pub(super) fn name_suffix(o: &Options, chapter: &ChapterCli) -> String {
-    let (now, was) = (&o.settings, chapter.settings);
+pub(super) fn name_suffix<O: Own>(o: &Options, chapter: &ChapterCli, own: &O) -> String {
     let mut parts: Vec<String> = Vec::new();
     if let Some(scene) = o
         .scene
@@ -20,15 +20,19 @@ pub(super) fn name_suffix(o: &Options, chapter: &ChapterCli) -> String {
     {
         parts.push(scene.to_string());
     }
-    // Chapter 12: the model, and the offset only where it is not the model's own.
-    if now.model != was.model {
-        parts.push(now.model.name().to_string());
+    // The settings as the chapter's own options alone leave them (chapter 12's model has
+    // its own offset), against what the command line made of them.
+    settings_parts(&o.settings, &own.baseline(*chapter.settings), &mut parts);
+    parts.extend(own.name_parts());
+    if o.spp != chapter.frame.spp {
+        parts.push(format!("spp-{}", o.spp));
     }
-    let own_offset = match now.model == was.model {
-        true => was.offset,
-        false => now.model.offset(),
-    };
-    if now.offset != own_offset {
+    parts.iter().map(|p| format!("-{p}")).collect()
+}
+
+/// A part for each setting in which `now` differs from `was`.
+fn settings_parts(now: &TraceSettings, was: &TraceSettings, parts: &mut Vec<String>) {
+    if now.offset != was.offset {
         parts.push(format!("offset-{}", now.offset.name()));
     }
     if now.max_depth != was.max_depth {
@@ -45,13 +49,6 @@ pub(super) fn name_suffix(o: &Options, chapter: &ChapterCli) -> String {
     }
     if now.bvh != was.bvh {
         parts.push(format!("bvh-{}", now.bvh.map_or("none", |k| k.name())));
-    }
-    if now.dispersion != was.dispersion {
-        parts.push(match (now.dispersion, was.dispersion) {
-            (Dispersion::Spectral(n), Dispersion::Spectral(_)) => format!("wavelengths-{n}"),
-            (Dispersion::Spectral(n), _) => format!("spectral-{n}"),
-            (mode, _) => mode.name().to_string(),
-        });
     }
     let (a, b) = (now.sampling, was.sampling);
     if a.sampler != b.sampler {
@@ -72,28 +69,6 @@ pub(super) fn name_suffix(o: &Options, chapter: &ChapterCli) -> String {
     if a.lens.focus_distance != b.lens.focus_distance {
         parts.push(format!("focus-{}", a.lens.focus_distance));
     }
-    if let Some(t) = o.adaptive {
-        parts.push(format!(
-            "adaptive-{t}-level-{}",
-            o.max_level.unwrap_or(super::later::DEFAULT_MAX_LEVEL)
-        ));
-    }
-    if let Some(medium) = o.scene_args.medium {
-        parts.push(medium.name.to_string());
-    }
-    if let Some(count) = o.scene_args.count {
-        parts.push(format!("count-{count}"));
-    }
-    if let Some(stem) = o.scene_args.mesh.as_deref().and_then(Path::file_stem) {
-        parts.push(format!("mesh-{}", stem.to_string_lossy()));
-    }
-    if o.faithful {
-        parts.push("faithful".to_string());
-    }
-    if o.spp != chapter.frame.spp {
-        parts.push(format!("spp-{}", o.spp));
-    }
-    parts.iter().map(|p| format!("-{p}")).collect()
 }
 
 /// `dir/name-SUFFIX.png` for `dir/name.png`: where a chapter's other pictures go.

@@ -5,13 +5,14 @@ use super::*;
 fn run(args: &[&str]) -> Result<Command, String> {
     let chapter = ChapterCli {
         name: "ch02_intersection",
+        number: 2,
         title: "",
-        accepts: &[],
+        leaves_out: &[],
         scenes: &["three_spheres"],
         settings: &TraceSettings::DEFAULT,
-        frame: super::Frame::DEFAULT,
+        frame: super::Frame::VGA,
     };
-    parse(&chapter, args.iter().map(OsString::from))
+    parse(&chapter, &mut plain(), args.iter().map(OsString::from))
 }
 
 #[test]
@@ -87,12 +88,19 @@ fn ch06() -> ChapterCli<'static> {
     };
     ChapterCli {
         name: "ch06_refraction",
+        number: 6,
         title: "refraction",
-        accepts: &[Opt::MaxDepth, Opt::Fresnel],
+        // Leaves out --offset, to show that --help then leaves it out too.
+        leaves_out: &[Opt::Offset],
         scenes: &["glass", "underwater"],
         settings: &SETTINGS,
-        frame: super::Frame::DEFAULT,
+        frame: super::Frame::VGA,
     }
+}
+
+/// A chapter with nothing of its own but its trace.
+fn plain() -> crate::app::Plain {
+    crate::app::Plain(|t, r| t.trace_primary(r))
 }
 
 #[test]
@@ -100,7 +108,7 @@ fn help_shows_each_later_option_with_the_chapters_default() {
     // The defaults come from the chapter's settings, so a chapter that changes its depth
     // shows its own depth, not a global one.
     let chapter = ch06();
-    let text = help(&chapter);
+    let text = help(&chapter, &plain());
     for line in [
         "--max-depth N      deepest recursion (reflections and refractions) (default 6)",
         "--fresnel F        how glass splits reflection and refraction: exact, schlick (default exact)",
@@ -123,11 +131,59 @@ fn a_changed_fresnel_names_the_default_files() {
     // schlick` must not overwrite the exact render.
     let chapter = ch06();
     let args = ["--fresnel", "schlick"].map(std::ffi::OsString::from);
-    let Ok(Command::Run(o)) = parse(&chapter, args) else {
+    let Ok(Command::Run(o)) = parse(&chapter, &mut plain(), args) else {
         panic!("--fresnel schlick should parse");
     };
     assert_eq!(
         o.out,
         std::path::PathBuf::from("out/ch06_refraction-schlick.png")
     );
+}
+
+#[test]
+fn where_each_chapters_own_options_arrive_is_what_the_chapters_declare() {
+    // ELSEWHERE says, for the "arrives in" message, which chapter brings each chapter's own
+    // option. It must name every flag of every chapter's own table, with the first chapter
+    // that takes it (adaptive sampling arrives in chapter 10; chapter 12 takes it too), and
+    // nothing else.
+    fn flags<O: crate::app::Own>() -> Vec<&'static str> {
+        O::flags().iter().map(|f| f.flag).collect()
+    }
+    let owners: [(u32, Vec<&str>); 5] = [
+        (8, flags::<crate::scenes::acceleration::Acceleration>()),
+        (9, flags::<crate::dispersion::Dispersive>()),
+        (10, flags::<crate::adaptive::Supersampling>()),
+        (11, flags::<crate::card::Card>()),
+        (12, flags::<crate::whitted1980::Whitted1980>()),
+    ];
+    for (chapter, own) in &owners {
+        for flag in own {
+            let Some(&(_, arrives, _)) = ELSEWHERE.iter().find(|(f, _, _)| f == flag) else {
+                panic!("chapter {chapter}'s own {flag} is missing from cli::ELSEWHERE");
+            };
+            let first = owners
+                .iter()
+                .find(|(_, flags)| flags.contains(flag))
+                .map(|(n, _)| *n);
+            assert_eq!(
+                Some(arrives),
+                first,
+                "cli::ELSEWHERE says {flag} arrives in chapter {arrives}; the first chapter \
+                 whose own part takes it is {first:?}"
+            );
+        }
+    }
+    for (flag, arrives, _) in ELSEWHERE {
+        assert!(
+            owners.iter().any(|(_, flags)| flags.contains(&flag)),
+            "cli::ELSEWHERE names {flag} (chapter {arrives}), which no chapter's own part takes"
+        );
+    }
+    for later in &LATER {
+        assert!(
+            !ELSEWHERE.iter().any(|(f, _, _)| *f == later.flag),
+            "{} is both a shared option and a chapter's own",
+            later.flag
+        );
+    }
 }

@@ -22,14 +22,14 @@ const BLOCKED: tiny_skia::Color = palette::VERMILION;
 const OUTLINE: Pen = Pen::solid(palette::BLACK, 2.0);
 
 /// Draws the three parts for the probe pixel.
-pub fn draw(d: &Drawing, title: &str) -> Figure {
+pub fn draw(d: &Drawing, faithful: bool, title: &str) -> Figure {
     let mut canvas = Canvas::new();
     canvas.title(title);
     let Some(probe) = d.probes.first() else {
         return canvas.into_figure();
     };
     let log = &probe.log;
-    let rays = lens(&mut canvas, d, log);
+    let rays = lens(&mut canvas, d, faithful, log);
     if let Some(Light::Rect(light)) = d.scene.lights.first() {
         light_points(&mut canvas, light, log);
     }
@@ -40,8 +40,7 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
 
 /// The lens, from the front (u to the right, v up, in scene units from the eye), with the
 /// point each of the pixel's rays left it from; returns how many rays that is.
-fn lens(canvas: &mut Canvas, d: &Drawing, log: &RayLog) -> usize {
-    let faithful = d.faithful;
+fn lens(canvas: &mut Canvas, d: &Drawing, faithful: bool, log: &RayLog) -> usize {
     let primaries: Vec<Vec2> = (log.nodes.iter())
         .filter(|n| n.kind == RayKind::Primary)
         .map(|n| {

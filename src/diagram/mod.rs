@@ -79,8 +79,6 @@ pub struct Drawing<'a> {
     pub camera: &'a Camera,
     /// The settings the rays were traced with.
     pub settings: &'a TraceSettings,
-    /// Chapter 11's `--faithful`: the pixels were made the card's way.
-    pub faithful: bool,
     pub probes: &'a [PixelLog],
 }
 
@@ -219,36 +217,38 @@ pub const SAMPLING: Diagram = Diagram {
 /// Chapter 11: the probe pixel's lens points, its hits' light points, its first ray tree.
 pub const CARD: Diagram = Diagram {
     pixels: probe_only,
-    draw: |d| {
-        let (x, y) = d.probe();
-        let title = format!(
-            "{} — pixel ({x}, {y}): its lens points, its light points, its rays",
-            d.heading()
-        );
-        card::draw(d, &title)
-    },
+    draw: |d| card_figure(d, false),
 };
+
+/// [`CARD`], with the square lens of the card's own pixels when `faithful`.
+pub fn card_figure(d: &Drawing, faithful: bool) -> Figure {
+    let (x, y) = d.probe();
+    let title = format!(
+        "{} — pixel ({x}, {y}): its lens points, its light points, its rays",
+        d.heading()
+    );
+    card::draw(d, faithful, &title)
+}
 
 /// Chapter 12: the probe's ray tree in the plane of its row, labelled in the paper's
 /// symbols (`S`, `T`, `R`, `P`, `L_j`, `k_s`, `k_t`) under `--model paper`, with chapter
 /// 6's weights and Fresnel's `R` under `--model workbook`.
 pub const WHITTED1980: Diagram = Diagram {
     pixels: probe_only,
-    draw: |d| {
-        let (x, y) = d.probe();
-        let model = d.settings.model;
-        let (labels, how) = match model {
-            crate::whitted1980::Model::Paper => {
-                (cross_section::Labels::Paper, "in the paper's symbols")
-            }
-            crate::whitted1980::Model::Workbook => {
-                (cross_section::Labels::Weights, "with Fresnel's split")
-            }
-        };
-        let title = format!("{} — the ray tree of pixel ({x}, {y}), {how}", d.heading());
-        cross_section::draw(d, labels, true, &title)
-    },
+    draw: |d| paper_tree(d, true),
 };
+
+/// [`WHITTED1980`]'s ray tree, in the paper's symbols when `paper`, else with chapter 6's
+/// weights.
+pub fn paper_tree(d: &Drawing, paper: bool) -> Figure {
+    let (x, y) = d.probe();
+    let (labels, how) = match paper {
+        true => (cross_section::Labels::Paper, "in the paper's symbols"),
+        false => (cross_section::Labels::Weights, "with Fresnel's split"),
+    };
+    let title = format!("{} — the ray tree of pixel ({x}, {y}), {how}", d.heading());
+    cross_section::draw(d, labels, true, &title)
+}
 
 pub const RAY_TREE: Diagram = Diagram {
     pixels: probe_only,

@@ -57,13 +57,18 @@
 //! light splits into one ray per wavelength, each weighted by the RGB colour of its band
 //! ([`Band`]). From then on each of those rays keeps its wavelength: it refracts with that
 //! wavelength's index at every surface it meets, and does not split again. The ray tree grows
-//! ×3 (or ×N) at the first dispersive surface, and only there. `trace()` does the split in
-//! [`Tracer::trace_dispersed`](crate::tracer::Tracer::trace_dispersed), beside the rest of
-//! the recursion in [`crate::reflection`].
+//! ×3 (or ×N) at the first dispersive surface, and only there. Chapter 9's `trace()`
+//! ([`trace_white`], chapter 6's with that one case more) does the split in
+//! [`trace_dispersed`], in `dispersion/trace.rs`; chapter 6's own `trace()` is unchanged.
 
 use glam::Vec3;
 
 pub mod spectrum;
+mod trace;
+
+pub use trace::{
+    DEFAULT_WAVELENGTHS, Dispersive, ball, disperses, prism, trace, trace_dispersed, trace_white,
+};
 
 /// Fraunhofer's lines used to state indices and the Abbe number, in nanometres: helium's
 /// yellow d line, hydrogen's blue F and red C lines.

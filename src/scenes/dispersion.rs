@@ -3,7 +3,6 @@
 
 use glam::Vec3;
 
-use super::SceneArgs;
 use crate::camera::CameraSettings;
 use crate::dispersion::{LINE_D, Medium, SF11};
 use crate::mesh::Mesh;
@@ -117,14 +116,4 @@ pub fn sf11_prism() -> Scene {
 /// The ball of SF11 flint glass.
 pub fn sf11_ball() -> Scene {
     ball(&SF11)
-}
-
-/// Chapter 9's scenes by name, in the medium `--material` names (SF11 unless it names
-/// another).
-pub fn by_name(name: &str, args: &SceneArgs) -> Result<Scene, String> {
-    match name {
-        "prism" => Ok(prism(args.medium.unwrap_or(&SF11))),
-        "ball" => Ok(ball(args.medium.unwrap_or(&SF11))),
-        _ => Err(format!("chapter 9 has no scene \"{name}\"")),
-    }
 }

@@ -7,6 +7,7 @@ use crate::camera::CameraSettings;
 use crate::intersection::Shape;
 use crate::scene::{Material, Scene};
 
+pub mod acceleration;
 pub mod card;
 pub mod dispersion;
 pub mod sampling;
@@ -325,63 +326,4 @@ pub fn mesh_scene(mesh: &crate::mesh::Mesh) -> Scene {
     scene
         .with_light(Vec3::new(-4.0, 7.0, 6.0), Vec3::splat(0.9))
         .with_light(Vec3::new(5.0, 5.0, 2.0), Vec3::splat(0.35))
-}
-
-/// What chapter 8's scenes are built from besides their name (`--count`, `--mesh`).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct SceneArgs {
-    /// `--count N`: spheres in the spheres scene; `None` for the chapter's default.
-    pub count: Option<u32>,
-    /// `--mesh FILE.obj`: the mesh scene's object.
-    pub mesh: Option<std::path::PathBuf>,
-    /// Chapter 9's `--material NAME`: what the prism or the ball is made of.
-    pub medium: Option<&'static crate::dispersion::Medium>,
-}
-
-/// Chapter 8's scenes by name, built with the command line's `--count` and `--mesh`.
-pub fn acceleration(name: &str, args: &SceneArgs) -> Result<Scene, String> {
-    use crate::mesh::Mesh;
-    // An option the scene does not use is refused, not ignored.
-    if name != "spheres" && args.count.is_some() {
-        return Err(format!(
-            "--count is used by the spheres scene only, not by {name}"
-        ));
-    }
-    if name != "mesh" && args.mesh.is_some() {
-        return Err(format!(
-            "--mesh is used by the mesh scene only, not by {name}"
-        ));
-    }
-    match name {
-        "spheres" => Ok(spheres(args.count.unwrap_or(SPHERES))),
-        "mesh" => match &args.mesh {
-            None => Ok(glass_mesh()),
-            Some(path) => {
-                let scene = mesh_scene(&fitted(Mesh::read_obj(path)?).with_smooth_normals());
-                // A triangle fitting made unusable is the file's fault too: say which.
-                match scene.check() {
-                    Ok(()) => Ok(scene),
-                    Err(e) => Err(format!("--mesh {}: {e}", path.display())),
-                }
-            }
-        },
-        _ => Ok(glass()),
-    }
-}
-
-/// A mesh moved and scaled to fill the unit ball standing on the floor at the origin.
-fn fitted(mesh: crate::mesh::Mesh) -> crate::mesh::Mesh {
-    let (lo, hi) = mesh.positions().iter().fold(
-        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
-        |(lo, hi), &p| (lo.min(p), hi.max(p)),
-    );
-    let center = 0.5 * (lo + hi);
-    let radius = mesh
-        .positions()
-        .iter()
-        .map(|p| (*p - center).length())
-        .fold(0.0, f32::max);
-    let scale = if radius > 0.0 { 1.0 / radius } else { 1.0 };
-    let moved = mesh.transformed(1.0, -center);
-    moved.transformed(scale, Vec3::new(0.0, 1.0, 0.0))
 }

@@ -12,14 +12,15 @@
 //! would take about 25 s a render).
 
 use whitted::bvh::BvhKind;
+use whitted::render::Trace;
 use whitted::scenes;
-use whitted::tracer::{TraceFn, TraceSettings};
+use whitted::tracer::TraceSettings;
 use whitted_tools::measure::plot::{COLORS, Plot, Series, draw};
 use whitted_tools::measure::{measure, median};
 
 const SIZE: (u32, u32, u32) = (160, 120, 1);
 const ROUNDS: usize = 5;
-const TRACE: TraceFn = |t, ray| t.trace_primary(ray);
+const TRACE: Trace<'static> = &|t, ray| t.trace_primary(ray);
 const COUNTS: [u32; 9] = [10, 30, 100, 300, 1_000, 3_000, 10_000, 100_000, 1_000_000];
 
 fn main() {

@@ -11,14 +11,16 @@
 use whitted::bvh::BvhKind;
 use whitted::card;
 use whitted::metrics::image_error;
-use whitted::render::{PixelFn, RenderOptions};
+use whitted::render::{PixelRule, RenderOptions};
+
+type OwnPixels = &'static dyn PixelRule;
 use whitted::sampling::Sampler;
 use whitted::scenes::card::card;
 use whitted_tools::measure::{Sample, measure_render};
 
 fn render(
     side: u32,
-    own: Option<PixelFn>,
+    own: Option<OwnPixels>,
     (sampler, seed): (Sampler, u64),
     spp: u32,
     threads: usize,
@@ -28,13 +30,20 @@ fn render(
     let options = RenderOptions {
         spp,
         threads,
-        own_pixel: own,
+        pixels: own,
         ..RenderOptions::default()
     };
     let mut settings = card::settings();
     settings.sampling.sampler = sampler;
     settings.sampling.seed = seed;
-    measure_render(card::trace, &scene, &settings, (side, side), runs, &options)
+    measure_render(
+        &card::trace,
+        &scene,
+        &settings,
+        (side, side),
+        runs,
+        &options,
+    )
 }
 
 fn main() {
@@ -51,7 +60,7 @@ fn main() {
         },
     };
     let runs = if side <= 128 { 3 } else { 1 };
-    let faithful: Option<PixelFn> = Some(card::faithful_pixel);
+    let faithful: Option<OwnPixels> = Some(&card::Faithful);
     // The references draw other numbers (seed 1) than the renders (seed 0): a reference
     // that shared a render's first samples would agree with it more than chance allows.
     let reference = render(side, None, (Sampler::Sobol, 1), 1024, 0, 1).image;

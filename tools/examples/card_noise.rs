@@ -11,7 +11,9 @@ use whitted::bvh::BvhKind;
 use whitted::card;
 use whitted::metrics::image_error;
 use whitted::random::CRand;
-use whitted::render::{PixelFn, RenderOptions};
+use whitted::render::{PixelRule, RenderOptions};
+
+type OwnPixels = &'static dyn PixelRule;
 use whitted::sampling::{SampleIndex, Sampler, Sampling};
 use whitted::scenes::card::card;
 use whitted::tracer::TraceSettings;
@@ -29,7 +31,13 @@ fn settings(sampler: Sampler, bvh: Option<BvhKind>) -> TraceSettings {
 
 /// The card at `spp` rays per pixel on `threads` threads (0: one per core), `runs` times,
 /// its pixels made the card's way when `own` says: the image, rays per pixel, median time.
-fn render(s: TraceSettings, own: Option<PixelFn>, spp: u32, threads: usize, runs: usize) -> Sample {
+fn render(
+    s: TraceSettings,
+    own: Option<OwnPixels>,
+    spp: u32,
+    threads: usize,
+    runs: usize,
+) -> Sample {
     let scene = match s.bvh {
         Some(kind) => card().with_bvh(kind),
         None => card(),
@@ -37,15 +45,15 @@ fn render(s: TraceSettings, own: Option<PixelFn>, spp: u32, threads: usize, runs
     let options = RenderOptions {
         spp,
         threads,
-        own_pixel: own,
+        pixels: own,
         ..RenderOptions::default()
     };
-    measure_render(card::trace, &scene, &s, (SIDE, SIDE), runs, &options)
+    measure_render(&card::trace, &scene, &s, (SIDE, SIDE), runs, &options)
 }
 
 fn main() {
     let chapter = settings(Sampler::Sobol, Some(BvhKind::Sah));
-    let faithful: Option<PixelFn> = Some(card::faithful_pixel);
+    let faithful: Option<OwnPixels> = Some(&card::Faithful);
     // The references draw other numbers (seed 1) than the rows (seed 0): a reference that
     // shared a row's first samples would agree with it more than chance allows.
     let seeded = TraceSettings {
@@ -59,7 +67,7 @@ fn main() {
     let faithful_reference = render(seeded, faithful, 1024, 0, 1).image;
     println!("| made | rays per pixel | ms (1 thread) | RMSE | max |");
     println!("|---|---:|---:|---:|---:|");
-    let rows: [(&str, TraceSettings, Option<PixelFn>, &_); 6] = [
+    let rows: [(&str, TraceSettings, Option<OwnPixels>, &_); 6] = [
         (
             "the chapter's: Sobol, a SAH tree",
             chapter,

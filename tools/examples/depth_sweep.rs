@@ -11,9 +11,10 @@
 
 use whitted::metrics::image_error;
 use whitted::refraction::Fresnel;
+use whitted::render::Trace;
 use whitted::scene::Scene;
 use whitted::scenes;
-use whitted::tracer::{TraceFn, TraceSettings};
+use whitted::tracer::TraceSettings;
 use whitted_tools::measure::{Sample, measure, median};
 
 const WIDTH: u32 = 640;
@@ -23,7 +24,7 @@ const ROUNDS: usize = 7;
 /// Chapter 6's depth, where Schlick is compared with the exact formula.
 const CH06_DEPTH: u32 = 6;
 /// Chapters 5 and 6's `trace()`.
-const TRACE: TraceFn = |t, ray| t.trace_primary(ray);
+const TRACE: Trace<'static> = &|t, ray| t.trace_primary(ray);
 
 /// One render at 640×480, one ray per pixel, on one thread.
 fn render(scene: &Scene, settings: &TraceSettings) -> Sample {

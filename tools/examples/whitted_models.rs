@@ -19,24 +19,33 @@ use whitted_tools::measure::{Sample, measure, measure_with};
 
 const SIZE: (u32, u32) = (640, 480);
 
-fn settings(model: Model, bound: bool) -> TraceSettings {
-    TraceSettings {
-        model,
+/// The settings the chapter runs `model` with: the paper's fixed `t_min` unless `bound`.
+fn settings(model: Model, bound: bool) -> (Model, TraceSettings) {
+    let s = TraceSettings {
         offset: if bound {
             Model::Workbook.offset()
         } else {
             Model::Paper.offset()
         },
         ..whitted1980::settings()
+    };
+    (model, s)
+}
+
+/// The chapter's `trace()` under `model`.
+fn trace(model: Model) -> whitted::render::Trace<'static> {
+    match model {
+        Model::Paper => &whitted1980::trace_paper,
+        Model::Workbook => &|t, r| t.trace_primary(r),
     }
 }
 
-fn render(s: TraceSettings) -> Sample {
+fn render((model, s): (Model, TraceSettings)) -> Sample {
     let scene = match s.bvh {
         Some(kind) => whitted1980().with_bvh(kind),
         None => whitted1980(),
     };
-    measure(whitted1980::trace, &scene, &s, (SIZE.0, SIZE.1, 1), 5)
+    measure(trace(model), &scene, &s, (SIZE.0, SIZE.1, 1), 5)
 }
 
 /// The largest channel difference of each pixel, in 8-bit levels.
@@ -120,10 +129,13 @@ fn main() {
     // Whitted's bounding volumes, the workbook's way: `--bvh sah`. Over three objects no tree
     // is built (up to 16 bounded objects are tested one by one, which is faster there), so
     // this measures only the cost of asking: the node count says so.
-    let tree = render(TraceSettings {
-        bvh: Some(BvhKind::Sah),
-        ..settings(Model::Paper, false)
-    });
+    let tree = render((
+        Model::Paper,
+        TraceSettings {
+            bvh: Some(BvhKind::Sah),
+            ..settings(Model::Paper, false).1
+        },
+    ));
     let nodes = whitted1980()
         .with_bvh(BvhKind::Sah)
         .tree()
@@ -140,9 +152,9 @@ fn main() {
     // Whitted's adaptive supersampling against evenly spread rays, at 320×240 against a
     // 64-ray reference (the paper's model).
     let scene = whitted1980();
-    let s = settings(Model::Paper, false);
+    let (model, s) = settings(Model::Paper, false);
     let small =
-        |spp, adaptive| measure_with(whitted1980::trace, &scene, &s, (320, 240, spp), 1, adaptive);
+        |spp, adaptive| measure_with(trace(model), &scene, &s, (320, 240, spp), 1, adaptive);
     let reference = small(64, None);
     println!();
     println!("| 320×240 | rays per pixel | RMSE against 64 rays per pixel |");

@@ -5,11 +5,12 @@ use std::fmt::Write as _;
 
 use tiny_skia::Pixmap;
 
-use super::rows::{RECURSIVE, Row, Size, err, plot_rows, sample, table};
+use super::rows::{Row, Size, err, plot_rows, sample, table};
 use super::sections::figure;
 use whitted::dispersion::{Dispersion, SF11};
+use whitted::ray::Ray;
 use whitted::scenes::dispersion::prism;
-use whitted::tracer::TraceSettings;
+use whitted::tracer::{TraceSettings, Tracer};
 
 /// Chapter 9: the prism with dispersion off, rgb, and spectral with 4 to 32 wavelengths,
 /// against 64 wavelengths. Returns rgb's RMSE and the fewest wavelengths that beat it.
@@ -32,15 +33,16 @@ pub(super) fn dispersion(
          the last rows and 0 is partly its.\n"
     );
     let scene = prism(&SF11);
-    let at = |mode| TraceSettings {
+    let settings = TraceSettings {
         max_depth: 4,
-        dispersion: mode,
         ..TraceSettings::DEFAULT
     };
+    let at =
+        |mode: Dispersion| move |t: &mut Tracer, r: &Ray| whitted::dispersion::trace(t, mode, r);
     let reference = sample(
-        RECURSIVE,
-        &scene,
         &at(Dispersion::Spectral(reference_n)),
+        &scene,
+        &settings,
         1,
         Size { runs: 1, ..size },
     );
@@ -53,7 +55,7 @@ pub(super) fn dispersion(
     );
     let mut rows = Vec::new();
     for (rule, mode) in modes {
-        let sample = sample(RECURSIVE, &scene, &at(mode), 1, size);
+        let sample = sample(&at(mode), &scene, &settings, 1, size);
         let error = err(&sample, &reference);
         let setting = match mode {
             Dispersion::Spectral(n) => format!("{n} wavelengths"),

@@ -14,9 +14,10 @@ use std::time::Instant;
 
 use whitted::camera::Camera;
 use whitted::output::{Rgb8, to_srgb8};
+use whitted::render::Trace;
 use whitted::render::{RenderOptions, compute_image};
 use whitted::scene::Scene;
-use whitted::tracer::{TraceFn, TraceSettings, Tracer};
+use whitted::tracer::{TraceSettings, Tracer};
 
 /// One measured render: its median time, what it cost, and its image.
 pub struct Sample {
@@ -35,7 +36,7 @@ pub struct Sample {
 /// Renders `scene` at `width × height` with `spp` rays per pixel and the chapter's `trace`
 /// on one thread, `runs` times (at least once); keeps the median time and the last image.
 pub fn measure(
-    trace: TraceFn,
+    trace: Trace,
     scene: &Scene,
     settings: &TraceSettings,
     size: (u32, u32, u32),
@@ -47,7 +48,7 @@ pub fn measure(
 /// [`measure`], with chapter 10's adaptive supersampling in place of `spp` when `adaptive`
 /// says.
 pub fn measure_with(
-    trace: TraceFn,
+    trace: Trace,
     scene: &Scene,
     settings: &TraceSettings,
     (width, height, spp): (u32, u32, u32),
@@ -57,7 +58,9 @@ pub fn measure_with(
     let options = RenderOptions {
         spp,
         threads: 1,
-        adaptive,
+        pixels: adaptive
+            .as_ref()
+            .map(|a| a as &dyn whitted::render::PixelRule),
         ..RenderOptions::default()
     };
     measure_render(trace, scene, settings, (width, height), runs, &options)
@@ -66,7 +69,7 @@ pub fn measure_with(
 /// [`measure`] with the render's options as given (threads, adaptive or a pixel made its
 /// own way, chapter 11's `--faithful`).
 pub fn measure_render(
-    trace: TraceFn,
+    trace: Trace,
     scene: &Scene,
     settings: &TraceSettings,
     (width, height): (u32, u32),

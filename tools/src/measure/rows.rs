@@ -8,14 +8,15 @@ use tiny_skia::Pixmap;
 use super::plot::{COLORS, Plot, Series, draw, pareto_front};
 use super::{Sample, measure};
 use whitted::metrics::{ImageError, image_error};
+use whitted::render::Trace;
 use whitted::scene::Scene;
-use whitted::tracer::{TraceFn, TraceSettings};
+use whitted::tracer::TraceSettings;
 
 /// The `trace()`s the report renders with: chapter 2's first hit, chapters 3–4's local
 /// shading, and the recursive `trace` of chapters 5–7.
-pub(super) const FIRST_HIT: TraceFn = |t, ray| t.trace_first_hit(ray);
-pub(super) const LOCAL: TraceFn = |t, ray| t.trace_local(ray);
-pub(super) const RECURSIVE: TraceFn = |t, ray| t.trace_primary(ray);
+pub(super) const FIRST_HIT: Trace<'static> = &|t, ray| t.trace_first_hit(ray);
+pub(super) const LOCAL: Trace<'static> = &|t, ray| t.trace_local(ray);
+pub(super) const RECURSIVE: Trace<'static> = &|t, ray| t.trace_primary(ray);
 
 /// How big a report to make.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -46,7 +47,7 @@ impl Size {
 
 /// Renders at the report's size: median of `size.runs` runs.
 pub(super) fn sample(
-    trace: TraceFn,
+    trace: Trace,
     scene: &Scene,
     settings: &TraceSettings,
     spp: u32,

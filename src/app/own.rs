@@ -1,0 +1,127 @@
+//! What a chapter brings of its own: the one interface between a chapter and the shared
+//! runner.
+//!
+//! The runner does what every chapter does (read the shared command line, build the scene,
+//! render, write the image and the diagram, report). A chapter declares its name, scenes,
+//! settings and diagram in a [`Chapter`](super::Chapter), and everything else of its own
+//! through one value of a type that implements [`Own`]: its `trace()`, its own options,
+//! how its pixels are made when not as the mean of their rays, its extra pictures, its own
+//! way of drawing the diagram. Every method has a default that adds nothing, so a chapter
+//! whose only own part is its `trace()` uses [`Plain`].
+
+use glam::Vec3;
+
+use crate::cli::Options;
+use crate::diagram::{Diagram, Drawing, Figure};
+use crate::ray::Ray;
+use crate::render::{PixelRule, PixelStats};
+use crate::scene::Scene;
+use crate::tracer::{TraceSettings, Tracer};
+
+/// What a chapter brings of its own. `Clone` and `Sync`: the chapter's value is copied
+/// once for the run, read its options into, and shared by the rendering threads.
+pub trait Own: Clone + Sync + Sized + 'static {
+    /// The chapter's `trace()` for a primary ray.
+    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3;
+
+    /// The chapter's own command-line options, in the order `--help` lists them (after the
+    /// shared ones).
+    fn flags() -> &'static [OwnFlag<Self>] {
+        &[]
+    }
+
+    /// The checks that need every option read, the chapter's own and the shared ones; the
+    /// chapter may change the run's settings here (chapter 12's model starts its spawned
+    /// rays its own way). `scene` is the scene's name; `given` says whether a flag was on
+    /// the command line. A refusal is one line.
+    fn finish(
+        &mut self,
+        run: &mut Options,
+        scene: &str,
+        given: &dyn Fn(&str) -> bool,
+    ) -> Result<(), String> {
+        let _ = (run, scene, given);
+        Ok(())
+    }
+
+    /// The settings the chapter runs with under its own options and none of the shared
+    /// ones: what the default file names compare the run's settings with.
+    fn baseline(&self, settings: TraceSettings) -> TraceSettings {
+        settings
+    }
+
+    /// What the default file names carry of the chapter's own options (`count-100`),
+    /// after the shared settings' parts.
+    fn name_parts(&self) -> Vec<String> {
+        Vec::new()
+    }
+
+    /// How the chapter's pixels are made, when not as the mean of `spp` rays.
+    fn pixels(&self) -> Option<&dyn PixelRule> {
+        None
+    }
+
+    /// Heat maps the chapter writes beside its image.
+    fn heat_maps(&self) -> &'static [HeatMap] {
+        &[]
+    }
+
+    /// Members the chapter adds to the `--json` summary, each as `,"name":value` (chapter
+    /// 9's dispersion mode, chapter 12's model).
+    fn json(&self) -> String {
+        String::new()
+    }
+
+    /// The diagram, drawn by `diagram` unless the chapter draws it its own way.
+    fn draw(&self, d: &Drawing, diagram: &Diagram) -> Figure {
+        (diagram.draw)(d)
+    }
+}
+
+/// One of a chapter's own options: the flag, its value's placeholder (empty for a flag
+/// that takes none), one line for `--help`, its default as `--help` shows it, and what it
+/// sets in the chapter's value.
+pub struct OwnFlag<O> {
+    pub flag: &'static str,
+    pub value: &'static str,
+    pub help: &'static str,
+    pub default: fn(&O) -> String,
+    /// Reads the value (`""` for a flag that takes none) into the chapter's value.
+    pub set: fn(&mut O, &str) -> Result<(), String>,
+}
+
+/// How a chapter makes one of its scenes: a fixed scene, or one built from the chapter's
+/// own options (chapter 8's `--count`, chapter 9's `--material`), which may refuse them.
+pub enum SceneFn<O> {
+    Fixed(fn() -> Scene),
+    FromOptions(fn(&O) -> Result<Scene, String>),
+}
+
+impl<O> SceneFn<O> {
+    pub fn make(&self, own: &O) -> Result<Scene, String> {
+        match self {
+            SceneFn::Fixed(make) => Ok(make()),
+            SceneFn::FromOptions(make) => make(own),
+        }
+    }
+}
+
+/// A heat map of one per-pixel figure: the file name's suffix, the figure, the title and
+/// the unit.
+pub struct HeatMap {
+    pub suffix: &'static str,
+    pub field: fn(&PixelStats) -> u32,
+    pub title: &'static str,
+    pub unit: &'static str,
+}
+
+/// A chapter whose only own part is its `trace()`.
+#[derive(Clone, Copy)]
+pub struct Plain(pub fn(&mut Tracer, &Ray) -> Vec3);
+
+impl Own for Plain {
+    #[inline]
+    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
+        (self.0)(tracer, ray)
+    }
+}
