@@ -15,8 +15,9 @@ use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Plain> {
+    Chapter {
         name: "ch01_rays",
         number: 1,
         title: "the camera and its primary rays",
@@ -31,6 +32,9 @@ fn main() -> ExitCode {
         diagram: diagram::CAMERA_FAN,
         // trace(): there is nothing to hit yet; a pixel's colour is its ray's direction.
         own: Plain(|tracer, ray| tracer.trace_direction(ray)),
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

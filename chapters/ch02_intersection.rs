@@ -16,8 +16,9 @@ use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Plain> {
+    Chapter {
         name: "ch02_intersection",
         number: 2,
         title: "ray–sphere and ray–plane intersection, the closest hit",
@@ -33,6 +34,9 @@ fn main() -> ExitCode {
         diagram: diagram::ROW_HITS,
         // trace(): the first hit of each primary ray: which object, and how it faces the eye.
         own: Plain(|tracer, ray| tracer.trace_first_hit(ray)),
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

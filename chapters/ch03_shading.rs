@@ -16,8 +16,9 @@ use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Plain> {
+    Chapter {
         name: "ch03_shading",
         number: 3,
         title: "direct illumination: ambient + Phong diffuse and specular, two lights",
@@ -36,6 +37,9 @@ fn main() -> ExitCode {
         diagram: diagram::VECTORS,
         // trace(): the first hit, lit by every light in front of it.
         own: Plain(|tracer, ray| tracer.trace_local(ray)),
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

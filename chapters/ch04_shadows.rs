@@ -16,8 +16,9 @@ use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Plain> {
+    Chapter {
         name: "ch04_shadows",
         number: 4,
         title: "shadows: in_shadow with t_max, and where shadow rays start",
@@ -34,6 +35,9 @@ fn main() -> ExitCode {
         diagram: diagram::SHADOW_RAYS,
         // trace(): chapter 3's, with a shadow ray to each light in front of the surface.
         own: Plain(|tracer, ray| tracer.trace_local(ray)),
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

@@ -16,8 +16,9 @@ use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Plain> {
+    Chapter {
         name: "ch05_reflection",
         number: 5,
         title: "recursive trace with reflected rays, to a fixed depth",
@@ -36,6 +37,9 @@ fn main() -> ExitCode {
         diagram: diagram::REFLECTION_PATH,
         // trace(): the recursive trace, following the reflected ray from every hit.
         own: Plain(|tracer, ray| tracer.trace_primary(ray)),
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

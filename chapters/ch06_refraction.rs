@@ -16,8 +16,9 @@ use whitted::diagram;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Plain> {
+    Chapter {
         name: "ch06_refraction",
         number: 6,
         title: "refraction: Snell's law, total internal reflection, Fresnel",
@@ -40,6 +41,9 @@ fn main() -> ExitCode {
         diagram: diagram::REFRACTION_BUNDLE,
         // trace(): the same recursive trace; at glass it adds the refracted ray.
         own: Plain(|tracer, ray| tracer.trace_primary(ray)),
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

@@ -18,8 +18,9 @@ use whitted::reflection::Termination;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Termination> {
+    Chapter {
         name: "ch07_termination",
         number: 7,
         title: "termination: fixed depth, material stopping, and the weight rule",
@@ -44,6 +45,9 @@ fn main() -> ExitCode {
         // trace(): the recursive trace, stopped by depth, material and weight; beside the
         // image, heat maps of the depth reached and the rays traced per pixel.
         own: Termination,
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

@@ -19,8 +19,9 @@ use whitted::diagram;
 use whitted::scenes::{self, acceleration::Acceleration};
 use whitted::tracer::TraceSettings;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Acceleration> {
+    Chapter {
         name: "ch08_acceleration",
         number: 8,
         title: "a spatial data structure: boxes, a BVH, triangle meshes",
@@ -46,6 +47,9 @@ fn main() -> ExitCode {
         // trace(): chapter 6's, unchanged; only the search for the closest hit is new. Its
         // own options: --count and --mesh.
         own: Acceleration::DEFAULT,
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

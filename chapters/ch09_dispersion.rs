@@ -18,8 +18,9 @@ use whitted::diagram;
 use whitted::dispersion::{self, Dispersion, Dispersive};
 use whitted::tracer::TraceSettings;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Dispersive> {
+    Chapter {
         name: "ch09_dispersion",
         number: 9,
         title: "dispersion: an index of refraction for each wavelength",
@@ -42,6 +43,9 @@ fn main() -> ExitCode {
         // trace(): chapter 6's, except that at the first surface whose index depends on the
         // wavelength, white light splits into 16 rays of one wavelength each.
         own: Dispersive::new(Dispersion::Spectral(16)),
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

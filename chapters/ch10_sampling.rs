@@ -21,8 +21,9 @@ use whitted::sampling::{Filter, Lens, Sampler, Sampling};
 use whitted::scenes::sampling::{FOCUS_DISTANCE, garden};
 use whitted::tracer::TraceSettings;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Supersampling> {
+    Chapter {
         name: "ch10_sampling",
         number: 10,
         title: "sampling: where a pixel's rays go, soft shadows, a lens",
@@ -51,6 +52,9 @@ fn main() -> ExitCode {
         // trace(): chapter 6's, whose direct illumination now samples area lights; its own
         // option: Whitted's adaptive supersampling (--adaptive, --max-level).
         own: Supersampling::OFF,
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

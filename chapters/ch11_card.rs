@@ -19,8 +19,9 @@ use whitted::cli::{Frame, Opt};
 use whitted::diagram;
 use whitted::scenes::card::card;
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Card> {
+    Chapter {
         name: "ch11_card",
         number: 11,
         title: "the business card: Kensler's ray tracer from the workbook's parts",
@@ -46,6 +47,9 @@ fn main() -> ExitCode {
         diagram: diagram::CARD,
         // trace(): the card's; its own option: --faithful, the card's own pixels.
         own: Card { faithful: false },
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

@@ -18,8 +18,9 @@ use whitted::diagram;
 use whitted::scenes::whitted1980::whitted1980;
 use whitted::whitted1980::{self, Whitted1980};
 
-fn main() -> ExitCode {
-    let chapter = Chapter {
+/// The chapter, as its binary runs it and the tests read it.
+pub fn chapter() -> Chapter<Whitted1980> {
+    Chapter {
         name: "ch12_whitted1980",
         number: 12,
         title: "Whitted 1980: the paper's illumination model beside the workbook's",
@@ -40,6 +41,9 @@ fn main() -> ExitCode {
         // trace(): the paper's model, or with --model workbook chapter 6's; and Whitted's
         // adaptive supersampling (--adaptive, --max-level).
         own: Whitted1980::PAPER,
-    };
-    chapter.run()
+    }
+}
+
+fn main() -> ExitCode {
+    chapter().run()
 }

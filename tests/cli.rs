@@ -7,6 +7,46 @@ mod common;
 use std::path::Path;
 
 use common::{run_chapter, run_into, scratch_dir};
+use whitted::app::{Chapter, Own};
+
+// The chapters' programs, read as library data: each `chapter()` is what its binary runs,
+// so the tests can ask a chapter how it reads a command line without starting a process.
+#[allow(dead_code)]
+#[path = "../chapters/ch01_rays.rs"]
+mod ch01;
+#[allow(dead_code)]
+#[path = "../chapters/ch02_intersection.rs"]
+mod ch02;
+#[allow(dead_code)]
+#[path = "../chapters/ch03_shading.rs"]
+mod ch03;
+#[allow(dead_code)]
+#[path = "../chapters/ch04_shadows.rs"]
+mod ch04;
+#[allow(dead_code)]
+#[path = "../chapters/ch05_reflection.rs"]
+mod ch05;
+#[allow(dead_code)]
+#[path = "../chapters/ch06_refraction.rs"]
+mod ch06;
+#[allow(dead_code)]
+#[path = "../chapters/ch07_termination.rs"]
+mod ch07;
+#[allow(dead_code)]
+#[path = "../chapters/ch08_acceleration.rs"]
+mod ch08;
+#[allow(dead_code)]
+#[path = "../chapters/ch09_dispersion.rs"]
+mod ch09;
+#[allow(dead_code)]
+#[path = "../chapters/ch10_sampling.rs"]
+mod ch10;
+#[allow(dead_code)]
+#[path = "../chapters/ch11_card.rs"]
+mod ch11;
+#[allow(dead_code)]
+#[path = "../chapters/ch12_whitted1980.rs"]
+mod ch12;
 
 const CHAPTERS: [&str; 12] = [
     env!("CARGO_BIN_EXE_ch01_rays"),
@@ -100,79 +140,90 @@ fn bad_arguments_get_one_line_exit_2_and_no_file() {
     }
 }
 
+/// Every later option, the chapter it arrives in and the last chapter that takes it.
+const LATER_OPTIONS: [(&[&str], usize, usize); 18] = [
+    (&["--offset", "bound"], 4, 12),
+    (&["--max-depth", "3"], 5, 12),
+    (&["--fresnel", "exact"], 6, 10),
+    (&["--min-weight", "0.01"], 7, 12),
+    (&["--material-stop", "off"], 7, 10),
+    (&["--bvh", "midpoint"], 8, 12),
+    (&["--count", "5"], 8, 8),
+    (&["--dispersion", "rgb"], 9, 9),
+    (&["--wavelengths", "4"], 9, 9),
+    (&["--material", "bk7"], 9, 9),
+    (&["--sampler", "jitter"], 10, 11),
+    (&["--seed", "3"], 10, 11),
+    (&["--light-samples", "2"], 10, 10),
+    (&["--aperture", "0.1"], 10, 11),
+    (&["--focus-distance", "4"], 10, 11),
+    (&["--filter", "tent"], 10, 10),
+    (&["--faithful"], 11, 11),
+    (&["--model", "workbook"], 12, 12),
+];
+
+/// `chapter` (number `n`) takes each later option from the chapter it arrives in to the
+/// last that uses it, refuses it elsewhere with a line saying where it arrives, and takes
+/// `--scene underwater` in chapter 6 only.
+fn check_later_options<O: Own>(n: usize, chapter: Chapter<O>) {
+    let parse = |args: &[&str]| chapter.parse(args.iter().map(std::ffi::OsString::from));
+    for (args, arrives, until) in LATER_OPTIONS {
+        match parse(args) {
+            Ok(_) if (arrives..=until).contains(&n) => {}
+            Err(reason) if (arrives..=until).contains(&n) => {
+                panic!("ch{n:02} should accept {args:?}: {reason}")
+            }
+            Ok(_) => panic!("ch{n:02} should refuse {args:?}: it is not used there"),
+            Err(reason) => assert!(
+                reason.contains("is not used by") && !reason.contains('\n'),
+                "ch{n:02} refuses {args:?} with {reason:?}: it should say where it arrives"
+            ),
+        }
+    }
+    let underwater = parse(&["--scene", "underwater"]);
+    assert_eq!(underwater.is_ok(), n == 6, "ch{n:02} --scene underwater");
+}
+
 #[test]
 fn an_option_a_chapter_does_not_use_is_rejected_not_ignored() {
     // --offset arrives in chapter 4, --max-depth in 5, --fresnel in 6, --min-weight in 7,
     // --bvh and --count in 8, --dispersion, --wavelengths and --material in 9, the sampling
-    // options in 10, --faithful in 11, --model in 12; before that each is an error naming where it
-    // arrives. --count belongs to chapter 8's field of spheres only, the dispersion options
-    // to chapter 9's glass, and chapter 11's card has no glass, no area light to sample
-    // many times and no filter; chapters refuse what they leave out, saying so. --scene only where a chapter has
-    // more than one scene (chapter 6).
+    // options in 10, --faithful in 11, --model in 12; before that each is an error naming
+    // where it arrives. --count belongs to chapter 8's field of spheres only, the
+    // dispersion options to chapter 9's glass, and chapter 11's card has no glass, no area
+    // light to sample many times and no filter; chapters refuse what they leave out,
+    // saying so. --scene only where a chapter has more than one scene (chapter 6). Each
+    // chapter's own declaration (its `chapter()`) is asked in-process; one refusal per
+    // chapter is run end to end: exit status 2, one line, no file.
+    check_later_options(1, ch01::chapter());
+    check_later_options(2, ch02::chapter());
+    check_later_options(3, ch03::chapter());
+    check_later_options(4, ch04::chapter());
+    check_later_options(5, ch05::chapter());
+    check_later_options(6, ch06::chapter());
+    check_later_options(7, ch07::chapter());
+    check_later_options(8, ch08::chapter());
+    check_later_options(9, ch09::chapter());
+    check_later_options(10, ch10::chapter());
+    check_later_options(11, ch11::chapter());
+    check_later_options(12, ch12::chapter());
     for (k, exe) in CHAPTERS.iter().enumerate() {
-        let chapter = k + 1;
-        for (args, arrives, until) in [
-            (&["--offset", "bound"][..], 4, 12),
-            (&["--max-depth", "3"], 5, 12),
-            (&["--fresnel", "exact"], 6, 10),
-            (&["--min-weight", "0.01"], 7, 12),
-            (&["--material-stop", "off"], 7, 10),
-            (&["--bvh", "midpoint"], 8, 12),
-            (&["--count", "5"], 8, 8),
-            (&["--dispersion", "rgb"], 9, 9),
-            (&["--wavelengths", "4"], 9, 9),
-            (&["--material", "bk7"], 9, 9),
-            (&["--sampler", "jitter"], 10, 11),
-            (&["--seed", "3"], 10, 11),
-            (&["--light-samples", "2"], 10, 10),
-            (&["--aperture", "0.1"], 10, 11),
-            (&["--focus-distance", "4"], 10, 11),
-            (&["--filter", "tent"], 10, 10),
-            (&["--faithful"], 11, 11),
-            (&["--model", "workbook"], 12, 12),
-        ] {
-            let dir = scratch_dir("unused_option");
-            let (code, _, stderr) = run_in(
-                exe,
-                &dir,
-                &[&["--width", "8", "--height", "6", "--quiet"][..], args].concat(),
-            );
-            if (arrives..=until).contains(&chapter) {
-                assert_eq!(
-                    code,
-                    Some(0),
-                    "ch{chapter:02} should accept {args:?}: {stderr}"
-                );
-            } else {
-                assert_eq!(code, Some(2), "ch{chapter:02} should reject {args:?}");
-                assert!(
-                    stderr.contains("is not used by") && stderr.lines().count() == 1,
-                    "{stderr}"
-                );
-                assert!(
-                    files_in(&dir).is_empty(),
-                    "a rejected option must leave no file behind"
-                );
-            }
-        }
+        // An option the chapter does not take: the next chapter's, or chapter 11's for 12.
+        let refused = if k == 11 {
+            &["--faithful"][..]
+        } else {
+            &["--model", "paper"]
+        };
         let dir = scratch_dir("unused_option");
-        let (code, _, _) = run_in(
-            exe,
-            &dir,
-            &[
-                "--width",
-                "8",
-                "--height",
-                "6",
-                "--quiet",
-                "--scene",
-                "underwater",
-            ],
+        let (code, _, stderr) = run_in(exe, &dir, &[&["--quiet"][..], refused].concat());
+        assert_eq!(code, Some(2), "ch{:02} should reject {refused:?}", k + 1);
+        assert!(
+            stderr.contains("is not used by") && stderr.lines().count() == 1,
+            "{stderr}"
         );
-        assert_eq!(
-            code,
-            Some(if chapter == 6 { 0 } else { 2 }),
-            "ch{chapter:02} --scene underwater"
+        assert!(
+            files_in(&dir).is_empty(),
+            "a rejected option must leave no file behind"
         );
     }
 }
@@ -394,38 +445,65 @@ fn the_summary_line_names_size_rays_and_speed() {
     );
 }
 
-#[test]
-fn output_bytes_do_not_depend_on_the_number_of_threads() {
-    for exe in CHAPTERS {
-        let mut images = Vec::new();
-        for threads in ["1", "2", "3", "0"] {
-            let dir = scratch_dir(&format!("threads_{threads}"));
-            let (code, _, stderr) = run_in(
-                exe,
-                &dir,
-                &[
-                    "--width",
-                    "97",
-                    "--height",
-                    "61",
-                    "--spp",
-                    "2",
-                    "--threads",
-                    threads,
-                    "--quiet",
-                ],
-            );
-            assert_eq!(code, Some(0), "{stderr}");
-            images.push((
-                std::fs::read(dir.join("image.png")).unwrap(),
-                std::fs::read(dir.join("diagram.png")).unwrap(),
-            ));
-        }
+/// `chapter`'s render at 97×61, 2 rays per pixel, is the same on 1, 2, 3 threads and one
+/// per core: every pixel's bits, the ray counts, and the probe pixels' logs (what the
+/// diagram is drawn from).
+fn check_threads<O: Own>(n: usize, chapter: Chapter<O>) {
+    let render = |threads: &str| {
+        let args = [
+            "--width",
+            "97",
+            "--height",
+            "61",
+            "--spp",
+            "2",
+            "--threads",
+            threads,
+        ];
+        let r = (chapter.render(args.map(std::ffi::OsString::from)))
+            .unwrap_or_else(|e| panic!("ch{n:02} renders: {e}"))
+            .render;
+        let bits: Vec<[u32; 3]> = r
+            .pixels
+            .iter()
+            .map(|p| p.to_array().map(f32::to_bits))
+            .collect();
+        (bits, format!("{:?}", r.counts), format!("{:?}", r.probes))
+    };
+    let one = render("1");
+    for threads in ["2", "3", "0"] {
+        let other = render(threads);
         assert!(
-            images.windows(2).all(|w| w[0] == w[1]),
-            "{exe}: the outputs differ between --threads 1, 2, 3 and 0"
+            one.0 == other.0,
+            "ch{n:02}: the pixels differ between --threads 1 and {threads}"
+        );
+        assert_eq!(
+            one.1, other.1,
+            "ch{n:02}: the ray counts differ between --threads 1 and {threads}"
+        );
+        assert!(
+            one.2 == other.2,
+            "ch{n:02}: the probe pixels' rays differ between --threads 1 and {threads}"
         );
     }
+}
+
+#[test]
+fn output_bytes_do_not_depend_on_the_number_of_threads() {
+    // In-process, as each chapter's binary renders (its own `chapter()`); the images the
+    // binaries write are compared with the references in tests/pictures.rs.
+    check_threads(1, ch01::chapter());
+    check_threads(2, ch02::chapter());
+    check_threads(3, ch03::chapter());
+    check_threads(4, ch04::chapter());
+    check_threads(5, ch05::chapter());
+    check_threads(6, ch06::chapter());
+    check_threads(7, ch07::chapter());
+    check_threads(8, ch08::chapter());
+    check_threads(9, ch09::chapter());
+    check_threads(10, ch10::chapter());
+    check_threads(11, ch11::chapter());
+    check_threads(12, ch12::chapter());
 }
 
 #[test]
@@ -598,7 +676,9 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
         (
             "ch09_dispersion --wavelengths 1024",
             8,
-            &["--width", "160", "--height", "120", "--wavelengths", "1024"],
+            // The diagram is drawn from the probe pixel alone, so the image can be small:
+            // 1024 rays per pixel through the prism took 9 s at 160×120, about 2 s here.
+            &["--width", "80", "--height", "60", "--wavelengths", "1024"],
         ),
         (
             "ch09_dispersion --scene ball",
@@ -652,13 +732,28 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
     ];
     let mut table = String::from("run: labels with a line through them\n");
     let mut styles = String::from("run: ray-coloured styles drawn but not in the legend\n");
-    for (name, k, args) in runs {
-        let dir = scratch_dir("diagram_labels");
-        let (code, stdout, stderr) = run_in(
-            CHAPTERS[k],
-            &dir,
-            &[&["--json", "--quiet"][..], args].concat(),
-        );
+    // The runs are independent: two at a time (this machine's cores), checked in order.
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let outputs = std::sync::Mutex::new(vec![None; runs.len()]);
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some(&(_, k, args)) = runs.get(i) else {
+                        break;
+                    };
+                    let dir = scratch_dir(&format!("diagram_labels_{i}"));
+                    let args = [&["--json", "--quiet"][..], args].concat();
+                    let out = run_in(CHAPTERS[k], &dir, &args);
+                    outputs.lock().unwrap()[i] = Some(out);
+                }
+            });
+        }
+    });
+    let outputs = outputs.into_inner().unwrap();
+    for ((name, _, _), out) in runs.iter().zip(outputs) {
+        let (code, stdout, stderr) = out.expect("every run ran");
         assert_eq!(code, Some(0), "{name}: {stderr}");
         let labels = stdout
             .split("\"diagram_labels\":{")

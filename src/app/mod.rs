@@ -81,29 +81,16 @@ pub fn run<O: Own, I: IntoIterator<Item = std::ffi::OsString>>(
     };
     let (scene, camera) = match build_scene(chapter, &own, &options) {
         Ok(built) => built,
-        Err(code) => return code,
+        Err(Refused::Arguments(reason)) => return bad_arguments(chapter.name, &reason),
+        Err(Refused::Scene(reason)) => {
+            eprintln!("{}: {reason}", chapter.name);
+            return ExitCode::FAILURE;
+        }
     };
-    let probe = options
-        .explain
-        .unwrap_or_else(|| chapter.default_probe(options.width, options.height));
     let rows_done = AtomicUsize::new(0);
-    let render_options = RenderOptions {
-        spp: options.spp,
-        threads: options.threads,
-        probes: probes(&scene, &camera, probe, chapter.diagram),
-        progress: Some(&rows_done),
-        pixel_stats: !own.heat_maps().is_empty() || options.settings.bvh.is_some(),
-        pixels: own.pixels(),
-    };
-    let tracer = Tracer::new(&scene, options.settings);
     let show = !options.quiet && std::io::stderr().is_terminal();
     let render = with_progress(chapter.name, camera.height(), &rows_done, show, || {
-        compute_image(
-            &camera,
-            &tracer,
-            &render_options,
-            |t: &mut Tracer, r: &crate::ray::Ray| own.trace(t, r),
-        )
+        render(chapter, &own, &options, (&scene, &camera), Some(&rows_done))
     });
     let drawing = |render: &Render| {
         own.draw(
@@ -126,6 +113,113 @@ pub fn run<O: Own, I: IntoIterator<Item = std::ffi::OsString>>(
     }
 }
 
+impl<O: Own> Chapter<O> {
+    /// The command line as this chapter reads it, writing nothing: the options and the
+    /// chapter's own part to run with (`Ok(None)` for `--help`), or the one-line reason it
+    /// is refused (the runner prints it and exits with status 2).
+    pub fn parse<I>(&self, args: I) -> Result<Option<(Options, O)>, String>
+    where
+        I: IntoIterator<Item = std::ffi::OsString>,
+    {
+        let mut own = self.own.clone();
+        match cli::parse(&self.cli(&self.scene_names()), &mut own, args)? {
+            Command::Help => Ok(None),
+            // The settings' own check (the library's, as the scene's is): the command line
+            // set them, so what it refuses is bad arguments.
+            Command::Run(options) => match options.settings.check() {
+                Ok(()) => Ok(Some((options, own))),
+                Err(reason) => Err(reason),
+            },
+        }
+    }
+
+    /// The chapter's `--help` text.
+    pub fn help(&self) -> String {
+        cli::help(&self.cli(&self.scene_names()), &self.own)
+    }
+
+    fn scene_names(&self) -> Vec<&'static str> {
+        self.scenes.iter().map(|(name, _)| *name).collect()
+    }
+
+    /// What the command line needs to know of the chapter.
+    fn cli<'a>(&'a self, scenes: &'a [&'a str]) -> ChapterCli<'a> {
+        ChapterCli {
+            name: self.name,
+            number: self.number,
+            title: self.title,
+            leaves_out: self.leaves_out,
+            scenes,
+            settings: &self.settings,
+            frame: self.frame,
+        }
+    }
+}
+
+/// Renders the chapter's image with the probe pixels' logs, as its binary does.
+fn render<O: Own>(
+    chapter: &Chapter<O>,
+    own: &O,
+    options: &Options,
+    (scene, camera): (&Scene, &Camera),
+    progress: Option<&AtomicUsize>,
+) -> Render {
+    let probe = options
+        .explain
+        .unwrap_or_else(|| chapter.default_probe(options.width, options.height));
+    let render_options = RenderOptions {
+        spp: options.spp,
+        threads: options.threads,
+        probes: probes(scene, camera, probe, chapter.diagram),
+        progress,
+        pixel_stats: !own.heat_maps().is_empty() || options.settings.bvh.is_some(),
+        pixels: own.pixels(),
+    };
+    let tracer = Tracer::new(scene, options.settings);
+    compute_image(
+        camera,
+        &tracer,
+        &render_options,
+        |t: &mut Tracer, r: &crate::ray::Ray| own.trace(t, r),
+    )
+}
+
+/// A chapter's render as its binary makes it, before anything is written.
+pub struct Rendered {
+    pub scene: Scene,
+    pub camera: Camera,
+    /// The image, what it cost, and the logs of the probe pixels the diagram is drawn from.
+    pub render: Render,
+}
+
+impl<O: Own> Chapter<O> {
+    /// Renders the chapter as its binary would with `args`, in-process and writing nothing
+    /// (no image, no diagram, no progress line); the one-line reason when the arguments or
+    /// the scene are refused.
+    pub fn render<I>(&self, args: I) -> Result<Rendered, String>
+    where
+        I: IntoIterator<Item = std::ffi::OsString>,
+    {
+        let (options, own) = self.parse(args)?.ok_or("--help renders nothing")?;
+        let (scene, camera) = build_scene(self, &own, &options).map_err(|r| match r {
+            Refused::Arguments(reason) | Refused::Scene(reason) => reason,
+        })?;
+        let render = render(self, &own, &options, (&scene, &camera), None);
+        Ok(Rendered {
+            scene,
+            camera,
+            render,
+        })
+    }
+}
+
+/// Why a scene could not be built: arguments it refused (exit status 2), or a scene or
+/// camera that is unusable (status 1).
+enum Refused {
+    Arguments(String),
+    Scene(String),
+}
+
 /// Reads the command line: the options to run with, or the exit code to stop with (0 after
 /// `--help`, 2 for bad arguments, with the reason printed). Nothing is written but `out/`.
 fn parse_options<O: Own, I: IntoIterator<Item = std::ffi::OsString>>(
@@ -133,77 +227,59 @@ fn parse_options<O: Own, I: IntoIterator<Item = std::ffi::OsString>>(
     own: &mut O,
     args: I,
 ) -> Result<Options, ExitCode> {
-    let scene_names: Vec<&str> = chapter.scenes.iter().map(|(name, _)| *name).collect();
-    let cli = ChapterCli {
-        name: chapter.name,
-        number: chapter.number,
-        title: chapter.title,
-        leaves_out: chapter.leaves_out,
-        scenes: &scene_names,
-        settings: &chapter.settings,
-        frame: chapter.frame,
-    };
-    let chapter = chapter.name;
-    let options = match cli::parse(&cli, own, args) {
-        Ok(Command::Run(o)) => o,
-        Ok(Command::Help) => {
-            print!("{}", cli::help(&cli, own));
+    let options = match chapter.parse(args) {
+        Ok(Some((options, parsed))) => {
+            *own = parsed;
+            options
+        }
+        Ok(None) => {
+            print!("{}", chapter.help());
             return Err(ExitCode::SUCCESS);
         }
-        Err(reason) => return Err(bad_arguments(chapter, &reason)),
+        Err(reason) => return Err(bad_arguments(chapter.name, &reason)),
     };
-    // The settings' own check (the library's, as the scene's is): the command line set
-    // them, so what it refuses is bad arguments.
-    if let Err(reason) = options.settings.check() {
-        return Err(bad_arguments(chapter, &reason));
-    }
     if options.default_paths {
         let _ = std::fs::create_dir_all("out");
     }
     for (flag, path) in [("--out", &options.out), ("--diagram", &options.diagram)] {
         if let Err(reason) = output::check_writable(path) {
             let msg = format!("{flag} {}: {reason}", path.display());
-            return Err(bad_arguments(chapter, &msg));
+            return Err(bad_arguments(chapter.name, &msg));
         }
     }
     Ok(options)
 }
 
-/// The scene `--scene` names (or the chapter's first) and its camera for the image's size;
-/// exit code 1, with the reason printed, when either is unusable.
+/// The scene `--scene` names (or the chapter's first) and its camera for the image's size,
+/// or why not.
 fn build_scene<O: Own>(
     chapter: &Chapter<O>,
     own: &O,
     options: &Options,
-) -> Result<(Scene, Camera), ExitCode> {
+) -> Result<(Scene, Camera), Refused> {
     let named = options
         .scene
         .as_deref()
         .and_then(|name| chapter.scenes.iter().find(|(n, _)| *n == name))
         .or(chapter.scenes.first());
     let Some((_, make)) = named else {
-        eprintln!("{}: the chapter declares no scene", chapter.name);
-        return Err(ExitCode::FAILURE);
+        return Err(Refused::Scene("the chapter declares no scene".into()));
     };
     // What the chapter's own options name (an OBJ file) may be missing or malformed: bad
     // input.
-    let scene = make
-        .make(own)
-        .map_err(|e| bad_arguments(chapter.name, &e))?;
+    let scene = make.make(own).map_err(Refused::Arguments)?;
     let scene = match options.settings.bvh {
         Some(kind) => scene.with_bvh(kind),
         None => scene,
     };
     if let Err(reason) = scene.check() {
-        eprintln!("{}: the scene is unusable: {reason}", chapter.name);
-        return Err(ExitCode::FAILURE);
+        return Err(Refused::Scene(format!("the scene is unusable: {reason}")));
     }
     match Camera::new(&scene.camera, options.width, options.height) {
         Ok(camera) => Ok((scene, camera)),
-        Err(e) => {
-            eprintln!("{}: the scene's camera is unusable: {e}", chapter.name);
-            Err(ExitCode::FAILURE)
-        }
+        Err(e) => Err(Refused::Scene(format!(
+            "the scene's camera is unusable: {e}"
+        ))),
     }
 }
 
