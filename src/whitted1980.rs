@@ -11,9 +11,10 @@
 //!
 //! - `I_a`: the ambient term; `k_d Σ_j (N·L_j)`: Lambert's term for each light `j` whose
 //!   shadow ray reaches it;
-//! - `k_s Σ_j (N·L'_j)^n`: the highlight of the model before it, which the paper keeps, with
-//!   `L'_j` the unit vector halfway between the direction to the viewer `V` and to light `j`
-//!   (Blinn's half-way vector) and `n` the surface's glossiness;
+//! - `k_s Σ_j (N·L'_j)^n`: the highlight of the model before it (the paper's equation 1),
+//!   which its equation 2 leaves out but its text keeps for point lights ("Phong's model is
+//!   used at the point of reflection", p. 345), with `L'_j` the unit vector halfway between
+//!   the direction to the viewer `V` and to light `j` and `n` the surface's glossiness;
 //! - `k_s S`: `S`, the light arriving from the mirror direction `R`, weighted by the same
 //!   `k_s`;
 //! - `k_t T`: `T`, the light arriving through the surface from the refracted direction `P`
@@ -31,9 +32,13 @@
 //!    same `n`: at 30° between the light and the viewer's mirror image the one is
 //!    `cos(15°)^n` and the other `cos(30°)^n`.
 //! 3. **Where a spawned ray starts.** The chapter runs the paper's model with the fixed
-//!    `t_min` of chapter 4 (the workbook's constant, 10⁻⁴; what the chapter could find of
-//!    the paper does not say what it used) and the workbook's model with error-bound
-//!    offsets.
+//!    `t_min` of chapter 4 (the workbook's constant, 10⁻⁴; the paper does not say what it
+//!    used) and the workbook's model with error-bound offsets.
+//!
+//! Left out, as docs/ch12_whitted1980.md says: the paper's attenuation of each node's
+//! intensity by a linear function of distance (p. 346), whose coefficients it does not
+//! give, and its trees cut where they exceed the allotted storage (p. 345), for which this
+//! chapter has a depth limit.
 //!
 //! Materials map onto the workbook's [`Material`](crate::scene::Material): `I_a` is
 //! `ambient · colour · the scene's ambient light`, `k_d` is `diffuse · colour`, `k_s` is
@@ -88,8 +93,8 @@ impl Model {
 }
 
 /// Chapter 12's settings: the paper's model with its fixed `t_min`, depth 6 (two
-/// refractions through a sphere and a few reflections; the paper's own limit is not given
-/// in what the chapter could find of it), no tree (three objects need none).
+/// refractions through a sphere and a few reflections; the paper cuts a branch where it
+/// exceeds the allotted storage, which it does not give), no tree (three objects need none).
 pub fn settings() -> TraceSettings {
     TraceSettings {
         offset: Model::Paper.offset(),
