@@ -35,6 +35,8 @@ pub struct Canvas {
     pub(super) in_legend: bool,
     /// Texts written with [`Canvas::text_px`] that run past the figure's edge.
     pub(super) texts_cut: usize,
+    /// The colour of a dark plot, when the diagram draws on one ([`Canvas::set_dark_plot`]).
+    pub(super) dark_plot: Option<Color>,
 }
 
 /// A label asked for: its text and colour, the pixel point it belongs to, where it may go
@@ -122,7 +124,15 @@ impl Canvas {
             legend_entries: Vec::new(),
             in_legend: false,
             texts_cut: 0,
+            dark_plot: None,
         }
+    }
+
+    /// Says the diagram draws on a plot of colour `dark` (chapter 9's night, on which light
+    /// of every colour shows): light letters get a halo of that dark instead of white, and a
+    /// light line in the legend is drawn on a chip of it.
+    pub fn set_dark_plot(&mut self, dark: Color) {
+        self.dark_plot = Some(dark);
     }
 
     /// Maps the box `min..max` of section coordinates into the pixel `area`, as large as

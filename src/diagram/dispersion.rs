@@ -14,6 +14,8 @@ use crate::raylog::RayNode;
 const PLOT: Area = (24.0, 56.0, 860.0, 780.0);
 /// The plot's background: dark, so that light of every colour shows.
 const NIGHT: Color = palette::rgb(18, 18, 24);
+/// Labels on the dark plot: light letters (on a dark halo).
+const ON_NIGHT: Color = palette::rgb(235, 235, 235);
 /// White light, before the split.
 const WHITE_LIGHT: Pen = Pen::solid(palette::rgb(235, 235, 235), 2.5);
 /// A ray carrying less than this share of what its wavelength brought in is not drawn (the
@@ -23,6 +25,7 @@ const MIN_SHARE: f32 = 0.2;
 /// Draws the probe's rays through the dispersive object it looks at.
 pub fn draw(d: &Drawing, title: &str) -> Figure {
     let mut canvas = Canvas::new();
+    canvas.set_dark_plot(NIGHT);
     let Some((probe, primary)) = super::probe_and_ray(d.probes) else {
         return canvas.into_figure();
     };
@@ -133,7 +136,7 @@ fn undeviated(
     }
     let mid = from + dir * along;
     let text = format!("δ from this line: {lo:.2}° to {hi:.2}°");
-    canvas.label(&text, mid, &AROUND, palette::BLACK);
+    canvas.label(&text, mid, &AROUND, ON_NIGHT);
 }
 
 /// The white ray's way on, had there been no glass.
@@ -197,6 +200,17 @@ fn frame_view(canvas: &mut Canvas, section: &Section, drawn: &[&RayNode], lamps:
     }
     let margin = (max - min).max_element() * 0.08 + 0.2;
     canvas.set_view(min - margin, max + margin, PLOT);
+    // The eye is far off the figure: say where the white ray comes from.
+    // Left of it, where the right would run off the plot; farther left when a ray
+    // reflected inside the glass leaves nearby.
+    let eye_side = [
+        (Vec2::new(-12.0, -14.0), Anchor::Right),
+        (Vec2::new(-12.0, 16.0), Anchor::Right),
+        (Vec2::new(-110.0, -14.0), Anchor::Right),
+        (Vec2::new(-110.0, 16.0), Anchor::Right),
+    ];
+    let offsets: Vec<(Vec2, Anchor)> = eye_side.into_iter().chain(AROUND).collect();
+    canvas.label("from the eye", section.project(before), &offsets, ON_NIGHT);
 }
 
 /// Where a label may go around a point, in order of preference.
@@ -210,7 +224,7 @@ const AROUND: [(Vec2, Anchor); 6] = [
 ];
 
 /// The objects' sections: spheres as circles, triangles as segments (a prism's outline),
-/// each named once (dark letters in a white halo, readable on the dark plot).
+/// each named once (light letters in a dark halo, readable on the dark plot).
 fn draw_objects(canvas: &mut Canvas, d: &Drawing, section: &Section) {
     let mut named: Vec<&str> = Vec::new();
     let (lo, hi) = canvas.view_bounds();
@@ -236,7 +250,7 @@ fn draw_objects(canvas: &mut Canvas, d: &Drawing, section: &Section) {
                     canvas.polyline_px(&ring, Pen::solid(color, 2.0), true);
                     if inside(c + Vec2::new(0.0, r)) && !named.contains(&object.name.as_str()) {
                         named.push(&object.name);
-                        canvas.label(&object.name, c + Vec2::new(0.0, r), &AROUND, palette::BLACK);
+                        canvas.label(&object.name, c + Vec2::new(0.0, r), &AROUND, ON_NIGHT);
                     }
                 }
             }
@@ -246,7 +260,7 @@ fn draw_objects(canvas: &mut Canvas, d: &Drawing, section: &Section) {
                     let at = if a.y > b.y { a } else { b };
                     if inside(at) && !named.contains(&object.name.as_str()) {
                         named.push(&object.name);
-                        canvas.label(&object.name, at, &AROUND, palette::BLACK);
+                        canvas.label(&object.name, at, &AROUND, ON_NIGHT);
                     }
                 }
             }

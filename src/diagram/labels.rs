@@ -26,8 +26,9 @@ impl Canvas {
         )
     }
 
-    /// Text at a pixel point, vertically centred on it, on a white halo so that it stays
-    /// readable over lines. Not clipped, not checked for overlap.
+    /// Text at a pixel point, vertically centred on it, on a halo so that it stays readable
+    /// over lines: white, or on a canvas with a dark plot ([`Canvas::set_dark_plot`]) the
+    /// plot's dark behind light letters. Not clipped, not checked for overlap.
     pub fn text_px(&mut self, text: &str, size: f32, p: Vec2, anchor: Anchor, color: Color) {
         let b = Canvas::text_box(text, size, p, anchor);
         // The letters' own extent (the box pads them by 3 to 5 pixels).
@@ -37,7 +38,11 @@ impl Canvas {
         }
         let baseline = p.y + text::cap_height(size) / 2.0;
         if let Some(path) = text::path(text, size, b.0 + 3.0, baseline) {
-            self.stroke_px(&path, &Pen::solid(Color::WHITE, 4.0), false);
+            let halo = match self.dark_plot {
+                Some(dark) if luminance(color) > 0.5 => dark,
+                _ => Color::WHITE,
+            };
+            self.stroke_px(&path, &Pen::solid(halo, 4.0), false);
             self.fill_px(&path, color, false);
         }
     }
@@ -183,7 +188,17 @@ impl Canvas {
                 Vec2::new(corner.x + 12.0 + swatch_w, y),
             );
             match swatch {
-                Swatch::Line(pen) => self.polyline_px(&[a, b], *pen, false),
+                Swatch::Line(pen) => {
+                    // On a dark plot's legend a light line (white light) would not show on
+                    // the legend's white: it is drawn on a chip of the plot's dark.
+                    if let Some(dark) = self.dark_plot {
+                        let chip = Rect::from_ltrb(a.x - 4.0, y - 7.0, b.x + 4.0, y + 7.0);
+                        if let (true, Some(r)) = (luminance(pen.color) > 0.8, chip) {
+                            self.fill_px(&PathBuilder::from_rect(r), dark, false);
+                        }
+                    }
+                    self.polyline_px(&[a, b], *pen, false)
+                }
                 Swatch::Arrow(pen) => self.arrow_px(a, b, *pen, false),
                 Swatch::Dot(color) => self.dot_px((a + b) * 0.5, 5.0, *color, false),
                 Swatch::Fill(color) => {
@@ -277,4 +292,10 @@ fn segment_meets_box(p: Vec2, q: Vec2, b: &Area) -> bool {
         }
     }
     true
+}
+
+/// How light a colour looks, 0 to 1 (Rec. 709 weights on its sRGB values: enough to tell
+/// light letters from dark).
+fn luminance(c: Color) -> f32 {
+    0.2126 * c.red() + 0.7152 * c.green() + 0.0722 * c.blue()
 }

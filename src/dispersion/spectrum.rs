@@ -192,12 +192,41 @@ pub fn band_weight(from: f32, to: f32) -> Vec3 {
     mat_mul(&XYZ_TO_SRGB, xyz) / balance()
 }
 
-/// A colour to draw light of `lambda` nm with: its sRGB chromaticity, out-of-gamut parts
-/// desaturated towards white and the brightest channel scaled to 1 (for diagrams).
+/// A colour to draw light of `lambda` nm with: its sRGB colour with the channels sRGB
+/// cannot show (negative ones) cut to 0, and the brightest channel scaled to 1 (for
+/// diagrams). Cutting, not desaturating towards white: adding white to lift a negative
+/// green at 650 nm lifted blue too, and drew the red end pink.
 pub fn display_color(lambda: f32) -> Vec3 {
-    let rgb = mat_mul(&XYZ_TO_SRGB, cmf(lambda)) / balance();
-    let low = rgb.min_element().min(0.0);
-    let rgb = rgb - Vec3::splat(low);
+    let rgb = (mat_mul(&XYZ_TO_SRGB, cmf(lambda)) / balance()).max(Vec3::ZERO);
     let max = rgb.max_element();
     if max > 0.0 { rgb / max } else { Vec3::ONE }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::display_color;
+
+    #[test]
+    fn the_red_end_is_drawn_red_and_the_violet_end_blue_violet() {
+        // At 650 nm the colour-matching functions give x̄ = 0.2835, ȳ = 0.1070, z̄ = 0:
+        // linear sRGB ≈ (0.754, −0.075, −0.006), a red that sRGB cannot show because of its
+        // negative green. Cutting the negative channels leaves red alone; desaturating
+        // towards white (adding 0.075 to every channel) would give blue 0.07 of red, which
+        // sRGB's curve shows as a pink (blue at 0.3 of full scale).
+        let red = display_color(650.0);
+        assert!(
+            red.x == 1.0 && red.y < 0.02 && red.z < 0.02,
+            "650 nm is drawn as {red}: it should be red, not pink (no blue, no green)"
+        );
+        let violet = display_color(420.0);
+        assert!(
+            violet.z == 1.0 && violet.y < 0.05 && violet.x < 0.6,
+            "420 nm is drawn as {violet}: it should be blue-violet"
+        );
+        let green = display_color(530.0);
+        assert!(
+            green.y == 1.0 && green.z < 0.5,
+            "530 nm is drawn as {green}: it should be green"
+        );
+    }
 }
