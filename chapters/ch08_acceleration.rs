@@ -39,8 +39,9 @@ pub fn chapter() -> Chapter<Acceleration> {
             bvh: Some(BvhKind::Sah),
             ..TraceSettings::DEFAULT
         },
-        // Pixel (330, 240) at 640×480: a sphere in the middle of the field.
-        probe: (0.515625, 0.5),
+        // Pixel (290, 260) at 640×480: a sphere left of the middle, so that the probe ray does
+        // not run along the root box's split and the boxes it entered show.
+        probe: (0.453125, 0.5417),
         leaves_out: &[],
         frame: Frame::VGA,
         diagram: diagram::BVH_BOXES,

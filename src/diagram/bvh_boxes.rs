@@ -106,8 +106,17 @@ pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
         section.project(primary.ray.origin),
         section.project(hit.point),
     );
-    canvas.arrow(eye, at, RAY);
-    canvas.dot(at, 5.0, palette::BLACK);
+    // The object hit, outlined, and the ray stopped short of it so that its arrowhead does
+    // not cover the small disc it points at.
+    if let Shape::Sphere(s) = scene.objects()[hit.object].shape() {
+        if let Some((c, r)) = section.cut_sphere(s.center(), s.radius()) {
+            canvas.circle(c, r, None, Some(Pen::solid(palette::BLACK, 1.5)));
+        }
+    }
+    let (from, to) = (canvas.px(eye), canvas.px(at));
+    let short = to - (to - from).normalize_or_zero() * 10.0;
+    canvas.arrow_px(from, short, RAY, true);
+    canvas.dot(at, 3.0, palette::BLACK);
     canvas.frame(PLOT);
     canvas.scale_bar();
     side_panel(
