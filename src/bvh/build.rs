@@ -140,6 +140,20 @@ fn midpoint(items: &mut [Item], axis: usize, centers: Aabb) -> usize {
     }
 }
 
+// ANCHOR: split_cost
+/// The surface area heuristic's cost of a split, in object tests, for a ray that reaches
+/// the node: one visit, then each child's objects weighted by the chance that the ray
+/// passes through the child, the ratio of its surface area to its parent's. Areas are half
+/// areas (`xy + yz + zx`): only their ratios count.
+pub(crate) fn split_cost(
+    parent: f32,
+    (left, n_left): (f32, usize),
+    (right, n_right): (f32, usize),
+) -> f32 {
+    NODE_COST + (left * n_left as f32 + right * n_right as f32) / parent
+}
+// ANCHOR_END: split_cost
+
 /// The binned SAH split: the place to split, or `None` when a leaf is cheaper.
 fn sah(items: &mut [Item], bounds: Aabb, centers: Aabb) -> Option<usize> {
     let parent = bounds.half_area();
@@ -173,7 +187,7 @@ fn sah(items: &mut [Item], bounds: Aabb, centers: Aabb) -> Option<usize> {
             if n == 0 || rn == 0 {
                 continue;
             }
-            let cost = NODE_COST + (acc.half_area() * n as f32 + ra * rn as f32) / parent;
+            let cost = split_cost(parent, (acc.half_area(), n), (ra, rn));
             if best.is_none_or(|(c, ..)| cost < c) {
                 best = Some((cost, axis, b));
             }
@@ -193,4 +207,36 @@ fn sah(items: &mut [Item], bounds: Aabb, centers: Aabb) -> Option<usize> {
         }
     }
     Some(left)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::split_cost;
+    use crate::intersection::Aabb;
+    use glam::Vec3;
+
+    #[test]
+    fn the_sah_costs_a_split_by_the_childrens_surface_areas() {
+        // A 2 × 1 × 1 box cut into two unit cubes holding 3 and 5 objects. Half areas: the
+        // parent 2·1 + 1·1 + 1·2 = 5, each cube 3. A ray through the parent passes through
+        // each cube with a chance of 3/5, so the split costs one visit (NODE_COST = 2) and
+        // (3/5)·3 + (3/5)·5 = 4.8 object tests: 6.8. (Weighed by volume, 1/2 each, it would
+        // be 2 + 4 = 6.0; by object count alone, 2 + 8 = 10.)
+        let cube = |x: f32| Aabb {
+            min: Vec3::new(x, 0.0, 0.0),
+            max: Vec3::new(x + 1.0, 1.0, 1.0),
+        };
+        let parent = cube(0.0).union(cube(1.0));
+        let cost = split_cost(
+            parent.half_area(),
+            (cube(0.0).half_area(), 3),
+            (cube(1.0).half_area(), 5),
+        );
+        assert!(
+            (cost - 6.8).abs() < 1e-5,
+            "the SAH costs this split {cost}, not 6.8 = 2 + (3/5)·3 + (3/5)·5: a child's \
+             objects count by the ratio of its surface area to its parent's (not its volume), \
+             plus one node visit"
+        );
+    }
 }
