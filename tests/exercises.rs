@@ -396,8 +396,8 @@ fn exercises() -> Vec<Exercise> {
             ),
         },
         Exercise {
-            page: "ch10_sampling.md",
-            number: 2,
+            page: "ch10_lens.md",
+            number: 1,
             file: "src/sampling/mod.rs",
             from: "let origin = camera.position() + d.x as f32 * camera.u() + d.y as f32 * camera.v();",
             to: "let origin = camera.position() + 0.0 * (d.x as f32 * camera.u() + d.y as f32 * camera.v());",
@@ -408,7 +408,7 @@ fn exercises() -> Vec<Exercise> {
         },
         Exercise {
             page: "ch10_sampling.md",
-            number: 3,
+            number: 2,
             file: "src/sampling/mod.rs",
             from: "(Sampler::Halton, _) => rotate(halton_2_3(shuffle(s, dim)), s, dim),",
             to: "(Sampler::Halton, _) => rotate(halton(s.k, 17, 19), s, dim),",
