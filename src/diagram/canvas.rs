@@ -128,6 +128,12 @@ impl Canvas {
         }
     }
 
+    /// Whether anything was drawn in the style of `swatch` (for a legend that names only
+    /// what was drawn).
+    pub fn has_drawn(&self, swatch: &Swatch) -> bool {
+        self.drawn.contains(swatch)
+    }
+
     /// Says the diagram draws on a plot of colour `dark` (chapter 9's night, on which light
     /// of every colour shows): light letters get a halo of that dark instead of white, and a
     /// light line in the legend is drawn on a chip of it.

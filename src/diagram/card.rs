@@ -1,15 +1,18 @@
 //! Chapter 11's diagram: the probe pixel's rays, as the card makes them. Left, the lens
 //! seen from the front, with the point each of the pixel's rays left it from; middle, the
-//! light seen from above, with the point each hit aimed its shadow ray at (lit or blocked);
-//! right, the first sample's ray tree, ray by ray.
+//! light seen from above, with the point each hit aimed its shadow ray at (lit or blocked)
+//! and the outline of each sphere in the way as the first hit sees it; right, the first
+//! sample's rays.
 
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 
 use super::trim_number;
 use super::{Anchor, Area, Canvas, Drawing, Figure, LABEL_SIZE, Pen, Swatch, palette};
+use crate::intersection::Shape;
 use crate::light::{Light, RectLight};
 use crate::ray::RayKind;
 use crate::raylog::RayLog;
+use crate::scene::Scene;
 use crate::scenes::card::LENS_SIDE;
 
 const LENS: Area = (40.0, 120.0, 380.0, 460.0);
@@ -20,6 +23,8 @@ const LENS_POINT: tiny_skia::Color = palette::BLUE;
 const LIT: tiny_skia::Color = palette::GREEN;
 const BLOCKED: tiny_skia::Color = palette::VERMILION;
 const OUTLINE: Pen = Pen::solid(palette::BLACK, 2.0);
+/// A sphere's outline on the light, as the first hit sees it.
+const SILHOUETTE: Pen = Pen::dashed(palette::rgb(90, 90, 90), 1.5);
 
 /// Draws the three parts for the probe pixel.
 pub fn draw(d: &Drawing, faithful: bool, title: &str) -> Figure {
@@ -31,7 +36,7 @@ pub fn draw(d: &Drawing, faithful: bool, title: &str) -> Figure {
     let log = &probe.log;
     let rays = lens(&mut canvas, d, faithful, log);
     if let Some(Light::Rect(light)) = d.scene.lights.first() {
-        light_points(&mut canvas, light, log);
+        light_points(&mut canvas, light, log, d.scene);
     }
     tree(&mut canvas, d, log);
     legend(&mut canvas, log, rays);
@@ -83,7 +88,7 @@ fn lens(canvas: &mut Canvas, d: &Drawing, faithful: bool, log: &RayLog) -> usize
 }
 
 /// The light, from above: where each hit's shadow ray aimed, lit or blocked.
-fn light_points(canvas: &mut Canvas, light: &RectLight, log: &RayLog) {
+fn light_points(canvas: &mut Canvas, light: &RectLight, log: &RayLog, scene: &Scene) {
     let (lo, hi) = (light.corner, light.corner + light.u + light.v);
     let pad = Vec2::splat(0.15);
     let (lo2, hi2) = (Vec2::new(lo.x, lo.y), Vec2::new(hi.x, hi.y));
@@ -98,6 +103,15 @@ fn light_points(canvas: &mut Canvas, light: &RectLight, log: &RayLog) {
     canvas.polygon(&corners[..4], palette::rgb(255, 222, 120));
     for pair in corners.windows(2) {
         canvas.line(pair[0], pair[1], OUTLINE);
+    }
+    if let Some(first) = log.lights.first() {
+        silhouettes(
+            canvas,
+            scene,
+            first.point,
+            light.corner.z,
+            (lo2 - pad, hi2 + pad),
+        );
     }
     for note in log.lights.iter().filter(|n| n.n_dot_l >= 0.0) {
         let l = note.to_light;
@@ -115,7 +129,50 @@ fn light_points(canvas: &mut Canvas, light: &RectLight, log: &RayLog) {
     canvas.text_px(&text, LABEL_SIZE, at, Anchor::Left, palette::BLACK);
 }
 
-/// The first sample's ray tree, as text, ray by ray.
+/// The outline on the light's plane (height `z`) of each sphere that stands between the
+/// point `p` and the view `lo..hi` of that plane: where the cone from `p` that grazes the
+/// sphere meets the plane. A shadow ray from `p` is blocked inside it; the hits of the
+/// pixel's other samples lie a little apart from `p` (the lens), so their points straddle
+/// it a little.
+fn silhouettes(canvas: &mut Canvas, scene: &Scene, p: Vec3, z: f32, (lo, hi): (Vec2, Vec2)) {
+    for object in scene.objects() {
+        let Shape::Sphere(s) = object.shape() else {
+            continue;
+        };
+        let to = s.center() - p;
+        let (dist, r) = (to.length(), s.radius());
+        if !(dist > r) || to.z <= 0.0 {
+            continue; // p inside the sphere, or the sphere below it
+        }
+        let axis = to / dist;
+        let (u, v) = axis.any_orthonormal_pair();
+        let sin = r / dist;
+        let cos = (1.0 - sin * sin).sqrt();
+        let ring: Vec<Option<Vec2>> = (0..=96)
+            .map(|k| {
+                let phi = std::f32::consts::TAU * k as f32 / 96.0;
+                let d = cos * axis + sin * (phi.cos() * u + phi.sin() * v);
+                (d.z > 1e-6).then(|| {
+                    let q = p + d * ((z - p.z) / d.z);
+                    Vec2::new(q.x, q.y)
+                })
+            })
+            .collect();
+        let inside = |q: &Vec2| q.cmpge(lo).all() && q.cmple(hi).all();
+        if !ring.iter().flatten().any(inside) {
+            continue;
+        }
+        for pair in ring.windows(2) {
+            if let [Some(a), Some(b)] = pair {
+                if inside(a) && inside(b) {
+                    canvas.line(*a, *b, SILHOUETTE);
+                }
+            }
+        }
+    }
+}
+
+/// The first sample's rays, as text, ray by ray.
 fn tree(canvas: &mut Canvas, d: &Drawing, log: &RayLog) {
     let keys = log.keys();
     canvas.text_px(
@@ -148,6 +205,7 @@ fn tree(canvas: &mut Canvas, d: &Drawing, log: &RayLog) {
 
 /// The legend: the lens points, and the lit and blocked light points where any were drawn.
 fn legend(canvas: &mut Canvas, log: &RayLog, rays: usize) {
+    let drew_silhouette = canvas.has_drawn(&Swatch::Line(SILHOUETTE));
     let entries = [
         (
             Swatch::Dot(LENS_POINT),
@@ -161,6 +219,10 @@ fn legend(canvas: &mut Canvas, log: &RayLog, rays: usize) {
             Swatch::Dot(BLOCKED),
             "a hit's point of the light: in shadow".to_string(),
         ),
+        (
+            Swatch::Line(SILHOUETTE),
+            "a sphere's outline, seen from the first hit".to_string(),
+        ),
     ];
     let drawn: Vec<(Swatch, &str)> = entries
         .iter()
@@ -169,6 +231,7 @@ fn legend(canvas: &mut Canvas, log: &RayLog, rays: usize) {
             Swatch::Dot(c) if *c == LIT => {
                 log.lights.iter().any(|n| !n.shadowed && n.n_dot_l >= 0.0)
             }
+            Swatch::Line(_) => drew_silhouette,
             _ => true,
         })
         .map(|(s, t)| (s.clone(), t.as_str()))

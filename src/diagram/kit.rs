@@ -108,7 +108,7 @@ impl Section {
 }
 
 /// A stroke style: colour, width in pixels, and an optional dash pattern.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pen {
     pub color: Color,
     pub width: f32,
@@ -133,7 +133,7 @@ impl Pen {
 }
 
 /// One row of a legend.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Swatch {
     Line(Pen),
     Arrow(Pen),
