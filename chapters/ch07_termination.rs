@@ -10,13 +10,16 @@
 
 use std::process::ExitCode;
 
+use whitted::Vec3;
 use whitted::app::Chapter;
 use whitted::app::SceneFn::Fixed;
 use whitted::cli::Frame;
 use whitted::diagram;
-use whitted::reflection::Termination;
+use whitted::own::{HeatMap, Own};
+use whitted::ray::Ray;
 use whitted::scenes;
 use whitted::tracer::TraceSettings;
+use whitted::tracer::Tracer;
 
 /// The chapter, as its binary runs it and the tests read it.
 pub fn chapter() -> Chapter<Termination> {
@@ -50,4 +53,33 @@ pub fn chapter() -> Chapter<Termination> {
 
 fn main() -> ExitCode {
     chapter().run()
+}
+
+/// What chapter 7 brings of its own: chapter 5's `trace()`, and heat maps of the depth each
+/// pixel reached and the rays it traced, beside the image.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Termination;
+
+impl Own for Termination {
+    #[inline]
+    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
+        tracer.trace_primary(ray)
+    }
+
+    fn heat_maps(&self) -> &'static [HeatMap] {
+        &[
+            HeatMap {
+                suffix: "depth",
+                field: |s| s.depth,
+                title: "depth reached per pixel",
+                unit: "bounces",
+            },
+            HeatMap {
+                suffix: "rays",
+                field: |s| s.rays,
+                title: "rays traced per pixel (all kinds)",
+                unit: "rays",
+            },
+        ]
+    }
 }

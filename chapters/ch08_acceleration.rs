@@ -11,13 +11,20 @@
 
 use std::process::ExitCode;
 
+use std::path::PathBuf;
+
+use whitted::Vec3;
 use whitted::app::Chapter;
 use whitted::app::SceneFn::{Fixed, FromOptions};
 use whitted::bvh::BvhKind;
-use whitted::cli::Frame;
+use whitted::cli::{Frame, in_range};
 use whitted::diagram;
-use whitted::scenes::{self, acceleration::Acceleration};
-use whitted::tracer::TraceSettings;
+use whitted::own::{Own, OwnFlag, Run};
+use whitted::ray::Ray;
+use whitted::scene::Scene;
+use whitted::scenes::acceleration::{self, MAX_COUNT};
+use whitted::scenes::{self, SPHERES};
+use whitted::tracer::{TraceSettings, Tracer};
 
 /// The chapter, as its binary runs it and the tests read it.
 pub fn chapter() -> Chapter<Acceleration> {
@@ -53,4 +60,102 @@ pub fn chapter() -> Chapter<Acceleration> {
 
 fn main() -> ExitCode {
     chapter().run()
+}
+
+/// Chapter 8's own part: chapter 6's `trace()` (only the search for the closest hit is
+/// new), and what its scenes are built from.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Acceleration {
+    /// `--count N`: spheres in the spheres scene; `None` for [`SPHERES`].
+    count: Option<u32>,
+    /// `--mesh FILE.obj`: the mesh scene's object; `None` for an icosphere.
+    mesh: Option<PathBuf>,
+}
+
+impl Acceleration {
+    /// No option given: [`SPHERES`] spheres, the icosphere.
+    pub const DEFAULT: Acceleration = Acceleration {
+        count: None,
+        mesh: None,
+    };
+
+    /// The spheres scene with `--count` spheres.
+    pub fn spheres(&self) -> Result<Scene, String> {
+        Ok(scenes::spheres(self.count.unwrap_or(SPHERES)))
+    }
+
+    /// The mesh scene, around the `--mesh` file's mesh fitted to a unit ball, or chapter
+    /// 8's icosphere.
+    pub fn mesh(&self) -> Result<Scene, String> {
+        match &self.mesh {
+            None => Ok(scenes::glass_mesh()),
+            Some(path) => acceleration::mesh_from_obj(path),
+        }
+    }
+}
+
+const FLAGS: &[OwnFlag<Acceleration>] = &[
+    OwnFlag {
+        flag: "--count",
+        value: "N",
+        help: "spheres in the spheres scene (1..=1000000)",
+        default: |_| SPHERES.to_string(),
+        set: |o, value| {
+            o.count = Some(in_range("--count", value, 1, u64::from(MAX_COUNT))? as u32);
+            Ok(())
+        },
+    },
+    OwnFlag {
+        flag: "--mesh",
+        value: "FILE.obj",
+        help: "the mesh scene's glass object, from a Wavefront OBJ file (fitted to a unit ball)",
+        default: |_| "an icosphere of 1280 triangles".to_string(),
+        set: |o, value| {
+            let path = PathBuf::from(value);
+            if !path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("obj"))
+            {
+                return Err(format!(
+                    "--mesh expects a file name ending in .obj, got \"{value}\""
+                ));
+            }
+            o.mesh = Some(path);
+            Ok(())
+        },
+    },
+];
+
+impl Own for Acceleration {
+    #[inline]
+    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
+        tracer.trace_primary(ray)
+    }
+
+    fn flags() -> &'static [OwnFlag<Self>] {
+        FLAGS
+    }
+
+    /// An option the scene does not use is refused, not ignored.
+    fn finish(&mut self, run: Run, _: &dyn Fn(&str) -> bool) -> Result<(), String> {
+        let scene = run.scene;
+        if scene != "spheres" && self.count.is_some() {
+            return Err(format!(
+                "--count is used by the spheres scene only, not by {scene}"
+            ));
+        }
+        if scene != "mesh" && self.mesh.is_some() {
+            return Err(format!(
+                "--mesh is used by the mesh scene only, not by {scene}"
+            ));
+        }
+        Ok(())
+    }
+
+    fn name_parts(&self) -> Vec<String> {
+        let count = self.count.map(|n| format!("count-{n}"));
+        let stem = self.mesh.as_deref().and_then(std::path::Path::file_stem);
+        let mesh = stem.map(|s| format!("mesh-{}", s.to_string_lossy()));
+        count.into_iter().chain(mesh).collect()
+    }
 }

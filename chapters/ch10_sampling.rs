@@ -11,15 +11,20 @@
 //!     cargo run --bin ch10_sampling -- --spp 64 --aperture 0.3 --light-samples 4
 
 use std::process::ExitCode;
+use std::sync::LazyLock;
 
-use whitted::adaptive::Supersampling;
+use whitted::Vec3;
+use whitted::adaptive::{self, AdaptiveArgs, WithAdaptive};
 use whitted::app::Chapter;
 use whitted::app::SceneFn::Fixed;
 use whitted::cli::Frame;
 use whitted::diagram;
+use whitted::own::{Own, OwnFlag, Run};
+use whitted::ray::Ray;
+use whitted::render::PixelRule;
 use whitted::sampling::{Filter, Lens, Sampler, Sampling};
 use whitted::scenes::sampling::{FOCUS_DISTANCE, garden};
-use whitted::tracer::TraceSettings;
+use whitted::tracer::{TraceSettings, Tracer};
 
 /// The chapter, as its binary runs it and the tests read it.
 pub fn chapter() -> Chapter<Supersampling> {
@@ -57,4 +62,50 @@ pub fn chapter() -> Chapter<Supersampling> {
 
 fn main() -> ExitCode {
     chapter().run()
+}
+
+/// What chapter 10 brings of its own: chapter 6's `trace()` (whose direct illumination
+/// now samples area lights, and whose primary rays the sampling places), and Whitted's
+/// adaptive supersampling when `--adaptive` asks for it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Supersampling {
+    pub adaptive: AdaptiveArgs,
+}
+
+impl Supersampling {
+    /// No adaptive sampling unless `--adaptive` asks.
+    pub const OFF: Supersampling = Supersampling {
+        adaptive: AdaptiveArgs::OFF,
+    };
+}
+
+impl WithAdaptive for Supersampling {
+    fn adaptive(&mut self) -> &mut AdaptiveArgs {
+        &mut self.adaptive
+    }
+}
+
+static FLAGS: LazyLock<[OwnFlag<Supersampling>; 2]> = LazyLock::new(adaptive::flags);
+
+impl Own for Supersampling {
+    #[inline]
+    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
+        tracer.trace_primary(ray)
+    }
+
+    fn flags() -> &'static [OwnFlag<Self>] {
+        &*FLAGS
+    }
+
+    fn finish(&mut self, run: Run, _: &dyn Fn(&str) -> bool) -> Result<(), String> {
+        self.adaptive.finish(&run)
+    }
+
+    fn name_parts(&self) -> Vec<String> {
+        self.adaptive.name_part().into_iter().collect()
+    }
+
+    fn pixels(&self) -> Option<&dyn PixelRule> {
+        self.adaptive.rule().map(|a| a as &dyn PixelRule)
+    }
 }

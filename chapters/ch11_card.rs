@@ -12,12 +12,17 @@
 
 use std::process::ExitCode;
 
+use whitted::Vec3;
 use whitted::app::Chapter;
 use whitted::app::SceneFn::Fixed;
-use whitted::card::{self, Card};
+use whitted::card::{self, Faithful};
 use whitted::cli::{Frame, Opt};
-use whitted::diagram;
+use whitted::diagram::{self, Diagram, Drawing, Figure};
+use whitted::own::{Own, OwnFlag, Run};
+use whitted::ray::Ray;
+use whitted::render::PixelRule;
 use whitted::scenes::card::card;
+use whitted::tracer::Tracer;
 
 /// The chapter, as its binary runs it and the tests read it.
 pub fn chapter() -> Chapter<Card> {
@@ -52,4 +57,74 @@ pub fn chapter() -> Chapter<Card> {
 
 fn main() -> ExitCode {
     chapter().run()
+}
+
+/// What chapter 11 brings of its own: the card's `trace()`, and `--faithful`, which makes
+/// each pixel the card's way and draws the card's square lens.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Card {
+    pub faithful: bool,
+}
+
+const FLAGS: &[OwnFlag<Card>] = &[OwnFlag {
+    flag: "--faithful",
+    value: "",
+    help: "the card's own choices: C's rand(), a square lens, bytes that wrap past 255",
+    default: |_| "off: the workbook's samplers, lens and sRGB".to_string(),
+    set: |o, _| {
+        o.faithful = true;
+        Ok(())
+    },
+}];
+
+impl Own for Card {
+    #[inline]
+    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
+        card::trace(tracer, ray)
+    }
+
+    fn flags() -> &'static [OwnFlag<Self>] {
+        FLAGS
+    }
+
+    /// The card's own choices leave nothing for the workbook's to choose.
+    fn finish(&mut self, _: Run, given: &dyn Fn(&str) -> bool) -> Result<(), String> {
+        let own = [
+            "--sampler",
+            "--seed",
+            "--aperture",
+            "--focus-distance",
+            "--offset",
+        ];
+        match own.iter().find(|f| self.faithful && given(f)) {
+            Some(flag) => Err(format!(
+                "--faithful uses the card's own random numbers, lens and t > 0.01: give it without {flag}"
+            )),
+            None => Ok(()),
+        }
+    }
+
+    fn json(&self) -> String {
+        let faithful = if self.faithful {
+            ",\"faithful\":true"
+        } else {
+            ""
+        };
+        faithful.to_string()
+    }
+
+    fn name_parts(&self) -> Vec<String> {
+        self.faithful
+            .then(|| "faithful".to_string())
+            .into_iter()
+            .collect()
+    }
+
+    fn pixels(&self) -> Option<&dyn PixelRule> {
+        self.faithful.then_some(&Faithful as &dyn PixelRule)
+    }
+
+    fn draw(&self, d: &Drawing, _: &Diagram) -> Figure {
+        diagram::card_figure(d, self.faithful)
+    }
 }

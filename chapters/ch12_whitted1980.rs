@@ -10,13 +10,20 @@
 //!     cargo run --bin ch12_whitted1980 -- --model workbook
 
 use std::process::ExitCode;
+use std::sync::LazyLock;
 
+use whitted::Vec3;
+use whitted::adaptive::{self, AdaptiveArgs, WithAdaptive};
 use whitted::app::Chapter;
 use whitted::app::SceneFn::Fixed;
 use whitted::cli::{Frame, Opt};
-use whitted::diagram;
+use whitted::diagram::{self, Diagram, Drawing, Figure};
+use whitted::own::{Own, OwnFlag, Run};
+use whitted::ray::Ray;
+use whitted::render::PixelRule;
 use whitted::scenes::whitted1980::whitted1980;
-use whitted::whitted1980::{self, Whitted1980};
+use whitted::tracer::{TraceSettings, Tracer};
+use whitted::whitted1980::{self, Model, trace_paper};
 
 /// The chapter, as its binary runs it and the tests read it.
 pub fn chapter() -> Chapter<Whitted1980> {
@@ -46,4 +53,95 @@ pub fn chapter() -> Chapter<Whitted1980> {
 
 fn main() -> ExitCode {
     chapter().run()
+}
+
+/// What chapter 12 brings of its own: `--model`, which picks the `trace()` (and where
+/// spawned rays start unless `--offset` says), and Whitted's adaptive supersampling.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Whitted1980 {
+    pub model: Model,
+    pub adaptive: AdaptiveArgs,
+}
+
+impl Whitted1980 {
+    /// The paper's model, no adaptive sampling: the chapter's default.
+    pub const PAPER: Whitted1980 = Whitted1980 {
+        model: Model::Paper,
+        adaptive: AdaptiveArgs::OFF,
+    };
+}
+
+impl WithAdaptive for Whitted1980 {
+    fn adaptive(&mut self) -> &mut AdaptiveArgs {
+        &mut self.adaptive
+    }
+}
+
+static FLAGS: LazyLock<[OwnFlag<Whitted1980>; 3]> = LazyLock::new(|| {
+    let [threshold, level] = adaptive::flags();
+    [
+        threshold,
+        level,
+        OwnFlag {
+            flag: "--model",
+            value: "M",
+            help: "the illumination model: paper (Whitted 1980; --offset fixed), workbook (Fresnel; --offset bound)",
+            default: |o| o.model.name().to_string(),
+            set: |o, value| {
+                let models = [("paper", Model::Paper), ("workbook", Model::Workbook)];
+                o.model = whitted::cli::choice("--model", value, &models)?;
+                Ok(())
+            },
+        },
+    ]
+});
+
+impl Own for Whitted1980 {
+    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
+        match self.model {
+            Model::Paper => trace_paper(tracer, ray),
+            Model::Workbook => tracer.trace_primary(ray),
+        }
+    }
+
+    fn flags() -> &'static [OwnFlag<Self>] {
+        &*FLAGS
+    }
+
+    /// Each model starts its spawned rays its own way unless `--offset` says.
+    fn finish(&mut self, run: Run, given: &dyn Fn(&str) -> bool) -> Result<(), String> {
+        if !given("--offset") {
+            run.settings.offset = self.model.offset();
+        }
+        self.adaptive.finish(&run)
+    }
+
+    fn json(&self) -> String {
+        let paper = if self.model == Model::Paper {
+            ",\"model\":\"paper\""
+        } else {
+            ""
+        };
+        paper.to_string()
+    }
+
+    fn baseline(&self, settings: TraceSettings) -> TraceSettings {
+        TraceSettings {
+            offset: self.model.offset(),
+            ..settings
+        }
+    }
+
+    fn name_parts(&self) -> Vec<String> {
+        let model = (self.model != Whitted1980::PAPER.model).then(|| self.model.name().to_string());
+        model.into_iter().chain(self.adaptive.name_part()).collect()
+    }
+
+    fn pixels(&self) -> Option<&dyn PixelRule> {
+        self.adaptive.rule().map(|a| a as &dyn PixelRule)
+    }
+
+    fn draw(&self, d: &Drawing, _: &Diagram) -> Figure {
+        diagram::paper_tree(d, self.model == Model::Paper)
+    }
 }

@@ -9,8 +9,8 @@
 
 use glam::Vec3;
 
-use crate::app::OwnFlag;
 use crate::camera::Camera;
+use crate::own::OwnFlag;
 use crate::render::{PixelRule, RowRule, Trace};
 use crate::sampling::SampleIndex;
 use crate::tracer::Tracer;
@@ -210,7 +210,7 @@ impl AdaptiveArgs {
 
     /// Checks the two flags together and against the run: adaptive sampling places its own
     /// rays, through a pinhole.
-    pub fn finish(&mut self, run: &crate::cli::Options) -> Result<(), String> {
+    pub fn finish(&mut self, run: &crate::own::Run) -> Result<(), String> {
         match (self.threshold, self.max_level) {
             (None, Some(_)) => Err("--max-level is used with --adaptive only".to_string()),
             (Some(_), _) if run.spp != 1 => {
@@ -239,56 +239,5 @@ impl AdaptiveArgs {
     pub fn name_part(&self) -> Option<String> {
         self.rule
             .map(|a| format!("adaptive-{}-level-{}", a.threshold, a.max_level))
-    }
-}
-
-/// What chapter 10 brings of its own: chapter 6's `trace()` (whose direct illumination
-/// now samples area lights, and whose primary rays the sampling places), and Whitted's
-/// adaptive supersampling when `--adaptive` asks for it.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Supersampling {
-    pub adaptive: AdaptiveArgs,
-}
-
-impl Supersampling {
-    /// No adaptive sampling unless `--adaptive` asks.
-    pub const OFF: Supersampling = Supersampling {
-        adaptive: AdaptiveArgs::OFF,
-    };
-}
-
-impl WithAdaptive for Supersampling {
-    fn adaptive(&mut self) -> &mut AdaptiveArgs {
-        &mut self.adaptive
-    }
-}
-
-static FLAGS: std::sync::LazyLock<[OwnFlag<Supersampling>; 2]> = std::sync::LazyLock::new(flags);
-
-impl crate::app::Own for Supersampling {
-    #[inline]
-    fn trace(&self, tracer: &mut Tracer, ray: &crate::ray::Ray) -> Vec3 {
-        tracer.trace_primary(ray)
-    }
-
-    fn flags() -> &'static [OwnFlag<Self>] {
-        &*FLAGS
-    }
-
-    fn finish(
-        &mut self,
-        run: &mut crate::cli::Options,
-        _: &str,
-        _: &dyn Fn(&str) -> bool,
-    ) -> Result<(), String> {
-        self.adaptive.finish(run)
-    }
-
-    fn name_parts(&self) -> Vec<String> {
-        self.adaptive.name_part().into_iter().collect()
-    }
-
-    fn pixels(&self) -> Option<&dyn PixelRule> {
-        self.adaptive.rule().map(|a| a as &dyn PixelRule)
     }
 }

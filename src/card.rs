@@ -20,11 +20,8 @@
 
 use glam::{DVec2, Vec3};
 
-use crate::app::{Own, OwnFlag};
 use crate::bvh::BvhKind;
 use crate::camera::Camera;
-use crate::cli::Options;
-use crate::diagram::{Diagram, Drawing, Figure};
 use crate::intersection::Shape;
 use crate::offset::{OffsetPolicy, spawn_ray};
 use crate::output::srgb_to_linear;
@@ -276,80 +273,5 @@ impl RowRule for Faithful {
         spp: u32,
     ) -> (Vec3, u32) {
         (faithful_pixel(t, camera, p, spp), spp)
-    }
-}
-
-/// What chapter 11 brings of its own: the card's `trace()`, and `--faithful`, which makes
-/// each pixel the card's way and draws the card's square lens.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Card {
-    pub faithful: bool,
-}
-
-const FLAGS: &[OwnFlag<Card>] = &[OwnFlag {
-    flag: "--faithful",
-    value: "",
-    help: "the card's own choices: C's rand(), a square lens, bytes that wrap past 255",
-    default: |_| "off: the workbook's samplers, lens and sRGB".to_string(),
-    set: |o, _| {
-        o.faithful = true;
-        Ok(())
-    },
-}];
-
-impl Own for Card {
-    #[inline]
-    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
-        trace(tracer, ray)
-    }
-
-    fn flags() -> &'static [OwnFlag<Self>] {
-        FLAGS
-    }
-
-    /// The card's own choices leave nothing for the workbook's to choose.
-    fn finish(
-        &mut self,
-        _: &mut Options,
-        _: &str,
-        given: &dyn Fn(&str) -> bool,
-    ) -> Result<(), String> {
-        let own = [
-            "--sampler",
-            "--seed",
-            "--aperture",
-            "--focus-distance",
-            "--offset",
-        ];
-        match own.iter().find(|f| self.faithful && given(f)) {
-            Some(flag) => Err(format!(
-                "--faithful uses the card's own random numbers, lens and t > 0.01: give it without {flag}"
-            )),
-            None => Ok(()),
-        }
-    }
-
-    fn json(&self) -> String {
-        let faithful = if self.faithful {
-            ",\"faithful\":true"
-        } else {
-            ""
-        };
-        faithful.to_string()
-    }
-
-    fn name_parts(&self) -> Vec<String> {
-        self.faithful
-            .then(|| "faithful".to_string())
-            .into_iter()
-            .collect()
-    }
-
-    fn pixels(&self) -> Option<&dyn PixelRule> {
-        self.faithful.then_some(&Faithful as &dyn PixelRule)
-    }
-
-    fn draw(&self, d: &Drawing, _: &Diagram) -> Figure {
-        crate::diagram::card_figure(d, self.faithful)
     }
 }

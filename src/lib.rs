@@ -43,7 +43,8 @@
 //! | [`tracer`] | the [`Tracer`](tracer::Tracer) that carries scene, settings and log; the stopping rules | ch01–ch07 |
 //! | [`bvh`] | a tree of boxes over the objects: SAH and midpoint builds, closest- and any-hit search | ch08 |
 //! | [`mesh`] | triangle meshes: icosphere, torus, heightfield, OBJ files, smooth normals | ch08 |
-//! | [`dispersion`] | an index per wavelength (Cauchy, Sellmeier), rgb and spectral rays, CIE colour | ch09 |
+//! | [`dispersion`] | an index per wavelength (Cauchy, Sellmeier), rgb and spectral bands, CIE colour | ch09 |
+//! | [`dispersive`] | chapter 9's `trace()`: white light split by wavelength at dispersive glass | ch09 |
 //! | [`sampling`] | samplers (centre, grid, jitter, random, R2, Halton), a thin lens; area lights in [`light`]; [`adaptive`], Whitted's adaptive supersampling | ch10 |
 //! | [`card`] | Kensler's business card: its shading on the workbook's parts, and `--faithful` | ch11 |
 //! | [`whitted1980`] | Whitted's 1980 illumination model, term by term, beside the workbook's `trace` | ch12 |
@@ -59,6 +60,7 @@
 //! | [`metrics`] | RMSE, PSNR and largest error of an image against a reference |
 //! | [`random`] | the hash behind every "random" choice, the square-to-disk map, and glibc's `rand()` (ch11) |
 //! | [`app`], [`cli`] | the runner and the command line every chapter binary shares |
+//! | [`own`] | what a chapter brings of its own to the runner: its `trace()`, options, pixels, pictures |
 //!
 //! The measuring tools (timing renders, the speed-against-error report and its plots, the
 //! research benches) are the `whitted-tools` crate in `tools/`, a workspace member that a
@@ -79,6 +81,7 @@ pub mod card;
 pub mod cli;
 pub mod diagram;
 pub mod dispersion;
+pub mod dispersive;
 pub mod intersection;
 pub mod light;
 pub mod material;
@@ -86,6 +89,7 @@ pub mod mesh;
 pub mod metrics;
 pub mod offset;
 pub mod output;
+pub mod own;
 pub mod random;
 pub mod ray;
 pub mod raylog;

@@ -37,7 +37,7 @@
 //! A ray that one of these rules stops is noted in the ray log with the rule, so that the
 //! diagrams can show where the tree was pruned and why.
 //!
-//! Chapter 9's `trace()` ([`crate::dispersion::trace`]) is this one with one case more: a
+//! Chapter 9's `trace()` ([`crate::dispersive::trace`]) is this one with one case more: a
 //! white ray meeting glass whose index depends on the wavelength splits there.
 
 use glam::Vec3;
@@ -144,34 +144,5 @@ impl Tracer<'_> {
         } else {
             m.fresnel_split(hit, d, fresnel)
         }
-    }
-}
-
-/// What chapter 7 brings of its own: chapter 5's `trace()`, and heat maps of the depth each
-/// pixel reached and the rays it traced, beside the image.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Termination;
-
-impl crate::app::Own for Termination {
-    #[inline]
-    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
-        tracer.trace_primary(ray)
-    }
-
-    fn heat_maps(&self) -> &'static [crate::app::HeatMap] {
-        &[
-            crate::app::HeatMap {
-                suffix: "depth",
-                field: |s| s.depth,
-                title: "depth reached per pixel",
-                unit: "bounces",
-            },
-            crate::app::HeatMap {
-                suffix: "rays",
-                field: |s| s.rays,
-                title: "rays traced per pixel (all kinds)",
-                unit: "rays",
-            },
-        ]
     }
 }

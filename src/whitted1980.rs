@@ -54,13 +54,6 @@ use crate::ray::{Branch, Ray, RayKind, TRange};
 use crate::raylog::LightNote;
 use crate::refraction::{interface, refract};
 use crate::shading::reflect;
-use std::sync::LazyLock;
-
-use crate::adaptive::{self, AdaptiveArgs, WithAdaptive};
-use crate::app::{Own, OwnFlag};
-use crate::cli::Options;
-use crate::diagram::{Diagram, Drawing, Figure};
-use crate::render::PixelRule;
 use crate::tracer::{TraceSettings, Tracer};
 
 /// Which illumination model the chapter-12 `trace()` uses (`--model`).
@@ -216,100 +209,4 @@ fn secondary_1980(
 /// The paper's `trace()` for a primary ray.
 pub fn trace_paper(tracer: &mut Tracer, ray: &Ray) -> Vec3 {
     trace_whitted1980(tracer, ray, TRange::FORWARD, Branch::PRIMARY)
-}
-
-/// What chapter 12 brings of its own: `--model`, which picks the `trace()` (and where
-/// spawned rays start unless `--offset` says), and Whitted's adaptive supersampling.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Whitted1980 {
-    pub model: Model,
-    pub adaptive: AdaptiveArgs,
-}
-
-impl Whitted1980 {
-    /// The paper's model, no adaptive sampling: the chapter's default.
-    pub const PAPER: Whitted1980 = Whitted1980 {
-        model: Model::Paper,
-        adaptive: AdaptiveArgs::OFF,
-    };
-}
-
-impl WithAdaptive for Whitted1980 {
-    fn adaptive(&mut self) -> &mut AdaptiveArgs {
-        &mut self.adaptive
-    }
-}
-
-static FLAGS: LazyLock<[OwnFlag<Whitted1980>; 3]> = LazyLock::new(|| {
-    let [threshold, level] = adaptive::flags();
-    [
-        threshold,
-        level,
-        OwnFlag {
-            flag: "--model",
-            value: "M",
-            help: "the illumination model: paper (Whitted 1980; --offset fixed), workbook (Fresnel; --offset bound)",
-            default: |o| o.model.name().to_string(),
-            set: |o, value| {
-                let models = [("paper", Model::Paper), ("workbook", Model::Workbook)];
-                o.model = crate::cli::choice("--model", value, &models)?;
-                Ok(())
-            },
-        },
-    ]
-});
-
-impl Own for Whitted1980 {
-    fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
-        match self.model {
-            Model::Paper => trace_paper(tracer, ray),
-            Model::Workbook => tracer.trace_primary(ray),
-        }
-    }
-
-    fn flags() -> &'static [OwnFlag<Self>] {
-        &*FLAGS
-    }
-
-    /// Each model starts its spawned rays its own way unless `--offset` says.
-    fn finish(
-        &mut self,
-        run: &mut Options,
-        _scene: &str,
-        given: &dyn Fn(&str) -> bool,
-    ) -> Result<(), String> {
-        if !given("--offset") {
-            run.settings.offset = self.model.offset();
-        }
-        self.adaptive.finish(run)
-    }
-
-    fn json(&self) -> String {
-        let paper = if self.model == Model::Paper {
-            ",\"model\":\"paper\""
-        } else {
-            ""
-        };
-        paper.to_string()
-    }
-
-    fn baseline(&self, settings: TraceSettings) -> TraceSettings {
-        TraceSettings {
-            offset: self.model.offset(),
-            ..settings
-        }
-    }
-
-    fn name_parts(&self) -> Vec<String> {
-        let model = (self.model != Whitted1980::PAPER.model).then(|| self.model.name().to_string());
-        model.into_iter().chain(self.adaptive.name_part()).collect()
-    }
-
-    fn pixels(&self) -> Option<&dyn PixelRule> {
-        self.adaptive.rule().map(|a| a as &dyn PixelRule)
-    }
-
-    fn draw(&self, d: &Drawing, _: &Diagram) -> Figure {
-        crate::diagram::paper_tree(d, self.model == Model::Paper)
-    }
 }

@@ -190,7 +190,7 @@ fn the_chapters_prism_bends_each_wavelength_as_snells_law_says() {
     let scene = prism(&SF11);
     let ray = primary(&scene, (320, 240), (640, 480));
     let mut tracer = Tracer::logging(&scene, SETTINGS);
-    whitted::dispersion::trace(&mut tracer, Dispersion::Rgb, &ray);
+    whitted::dispersive::trace(&mut tracer, Dispersion::Rgb, &ray);
     let nodes = &tracer.log.rays.as_ref().unwrap().nodes;
     let snell = |i: glam::DVec3, n: glam::DVec3, eta: f64| {
         let c1 = -n.dot(i);
@@ -264,7 +264,7 @@ fn rgb_mode_grows_the_tree_threefold_at_the_first_dispersive_surface_and_not_aga
     let ray = primary(&scene, (250, 200), (640, 480));
     let log = |mode| {
         let mut t = Tracer::logging(&scene, SETTINGS);
-        whitted::dispersion::trace(&mut t, mode, &ray);
+        whitted::dispersive::trace(&mut t, mode, &ray);
         t.log.rays.unwrap().nodes
     };
     let (off, rgb) = (log(Dispersion::Off), log(Dispersion::Rgb));
@@ -422,7 +422,7 @@ fn render(scene: &whitted::scene::Scene, mode: Dispersion) -> Vec<Vec3> {
         threads: 1,
         ..Default::default()
     };
-    let trace = |t: &mut Tracer, r: &Ray| whitted::dispersion::trace(t, mode, r);
+    let trace = |t: &mut Tracer, r: &Ray| whitted::dispersive::trace(t, mode, r);
     whitted::render::compute_image(&camera, &tracer, &options, trace).pixels
 }
 

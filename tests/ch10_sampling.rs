@@ -925,7 +925,8 @@ fn the_library_refuses_a_lens_or_settings_it_cannot_trace_with_one_line_each() {
     assert_eq!(lens(0.0, 1.0).check(), Ok(()), "a pinhole");
     assert_eq!(lens(8.0, 4.0).check(), Ok(()), "an aperture of exactly 2F");
     assert!(
-        whitted::dispersion::Dispersive::check(whitted::dispersion::Dispersion::Spectral(0))
+        whitted::dispersion::Dispersion::Spectral(0)
+            .check()
             .is_err(),
         "spectral dispersion with 0 wavelengths drops the refracted light: refuse it"
     );

@@ -803,3 +803,63 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
     // where the × entry says the branch was cut). A new one shows here.
     insta::assert_snapshot!("diagram_styles_not_in_the_legend", styles);
 }
+
+#[test]
+fn where_each_chapters_own_options_arrive_is_what_the_chapters_declare() {
+    // whitted::cli::ELSEWHERE says, for the "arrives in" message, which chapter brings each chapter's own
+    // option. It must name every flag of every chapter's own table, with the first chapter
+    // that takes it (adaptive sampling arrives in chapter 10; chapter 12 takes it too), and
+    // nothing else.
+    fn flags<O: Own>(_: &Chapter<O>) -> Vec<&'static str> {
+        O::flags().iter().map(|f| f.flag).collect()
+    }
+    let owners: [(u32, Vec<&str>); 12] = [
+        (1, flags(&ch01::chapter())),
+        (2, flags(&ch02::chapter())),
+        (3, flags(&ch03::chapter())),
+        (4, flags(&ch04::chapter())),
+        (5, flags(&ch05::chapter())),
+        (6, flags(&ch06::chapter())),
+        (7, flags(&ch07::chapter())),
+        (8, flags(&ch08::chapter())),
+        (9, flags(&ch09::chapter())),
+        (10, flags(&ch10::chapter())),
+        (11, flags(&ch11::chapter())),
+        (12, flags(&ch12::chapter())),
+    ];
+    for (chapter, own) in &owners {
+        for flag in own {
+            let Some(&(_, arrives, _)) = whitted::cli::ELSEWHERE.iter().find(|(f, _, _)| f == flag)
+            else {
+                panic!(
+                    "chapter {chapter}'s own {flag} is missing from cli::whitted::cli::ELSEWHERE"
+                );
+            };
+            let first = owners
+                .iter()
+                .find(|(_, flags)| flags.contains(flag))
+                .map(|(n, _)| *n);
+            assert_eq!(
+                Some(arrives),
+                first,
+                "cli::whitted::cli::ELSEWHERE says {flag} arrives in chapter {arrives}; the first chapter \
+                 whose own part takes it is {first:?}"
+            );
+        }
+    }
+    for (flag, arrives, _) in whitted::cli::ELSEWHERE {
+        assert!(
+            owners.iter().any(|(_, flags)| flags.contains(&flag)),
+            "cli::whitted::cli::ELSEWHERE names {flag} (chapter {arrives}), which no chapter's own part takes"
+        );
+    }
+    for later in &whitted::cli::LATER {
+        assert!(
+            !whitted::cli::ELSEWHERE
+                .iter()
+                .any(|(f, _, _)| *f == later.flag),
+            "{} is both a shared option and a chapter's own",
+            later.flag
+        );
+    }
+}

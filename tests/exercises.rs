@@ -387,7 +387,7 @@ fn exercises() -> Vec<Exercise> {
         Exercise {
             page: "ch09_dispersion.md",
             number: 3,
-            file: "src/dispersion/trace.rs",
+            file: "src/dispersive.rs",
             from: "let k_t = band.weight * split.k_t;",
             to: "let k_t = split.k_t;",
             outcome: Outcome::Fails(

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use super::Written;
+use super::written::Written;
 use crate::bvh::Bvh;
 use crate::cli::Options;
 use crate::render::Render;

@@ -5,7 +5,7 @@ use super::{
     CHAPTERS, ChapterCli, ELSEWHERE, LATER, MAX_SIDE, MAX_SPP, MAX_THREADS, Opt, Options, choice,
     in_range, png_path,
 };
-use crate::app::{Own, OwnFlag};
+use crate::own::{Own, OwnFlag};
 
 /// The options every chapter takes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

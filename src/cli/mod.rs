@@ -2,7 +2,7 @@
 //!
 //! One parser for all chapters, so that every chapter behaves the same. A chapter accepts
 //! the shared options that have arrived by it ([`LATER`], one table for all), except those
-//! it leaves out, and its own ([`OwnFlag`](crate::app::OwnFlag), from its [`Own`] part); one it does not accept
+//! it leaves out, and its own ([`OwnFlag`](crate::own::OwnFlag), from its [`Own`] part); one it does not accept
 //! is an error that says where that option arrives, never silently ignored. Every error is
 //! one line; the binary prints it with a `--help` hint and exits with status 2 before
 //! writing anything.
@@ -19,7 +19,7 @@ pub use later::{CHAPTERS, ELSEWHERE, LATER, Later, MAX_LIGHT_SAMPLES, Opt};
 pub use paths::beside;
 use paths::name_suffix;
 
-use crate::app::Own;
+use crate::own::{Own, Run};
 use crate::tracer::TraceSettings;
 
 /// The largest image side accepted: 16384 pixels.
@@ -308,7 +308,12 @@ fn finish<O: Own>(
     let given = |flag: &str| seen.iter().any(|f| f == flag);
     let scene = o.scene.clone();
     let scene = scene.as_deref().or(chapter.scenes.first().copied());
-    own.finish(&mut o, scene.unwrap_or_default(), &given)?;
+    let run = Run {
+        settings: &mut o.settings,
+        spp: o.spp,
+        scene: scene.unwrap_or_default(),
+    };
+    own.finish(run, &given)?;
     o.default_paths = !given("--out");
     if !given("--out") {
         o.out = PathBuf::from(format!(

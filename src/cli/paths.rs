@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use super::{ChapterCli, Options};
-use crate::app::Own;
+use crate::own::Own;
 use crate::tracer::TraceSettings;
 
 /// What a run's default file names carry after the chapter's name: the scene, when it is

@@ -58,17 +58,12 @@
 //! ([`Band`]). From then on each of those rays keeps its wavelength: it refracts with that
 //! wavelength's index at every surface it meets, and does not split again. The ray tree grows
 //! ×3 (or ×N) at the first dispersive surface, and only there. Chapter 9's `trace()`
-//! ([`trace_white`], chapter 6's with that one case more) does the split in
-//! [`trace_dispersed`], in `dispersion/trace.rs`; chapter 6's own `trace()` is unchanged.
+//! ([`crate::dispersive::trace_white`], chapter 6's with that one case more) does the split
+//! in [`crate::dispersive::trace_dispersed`]; chapter 6's own `trace()` is unchanged.
 
 use glam::Vec3;
 
 pub mod spectrum;
-mod trace;
-
-pub use trace::{
-    DEFAULT_WAVELENGTHS, Dispersive, ball, disperses, prism, trace, trace_dispersed, trace_white,
-};
 
 /// Fraunhofer's lines used to state indices and the Abbe number, in nanometres: helium's
 /// yellow d line, hydrogen's blue F and red C lines.
@@ -241,6 +236,10 @@ pub enum Dispersion {
 }
 // ANCHOR_END: dispersion
 
+/// How many wavelengths `--dispersion spectral` traces when neither the chapter nor
+/// `--wavelengths` says.
+pub const DEFAULT_WAVELENGTHS: u32 = 16;
+
 /// The most wavelengths `--wavelengths` accepts.
 pub const MAX_WAVELENGTHS: u32 = 1024;
 
@@ -264,6 +263,17 @@ impl Dispersion {
             Dispersion::Off => "off",
             Dispersion::Rgb => "rgb",
             Dispersion::Spectral(_) => "spectral",
+        }
+    }
+
+    /// Whether the tracer can split by this mode: a number of wavelengths from 1 to
+    /// [`MAX_WAVELENGTHS`] (0 would drop the refracted light). The reason, one line, when not.
+    pub fn check(self) -> Result<(), String> {
+        match self {
+            Dispersion::Spectral(n) if !(1..=MAX_WAVELENGTHS).contains(&n) => Err(format!(
+                "spectral dispersion with {n} wavelengths: it takes 1 to {MAX_WAVELENGTHS}"
+            )),
+            _ => Ok(()),
         }
     }
 

@@ -38,7 +38,7 @@ pub(super) fn dispersion(
         ..TraceSettings::DEFAULT
     };
     let at =
-        |mode: Dispersion| move |t: &mut Tracer, r: &Ray| whitted::dispersion::trace(t, mode, r);
+        |mode: Dispersion| move |t: &mut Tracer, r: &Ray| whitted::dispersive::trace(t, mode, r);
     let reference = sample(
         &at(Dispersion::Spectral(reference_n)),
         &scene,

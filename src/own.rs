@@ -1,9 +1,10 @@
 //! What a chapter brings of its own: the one interface between a chapter and the shared
-//! runner.
+//! runner ([`crate::app`]). It names no chapter, and imports neither the runner nor the
+//! command line, so a chapter's module can implement it without an import circle.
 //!
 //! The runner does what every chapter does (read the shared command line, build the scene,
 //! render, write the image and the diagram, report). A chapter declares its name, scenes,
-//! settings and diagram in a [`Chapter`](super::Chapter), and everything else of its own
+//! settings and diagram in a [`Chapter`](crate::app::Chapter), and everything else of its own
 //! through one value of a type that implements [`Own`]: its `trace()`, its own options,
 //! how its pixels are made when not as the mean of their rays, its extra pictures, its own
 //! way of drawing the diagram. Every method has a default that adds nothing, so a chapter
@@ -11,7 +12,6 @@
 
 use glam::Vec3;
 
-use crate::cli::Options;
 use crate::diagram::{Diagram, Drawing, Figure};
 use crate::ray::Ray;
 use crate::render::{PixelRule, PixelStats};
@@ -32,15 +32,10 @@ pub trait Own: Clone + Sync + Sized + 'static {
 
     /// The checks that need every option read, the chapter's own and the shared ones; the
     /// chapter may change the run's settings here (chapter 12's model starts its spawned
-    /// rays its own way). `scene` is the scene's name; `given` says whether a flag was on
-    /// the command line. A refusal is one line.
-    fn finish(
-        &mut self,
-        run: &mut Options,
-        scene: &str,
-        given: &dyn Fn(&str) -> bool,
-    ) -> Result<(), String> {
-        let _ = (run, scene, given);
+    /// rays its own way). `spp` is the rays per pixel asked for, `scene` the scene's name;
+    /// `given` says whether a flag was on the command line. A refusal is one line.
+    fn finish(&mut self, run: Run, given: &dyn Fn(&str) -> bool) -> Result<(), String> {
+        let _ = (run, given);
         Ok(())
     }
 
@@ -76,6 +71,14 @@ pub trait Own: Clone + Sync + Sized + 'static {
     fn draw(&self, d: &Drawing, diagram: &Diagram) -> Figure {
         (diagram.draw)(d)
     }
+}
+
+/// What [`Own::finish`] sees of the run: its settings (which it may change), the rays per
+/// pixel asked for, and the scene's name.
+pub struct Run<'a> {
+    pub settings: &'a mut TraceSettings,
+    pub spp: u32,
+    pub scene: &'a str,
 }
 
 /// One of a chapter's own options: the flag, its value's placeholder (empty for a flag
