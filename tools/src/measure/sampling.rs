@@ -38,7 +38,8 @@ pub(super) fn sampling(md: &mut String, figures: &mut Vec<(String, Pixmap)>, siz
         md,
         "Chapter 10's scene, one point of each area light per ray, each `--sampler` at a few \
          rays per pixel and `--adaptive T --max-level 3` at a few thresholds, against Halton \
-         at {ref_spp} rays per pixel. Rays per pixel count every ray, shadow rays included \
+         at {ref_spp} rays per pixel drawn with other numbers (seed 1, so that no row shares \
+         the reference's samples). Rays per pixel count every ray, shadow rays included \
          ([Chapter 10](ch10_sampling.md)).\n"
     );
     let scene = garden();
@@ -52,7 +53,17 @@ pub(super) fn sampling(md: &mut String, figures: &mut Vec<(String, Pixmap)>, siz
         ..TraceSettings::DEFAULT
     };
     let once = Size { runs: 1, ..size };
-    let reference = sample(RECURSIVE, &scene, &at(Sampler::Halton), ref_spp, once);
+    // The reference draws other numbers (seed 1) than the rows (seed 0): Halton's first n
+    // points are the first n of its 256, and a reference that shared a row's samples would
+    // agree with that row more than chance allows.
+    let other_numbers = TraceSettings {
+        sampling: Sampling {
+            seed: 1,
+            ..at(Sampler::Halton).sampling
+        },
+        ..at(Sampler::Halton)
+    };
+    let reference = sample(RECURSIVE, &scene, &other_numbers, ref_spp, once);
     let mut rows = Vec::new();
     for sampler in [
         Sampler::Random,
@@ -146,7 +157,8 @@ fn light_samples(md: &mut String, size: Size) {
     let _ = writeln!(
         md,
         "\nThe same scene at one ray per pixel (Halton), each area light sampled at a few \
-         points per hit, against {reference_n}: the soft shadows' noise.\n"
+         points per hit, against {reference_n}: the soft shadows' noise. (This reference \
+         shares the rows' pixel positions, which one ray per pixel needs.)\n"
     );
     let scene = garden();
     let at = |n| TraceSettings {
@@ -158,6 +170,9 @@ fn light_samples(md: &mut String, size: Size) {
         },
         ..TraceSettings::DEFAULT
     };
+    // The same numbers as the rows (seed 0) for the reference: at one ray per pixel the
+    // seed also moves each pixel's one ray, and a reference with other pixel positions
+    // differs from every row at every edge (17.5 levels RMSE whatever the light points).
     let reference = sample(
         RECURSIVE,
         &scene,
