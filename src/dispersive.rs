@@ -57,8 +57,8 @@ pub fn trace_white(
     color
 }
 
-/// Chapter 6's `trace_secondary` for a ray that stays white: the same three ways to stop,
-/// and [`trace_white`] for the ray.
+/// Chapter 6's `trace_secondary` for a ray that stays white: the same three ways to stop
+/// ([`Tracer::secondary`]), and [`trace_white`] for the ray.
 fn white(
     t: &mut Tracer,
     mode: Dispersion,
@@ -68,16 +68,10 @@ fn white(
     kind: RayKind,
     k: Vec3,
 ) -> Vec3 {
-    if t.settings.material_stop && k == Vec3::ZERO {
-        return Vec3::ZERO;
+    match t.secondary(hit, dir, parent, kind, k) {
+        Some((ray, range, child)) => k * trace_white(t, mode, &ray, range, child),
+        None => Vec3::ZERO,
     }
-    let child = parent.child(kind, k);
-    if let Some(rule) = t.settings.stops(parent.depth, child.weight) {
-        t.log.pruned(parent.depth, kind, child.weight, rule);
-        return Vec3::ZERO;
-    }
-    let (ray, range) = crate::offset::spawn_ray(hit, dir, t.settings.offset);
-    k * trace_white(t, mode, &ray, range, child)
 }
 
 /// Whether the white ray that found `hit` splits there: the surface lets light through

@@ -92,9 +92,8 @@ impl Tracer<'_> {
 
     // ANCHOR: trace_secondary
     /// `k · trace(the ray leaving hit along dir)`, unless one of the three ways to stop
-    /// says the ray is not worth tracing: the material gives it nothing, it would be too
-    /// deep, or it could change the pixel too little. `parent` is the branch of the ray
-    /// that found `hit`.
+    /// says the ray is not worth tracing ([`Tracer::secondary`]). `parent` is the branch
+    /// of the ray that found `hit`.
     #[inline]
     pub fn trace_secondary(
         &mut self,
@@ -104,19 +103,38 @@ impl Tracer<'_> {
         kind: RayKind,
         k: Vec3,
     ) -> Vec3 {
+        match self.secondary(hit, dir, parent, kind, k) {
+            Some((ray, range, child)) => k * self.trace(&ray, range, child),
+            None => Vec3::ZERO,
+        }
+    }
+
+    /// The ray leaving `hit` along `dir`, with the range its hits count in and its branch
+    /// (of kind `kind` and weight `k`), unless one of the three ways to stop says it is not
+    /// worth tracing: the material gives it nothing, it would be too deep, or it could
+    /// change the pixel too little.
+    #[inline]
+    pub fn secondary(
+        &mut self,
+        hit: &Hit,
+        dir: Vec3,
+        parent: Branch,
+        kind: RayKind,
+        k: Vec3,
+    ) -> Option<(Ray, TRange, Branch)> {
         // The material gives this ray nothing: it is not traced.
         if self.settings.material_stop && k == Vec3::ZERO {
-            return Vec3::ZERO;
+            return None;
         }
         // Too deep, or too little weight left to change the pixel: noted, not traced.
         let child = parent.child(kind, k);
         if let Some(rule) = self.settings.stops(parent.depth, child.weight) {
             self.log.pruned(parent.depth, kind, child.weight, rule);
-            return Vec3::ZERO;
+            return None;
         }
-        // Spawned off the surface (chapter 4), traced, and weighted by k.
+        // Spawned off the surface (chapter 4).
         let (ray, range) = spawn_ray(hit, dir, self.settings.offset);
-        k * self.trace(&ray, range, child)
+        Some((ray, range, child))
     }
     // ANCHOR_END: trace_secondary
 
