@@ -140,6 +140,13 @@ pub fn compute_image(
     options: &RenderOptions,
     trace: impl Fn(&mut Tracer, &Ray) -> Vec3 + Sync,
 ) -> Render {
+    render_rows(camera, tracer, options, &trace)
+}
+
+/// [`compute_image`]'s work, compiled once in this crate (not once per caller's `trace`,
+/// where the loop's calls into this crate could not be inlined: chapter 1 ran 6–9 %
+/// slower so).
+fn render_rows(camera: &Camera, tracer: &Tracer, options: &RenderOptions, trace: Trace) -> Render {
     let start = Instant::now();
     let spp = options.spp.max(1);
     let mut image = Image::new(camera.width(), camera.height(), options.pixel_stats);
@@ -150,8 +157,8 @@ pub fn compute_image(
             // The row's tracer, or for a probe pixel one that logs every ray.
             let pixel = tally.start_pixel(x);
             let (color, samples) = match rule.as_mut() {
-                Some(rule) => rule.pixel(pixel, camera, &trace, (x, y), spp),
-                None => (mean_of_samples(pixel, camera, &trace, (x, y), spp), spp),
+                Some(rule) => rule.pixel(pixel, camera, trace, (x, y), spp),
+                None => (mean_of_samples(pixel, camera, trace, (x, y), spp), spp),
             };
             row.set(x, color, tally.end_pixel((x, y, samples), color));
         }
