@@ -149,7 +149,9 @@ fn a_mirror_shows_what_lies_in_the_mirror_direction() {
     let color = common::trace_ray(&scene, &ray, TraceSettings::DEFAULT, false).0;
     assert!(
         (color - Vec3::new(0.1, 0.0, 0.0)).abs().max_element() < 1e-6,
-        "got {color}"
+        "a perfect mirror floor must show the red ball along the mirror direction, \
+         0.1·(1, 0, 0); got {color}. Black means the reflected ray was not traced: did a \
+         stopping rule (depth, weight, material) stop a ray of weight 1 at depth 0?"
     );
 }
 

@@ -254,7 +254,8 @@ fn fresnel_golden_values() {
     let c = 80f32.to_radians().cos();
     assert!(
         (fresnel_exact(c, 1.0 / 1.5) - 0.387_704).abs() < 1e-5,
-        "R(80°) = {}",
+        "R at 80° into glass of 1.5 is 0.387704 (exact Fresnel: the mean of R_s and R_p, each \
+         from cos θ_i and the transmitted cos θ_t), got {}: check which cosine each term uses",
         fresnel_exact(c, 1.0 / 1.5)
     );
     let s = 80f32.to_radians().sin();
