@@ -228,7 +228,9 @@ fn a_slab_shifts_a_ray_sideways_and_sends_it_on_parallel() {
         let out = refract(inside, n, eta).unwrap().normalize();
         assert!(
             (out - i).abs().max_element() < 1e-6,
-            "{degrees}°: leaves along {out}, came along {i}"
+            "{degrees}°: a ray through a slab of glass must leave parallel to how it came \
+             (Snell at the top face with η = 1/1.5, at the bottom with 1.5), but leaves along \
+             {out}, came along {i}: check refract() and interface()'s η on the way out"
         );
         // Lateral shift: where the ray leaves the bottom, against where it would have been.
         let exit_x = inside.x / -inside.y;
@@ -422,12 +424,18 @@ fn a_bubble_in_glass_bends_light_as_its_four_interfaces_say() {
     let log = ctx.rays.unwrap();
     // Follow the refracted child at each step.
     let mut node = 0;
-    for _ in 0..4 {
+    for crossing in 1..=4 {
         node = log
             .nodes
             .iter()
             .position(|n| n.parent == Some(node) && n.kind == RayKind::Refraction)
-            .expect("a refracted ray at every interface");
+            .unwrap_or_else(|| {
+                panic!(
+                    "crossing {crossing} of 4 (air→glass→air→glass→air, 0.5 off the axis, all \
+                     far from the critical angle) spawned no refracted ray: refract() must give \
+                     t = η·i + (η·c₁ − c₂)·n, a unit direction into the second medium"
+                )
+            });
     }
     let got = log.nodes[node].ray.dir.as_dvec3();
 
@@ -464,7 +472,9 @@ fn a_bubble_in_glass_bends_light_as_its_four_interfaces_say() {
     }
     assert!(
         (got - d).length() < 1e-4,
-        "after the bubble the ray goes {got}, the oracle says {d}"
+        "after the bubble the ray goes {got}; Snell's law at the four crossings (in f64) sends \
+         it along {d}: check η at each interface (η₁/η₂, the index it leaves over the index \
+         it enters, inverted on the way out) and refract()"
     );
     // The bubble spreads the beam: the ray leaves bent away from the axis, not towards it.
     assert!(d.y > 0.0, "a bubble is a diverging lens");
