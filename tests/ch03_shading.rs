@@ -87,7 +87,8 @@ fn the_classic_known_answers() {
         ),
         1.0,
         1e-4,
-        "eye 45° off the normal",
+        "eye 45° off the normal: the highlight k_s·(r·v)^shininess is 0.9·0.7071^200 ≈ 0, so \
+         ambient + diffuse = 1; a highlight here means the exponent (shininess) was lost",
     );
 
     // Light 45° off the normal, eye on the normal: n·l = 0.7071, r·v = 0.7071 again:
@@ -291,7 +292,7 @@ fn no_highlight_when_the_mirror_direction_points_away_from_the_eye() {
         0.1 + 0.9 * S,
         1e-5,
         "r·v < 0: the highlight must be 0, not (r·v)ˢ (an even power of a negative number is \
-         positive)",
+         positive); if r·v came out positive, check reflect(): r = 2(n·l)n − l",
     );
 }
 
