@@ -64,7 +64,7 @@ fn main() -> ExitCode {
 
 /// Chapter 8's own part: chapter 6's `trace()` (only the search for the closest hit is
 /// new), and what its scenes are built from.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Acceleration {
     /// `--count N`: spheres in the spheres scene; `None` for [`SPHERES`].
     count: Option<u32>,

@@ -67,7 +67,7 @@ fn main() -> ExitCode {
 /// What chapter 10 brings of its own: chapter 6's `trace()` (whose direct illumination
 /// now samples area lights, and whose primary rays the sampling places), and Whitted's
 /// adaptive supersampling when `--adaptive` asks for it.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Supersampling {
     pub adaptive: AdaptiveArgs,
 }
@@ -106,6 +106,6 @@ impl Own for Supersampling {
     }
 
     fn pixels(&self) -> Option<&dyn PixelRule> {
-        self.adaptive.rule().map(|a| a as &dyn PixelRule)
+        self.adaptive.pixels()
     }
 }

@@ -57,7 +57,7 @@ fn main() -> ExitCode {
 
 /// What chapter 12 brings of its own: `--model`, which picks the `trace()` (and where
 /// spawned rays start unless `--offset` says), and Whitted's adaptive supersampling.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Whitted1980 {
     pub model: Model,
     pub adaptive: AdaptiveArgs,
@@ -138,7 +138,7 @@ impl Own for Whitted1980 {
     }
 
     fn pixels(&self) -> Option<&dyn PixelRule> {
-        self.adaptive.rule().map(|a| a as &dyn PixelRule)
+        self.adaptive.pixels()
     }
 
     fn draw(&self, d: &Drawing, _: &Diagram) -> Figure {

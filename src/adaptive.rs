@@ -155,8 +155,8 @@ pub const DEFAULT_MAX_LEVEL: u32 = 3;
 /// `--adaptive T` and `--max-level N` as read, before they are checked together.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct AdaptiveArgs {
-    pub threshold: Option<f32>,
-    pub max_level: Option<u32>,
+    threshold: Option<f32>,
+    max_level: Option<u32>,
     /// The rule, once [`AdaptiveArgs::finish`] has checked the two together.
     rule: Option<Adaptive>,
 }
@@ -230,9 +230,10 @@ impl AdaptiveArgs {
         }
     }
 
-    /// The rule, when `--adaptive` was given (after [`AdaptiveArgs::finish`]).
-    pub fn rule(&self) -> Option<&Adaptive> {
-        self.rule.as_ref()
+    /// The rule, when `--adaptive` was given (after [`AdaptiveArgs::finish`]), as the
+    /// render loop takes it.
+    pub fn pixels(&self) -> Option<&dyn PixelRule> {
+        self.rule.as_ref().map(|a| a as &dyn PixelRule)
     }
 
     /// The default file name's part: `adaptive-0.05-level-3`.

@@ -32,8 +32,9 @@ pub trait Own: Clone + Sync + Sized + 'static {
 
     /// The checks that need every option read, the chapter's own and the shared ones; the
     /// chapter may change the run's settings here (chapter 12's model starts its spawned
-    /// rays its own way). `spp` is the rays per pixel asked for, `scene` the scene's name;
-    /// `given` says whether a flag was on the command line. A refusal is one line.
+    /// rays its own way). `run` holds the settings, the rays per pixel asked for and the
+    /// scene's name; `given` says whether a flag was on the command line. A refusal is one
+    /// line.
     fn finish(&mut self, run: Run, given: &dyn Fn(&str) -> bool) -> Result<(), String> {
         let _ = (run, given);
         Ok(())
