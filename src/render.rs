@@ -34,6 +34,10 @@ pub struct RenderOptions<'a> {
     /// How a pixel is made from its rays, when not as the mean of `spp` rays placed by the
     /// sampling ([`mean_of_samples`]): a chapter's own [`PixelRule`].
     pub pixels: Option<&'a dyn PixelRule>,
+    /// Trace only the rows that hold a probe pixel, and leave the rest black: the probes'
+    /// logs (and so the diagram) are exactly the full render's, since rows are independent,
+    /// for a few hundredth of the time. The image and the counts are the probe rows' only.
+    pub probe_rows_only: bool,
 }
 
 /// A chapter's `trace()` of a primary ray, as the pixel rules call it.
@@ -77,6 +81,7 @@ impl Default for RenderOptions<'_> {
             progress: None,
             pixel_stats: false,
             pixels: None,
+            probe_rows_only: false,
         }
     }
 }
@@ -150,7 +155,7 @@ fn render_rows(camera: &Camera, tracer: &Tracer, options: &RenderOptions, trace:
     let start = Instant::now();
     let spp = options.spp.max(1);
     let mut image = Image::new(camera.width(), camera.height(), options.pixel_stats);
-    let rows = in_parallel(options.threads, image.rows(), |y, mut row| {
+    let rows = in_parallel(options.threads, image.rows(options), |y, mut row| {
         let mut tally = RowTally::new(tracer, &options.probes, y);
         let mut rule = options.pixels.map(|rule| rule.row());
         for x in 0..camera.width() {
@@ -239,16 +244,18 @@ impl Image {
         }
     }
 
-    /// The rows, top first, each a slice of the one buffer (and of the statistics, or an
-    /// empty slice when none are kept).
-    fn rows(&mut self) -> Vec<Row<'_>> {
+    /// The rows to trace with their `y`, top first, each a slice of the one buffer (and of
+    /// the statistics, or an empty slice when none are kept): every row, or under
+    /// `probe_rows_only` those holding a probe pixel.
+    fn rows(&mut self, options: &RenderOptions) -> Vec<(u32, Row<'_>)> {
         let w = self.width as usize;
         let mut stats: Vec<&mut [PixelStats]> = self.stats.chunks_mut(w).collect();
         stats.resize_with(self.height as usize, Default::default);
-        self.pixels
-            .chunks_mut(w)
-            .zip(stats)
-            .map(|(pixels, stats)| Row { pixels, stats })
+        let wanted = |y: u32| !options.probe_rows_only || options.probes.iter().any(|p| p.1 == y);
+        (0..self.height)
+            .zip(self.pixels.chunks_mut(w).zip(stats))
+            .filter(|(y, _)| wanted(*y))
+            .map(|(y, (pixels, stats))| (y, Row { pixels, stats }))
             .collect()
     }
 
@@ -375,20 +382,19 @@ impl<'s> RowTally<'s> {
     }
 }
 
-/// Runs `render_row` on every row, on `threads` worker threads (0: one per core), and
-/// returns the rows' results in row order with the number of threads used. Without a
+/// Runs `render_row` on each of `rows` (with its `y`), on `threads` worker threads (0: one
+/// per core), and returns the rows' results in row order with the number of threads used. Without a
 /// thread pool, serially: the result is the same either way.
 fn in_parallel<T: Send>(
     threads: usize,
-    rows: Vec<Row<'_>>,
+    rows: Vec<(u32, Row<'_>)>,
     render_row: impl Fn(u32, Row<'_>) -> T + Sync,
 ) -> (Vec<T>, usize) {
-    let render = |(y, row): (usize, Row<'_>)| render_row(y as u32, row);
+    let render = |(y, row): (u32, Row<'_>)| render_row(y, row);
     match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
         Ok(pool) => (
             pool.install(|| {
                 rows.into_par_iter()
-                    .enumerate()
                     // One row per task, so an idle thread can always take one. Without it,
                     // on chapter 5's uneven rows two threads rendered only 1.6× as fast as
                     // one (docs/performance.md).
@@ -398,6 +404,6 @@ fn in_parallel<T: Send>(
             }),
             pool.current_num_threads(),
         ),
-        Err(_) => (rows.into_iter().enumerate().map(render).collect(), 1),
+        Err(_) => (rows.into_iter().map(render).collect(), 1),
     }
 }

@@ -81,11 +81,25 @@ fn trees_equal_list(list: &Scene, count: usize, seed: u64) {
     }
 }
 
+// Random rays, each through both trees (SAH and midpoint) and the list: 100 000 among
+// spheres of many sizes (300, and 40 for a small tree), and 20 000 among meshes, whose list
+// is 897 objects long (each ray costs three times the 300 spheres' and a fifth as many
+// keep the test under a second; rays exactly along the meshes' shared edges, where the tie
+// rule decides, are the next test's). One test per scene, so that they run side by side.
+
 #[test]
 fn the_tree_finds_the_same_object_and_t_as_testing_every_object() {
-    // 100 000 rays per scene, each through both trees: spheres of many sizes (300, and 40
-    // for a small tree), and meshes whose triangles tie at their shared edges (where the
-    // tie rule decides): a glass icosphere of 320 smooth triangles and a torus of 576.
+    trees_equal_list(&scenes::spheres(300), 100_000, 7);
+}
+
+#[test]
+fn a_small_tree_finds_the_same_object_and_t_as_testing_every_object() {
+    trees_equal_list(&scenes::spheres(40), 100_000, 9);
+}
+
+#[test]
+fn the_tree_over_meshes_finds_the_same_triangle_and_t_as_testing_every_object() {
+    // A glass icosphere of 320 smooth triangles and a torus of 576, on a floor.
     let meshes = Scene::new(
         whitted::camera::CameraSettings::look_at(Vec3::new(0.0, 2.0, 6.0), Vec3::ZERO, 45.0),
         Vec3::ONE,
@@ -101,9 +115,7 @@ fn the_tree_finds_the_same_object_and_t_as_testing_every_object() {
     let meshes = meshes.with_mesh("ball", &ball, glass);
     let torus = Mesh::torus(1.0, 0.3, 24, 12).transformed(1.0, Vec3::new(1.5, 0.3, -1.0));
     let meshes = meshes.with_mesh("torus", &torus, glass);
-    trees_equal_list(&scenes::spheres(300), 100_000, 7);
-    trees_equal_list(&scenes::spheres(40), 100_000, 9);
-    trees_equal_list(&meshes, 100_000, 8);
+    trees_equal_list(&meshes, 20_000, 8);
 }
 
 #[test]
@@ -244,11 +256,15 @@ fn holes(mesh: &Mesh, rays: usize, midpoints: bool) -> (usize, usize) {
         }
         let o = p + toward * 3.0;
         let r = ray(o, p - o);
+        // Only the triangles around the point can hold it: a ray that misses them all has
+        // gone through a hole (whatever it meets behind, such as the far side of a closed
+        // mesh, which testing every triangle would have counted as no hole).
         let range = TRange::FORWARD;
-        watertight += usize::from(!triangles.iter().any(|t| t.hit(&r, range).is_some()));
+        let around = around.iter().map(|&i| &triangles[i]);
+        watertight += usize::from(!around.clone().any(|t| t.hit(&r, range).is_some()));
         textbook += usize::from(
-            !triangles
-                .iter()
+            !around
+                .clone()
                 .any(|t| moller_trumbore(t, &r, range).is_some()),
         );
         traced += 1;
@@ -262,7 +278,7 @@ fn meshes_have_no_holes_along_their_edges() {
     // triangle around the point faces: each ray crosses the surface at the point it is aimed
     // at, so a miss of every triangle is a hole. A closed icosphere (320 triangles) 1000
     // units out, where f32's spacing is 6e-5, at random points along its edges; and a flat
-    // 64 × 64 grid (8192 triangles) at the exact midpoints of its edges, which f32 holds
+    // 32 × 32 grid (2048 triangles) at the exact midpoints of its edges, which f32 holds
     // exactly, so the ray passes exactly through the seam.
     let far = Mesh::icosphere(2).transformed(1.0, Vec3::splat(1000.0));
     let (sphere_wt, sphere_mt) = holes(&far, 100_000, false);

@@ -220,11 +220,25 @@ fn a_lens_of_no_aperture_is_the_pinhole_camera_bit_for_bit() {
 }
 
 /// Renders `scene` at `w × h` on one thread with `settings` and `spp`; linear pixels.
-fn render(scene: &Scene, settings: TraceSettings, (w, h, spp): (u32, u32, u32)) -> Vec<Vec3> {
+fn render(scene: &Scene, settings: TraceSettings, size: (u32, u32, u32)) -> Vec<Vec3> {
+    render_rows(scene, settings, size, None)
+}
+
+/// [`render`], tracing only `rows` (the others are left black) when given: a measurement
+/// that reads a few rows needs no more.
+fn render_rows(
+    scene: &Scene,
+    settings: TraceSettings,
+    (w, h, spp): (u32, u32, u32),
+    rows: Option<std::ops::RangeInclusive<u32>>,
+) -> Vec<Vec3> {
     let tracer = Tracer::new(scene, settings);
     let options = RenderOptions {
         spp,
         threads: 1,
+        // A probe pixel in each row asked for, and only the probes' rows traced.
+        probes: rows.clone().into_iter().flatten().map(|y| (0, y)).collect(),
+        probe_rows_only: rows.is_some(),
         ..Default::default()
     };
     compute_image(&camera(scene, w, h), &tracer, &options, |t, r| {
@@ -298,7 +312,8 @@ fn a_point_off_the_plane_of_focus_blurs_into_the_thin_lens_circle_of_confusion()
         },
         ..TraceSettings::DEFAULT
     };
-    let pixels = render(&scene, settings, (w, h, 2048));
+    // The measurement reads the three middle rows only.
+    let pixels = render_rows(&scene, settings, (w, h, 2048), Some(h / 2 - 1..=h / 2 + 1));
     let pixel_size = 2.0 * (fov.to_radians() / 2.0).tan() / h as f32;
     let expected = 2.0 * (a / 2.0) * (z - f).abs() / (f * z) / pixel_size;
     let measured = half_max_width(&pixels, w, h);
@@ -366,7 +381,8 @@ fn the_penumbra_behind_an_edge_is_as_wide_as_similar_triangles_say() {
             },
             ..TraceSettings::DEFAULT
         };
-        render(&scene, settings, (w, h, 1))
+        // The measurement reads the middle row only.
+        render_rows(&scene, settings, (w, h, 1), Some(h / 2..=h / 2))
     };
     let (lit, all) = (at(true), at(false));
     let row = h / 2;

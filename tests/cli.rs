@@ -363,10 +363,14 @@ fn json_summary_counts_one_primary_ray_per_sample() {
             ("total", "9216"),
             ("max_depth_reached", "0"),
             ("nonfinite_pixels", "0"),
+            // The diagram's label checks (the labels test reads them in-process).
+            ("on_marks", "0"),
+            ("cut", "0"),
+            ("diagram_legend_undrawn", "[]"),
         ] {
             assert_eq!(json_field(json, key), want, "{key} in {json}");
         }
-        for key in ["chapter", "seconds", "image", "diagram"] {
+        for key in ["chapter", "seconds", "image", "diagram", "on_lines"] {
             json_field(json, key);
         }
         assert_eq!(
@@ -632,6 +636,52 @@ fn the_your_scene_example_runs_with_the_full_command_line() {
     }
 }
 
+/// A chapter's diagram for a command line, drawn in-process (`Chapter::figure`).
+fn figure_of<O: Own>(chapter: Chapter<O>, args: &[&str]) -> whitted::diagram::Figure {
+    let args = args.iter().map(std::ffi::OsString::from);
+    chapter
+        .figure(args)
+        .unwrap_or_else(|e| panic!("{}: {e}", chapter.name))
+}
+
+#[test]
+fn the_diagram_drawn_from_the_probe_rows_alone_is_the_binarys() {
+    // `Chapter::figure` traces only the rows that hold a probe pixel. That gives the full
+    // run's diagram only if rows are independent (each row's pixel rule starts afresh): here
+    // the binary's diagram and the in-process one must be the same bytes, for chapter 12's
+    // adaptive supersampling (whose rule remembers the corners of the pixel to its left) and
+    // chapter 7's tree of rays.
+    let runs: [(&str, usize, &[&str]); 2] = [
+        (
+            "ch12_whitted1980 --adaptive 0.05",
+            11,
+            &["--adaptive", "0.05"],
+        ),
+        (
+            "ch07_termination --scene nested_glass",
+            6,
+            &["--scene", "nested_glass"],
+        ),
+    ];
+    let small = ["--width", "320", "--height", "240"];
+    for (name, k, args) in runs {
+        let args = &[&small[..], args].concat();
+        let dir = scratch_dir(&format!("probe_rows_{k}"));
+        let (code, _, stderr) = run_in(CHAPTERS[k], &dir, args);
+        assert_eq!(code, Some(0), "{name}: {stderr}");
+        let figure = match k {
+            11 => figure_of(ch12::chapter(), args),
+            _ => figure_of(ch07::chapter(), args),
+        };
+        let binary = image::open(dir.join("diagram.png")).expect("the binary's diagram");
+        assert!(
+            binary.to_rgb8().into_raw() == whitted::diagram::rgb_bytes(&figure.pixmap),
+            "{name}: the diagram drawn from the probe rows alone differs from the full run's: \
+             a row's rays depend on another row's (src/render.rs must keep rows independent)"
+        );
+    }
+}
+
 #[test]
 fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
     // Labels are placed when a diagram is finished, clear of every label, reserved area,
@@ -639,161 +689,123 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
     // is unreadable, so there must be none; a line through a label is drawn under its white
     // halo and allowed, but counted, and the counts are a snapshot so a change shows. And
     // every legend entry names something the diagram drew (its colour and dash).
-    let runs: [(&str, usize, &[&str]); 23] = [
-        ("ch01_rays", 0, &[]),
-        ("ch02_intersection", 1, &[]),
-        ("ch03_shading", 2, &[]),
-        ("ch04_shadows", 3, &[]),
-        ("ch05_reflection", 4, &[]),
-        ("ch06_refraction", 5, &[]),
+    //
+    // Each diagram is the one the binary draws for that command line, at the chapter's
+    // default size: `Chapter::figure` traces only the rows holding the probe pixels, which
+    // give the same probe rays as the whole image (rows are independent), so the 23
+    // diagrams cost well under a second each instead of a render each.
+    type Draw = fn(&[&str]) -> whitted::diagram::Figure;
+    let runs: [(&str, Draw, &[&str]); 23] = [
+        ("ch01_rays", |a| figure_of(ch01::chapter(), a), &[]),
+        ("ch02_intersection", |a| figure_of(ch02::chapter(), a), &[]),
+        ("ch03_shading", |a| figure_of(ch03::chapter(), a), &[]),
+        ("ch04_shadows", |a| figure_of(ch04::chapter(), a), &[]),
+        ("ch05_reflection", |a| figure_of(ch05::chapter(), a), &[]),
+        ("ch06_refraction", |a| figure_of(ch06::chapter(), a), &[]),
         (
             "ch06_refraction --scene underwater",
-            5,
+            |a| figure_of(ch06::chapter(), a),
             &["--scene", "underwater"],
         ),
-        ("ch07_termination", 6, &[]),
-        ("ch07_termination --scene closed", 6, &["--scene", "closed"]),
-        ("ch08_acceleration", 7, &[]),
-        ("ch08_acceleration --scene mesh", 7, &["--scene", "mesh"]),
+        ("ch07_termination", |a| figure_of(ch07::chapter(), a), &[]),
+        (
+            "ch07_termination --scene closed",
+            |a| figure_of(ch07::chapter(), a),
+            &["--scene", "closed"],
+        ),
+        ("ch08_acceleration", |a| figure_of(ch08::chapter(), a), &[]),
+        (
+            "ch08_acceleration --scene mesh",
+            |a| figure_of(ch08::chapter(), a),
+            &["--scene", "mesh"],
+        ),
         (
             "ch07_termination --scene nested_glass",
-            6,
+            |a| figure_of(ch07::chapter(), a),
             &["--scene", "nested_glass"],
         ),
-        // Chapter 9 at 320×240 (its default size takes seconds); the diagram is the same size.
-        ("ch09_dispersion", 8, &["--width", "320", "--height", "240"]),
+        ("ch09_dispersion", |a| figure_of(ch09::chapter(), a), &[]),
         (
             "ch09_dispersion --dispersion off",
-            8,
-            &["--width", "320", "--height", "240", "--dispersion", "off"],
+            |a| figure_of(ch09::chapter(), a),
+            &["--dispersion", "off"],
         ),
         // More wavelengths than the table has rows for: it must still fit the figure.
         (
             "ch09_dispersion --wavelengths 32",
-            8,
-            &["--width", "320", "--height", "240", "--wavelengths", "32"],
+            |a| figure_of(ch09::chapter(), a),
+            &["--wavelengths", "32"],
         ),
         (
             "ch09_dispersion --wavelengths 1024",
-            8,
-            // The diagram is drawn from the probe pixel alone, so the image can be small:
-            // 1024 rays per pixel through the prism took 9 s at 160×120, about 2 s here.
+            |a| figure_of(ch09::chapter(), a),
+            // At 80 pixels a row: 1024 rays per pixel through the prism cost 2.7 s for the
+            // default's 640-pixel probe row, and the table is what this run checks.
             &["--width", "80", "--height", "60", "--wavelengths", "1024"],
         ),
         (
             "ch09_dispersion --scene ball",
-            8,
-            &["--width", "320", "--height", "240", "--scene", "ball"],
+            |a| figure_of(ch09::chapter(), a),
+            &["--scene", "ball"],
         ),
-        ("ch10_sampling", 9, &["--width", "320", "--height", "240"]),
+        ("ch10_sampling", |a| figure_of(ch10::chapter(), a), &[]),
         (
             "ch10_sampling --spp 4 --aperture 0.3",
-            9,
-            &[
-                "--width",
-                "320",
-                "--height",
-                "240",
-                "--spp",
-                "4",
-                "--aperture",
-                "0.3",
-            ],
+            |a| figure_of(ch10::chapter(), a),
+            &["--spp", "4", "--aperture", "0.3"],
         ),
-        // Chapter 11 at 128×128 and 4 rays per pixel (its default is 512×512 and 64).
-        (
-            "ch11_card",
-            10,
-            &["--width", "128", "--height", "128", "--spp", "4"],
-        ),
+        ("ch11_card", |a| figure_of(ch11::chapter(), a), &[]),
         (
             "ch11_card --faithful",
-            10,
-            &[
-                "--width",
-                "128",
-                "--height",
-                "128",
-                "--spp",
-                "4",
-                "--faithful",
-            ],
+            |a| figure_of(ch11::chapter(), a),
+            &["--faithful"],
         ),
-        (
-            "ch12_whitted1980",
-            11,
-            &["--width", "320", "--height", "240"],
-        ),
+        ("ch12_whitted1980", |a| figure_of(ch12::chapter(), a), &[]),
         (
             "ch12_whitted1980 --model workbook",
-            11,
-            &["--width", "320", "--height", "240", "--model", "workbook"],
+            |a| figure_of(ch12::chapter(), a),
+            &["--model", "workbook"],
         ),
     ];
     let mut table = String::from("run: labels with a line through them\n");
     let mut styles = String::from("run: ray-coloured styles drawn but not in the legend\n");
-    // The runs are independent: two at a time (this machine's cores), checked in order.
+    // Drawn two at a time (this machine's cores), each on one thread, checked in order.
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let outputs = std::sync::Mutex::new(vec![None; runs.len()]);
+    let figures = std::sync::Mutex::new((0..runs.len()).map(|_| None).collect::<Vec<_>>());
     std::thread::scope(|s| {
         for _ in 0..2 {
             s.spawn(|| {
                 loop {
                     let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some(&(_, k, args)) = runs.get(i) else {
+                    let Some(&(_, draw, args)) = runs.get(i) else {
                         break;
                     };
-                    let dir = scratch_dir(&format!("diagram_labels_{i}"));
-                    let args = [&["--json", "--quiet"][..], args].concat();
-                    let out = run_in(CHAPTERS[k], &dir, &args);
-                    outputs.lock().unwrap()[i] = Some(out);
+                    let figure = draw(&[&["--threads", "1"][..], args].concat());
+                    figures.lock().unwrap()[i] = Some(figure);
                 }
             });
         }
     });
-    let outputs = outputs.into_inner().unwrap();
-    for ((name, _, _), out) in runs.iter().zip(outputs) {
-        let (code, stdout, stderr) = out.expect("every run ran");
-        assert_eq!(code, Some(0), "{name}: {stderr}");
-        let labels = stdout
-            .split("\"diagram_labels\":{")
-            .nth(1)
-            .expect("diagram_labels in the summary");
-        let count = |key: &str| -> u64 {
-            labels
-                .split(&format!("\"{key}\":"))
-                .nth(1)
-                .and_then(|s| s.split([',', '}']).next()?.parse().ok())
-                .unwrap_or_else(|| panic!("{key} in {labels}"))
-        };
+    let figures = figures.into_inner().unwrap();
+    for ((name, _, _), figure) in runs.iter().zip(figures) {
+        let figure = figure.expect("every diagram was drawn");
         assert_eq!(
-            count("on_marks"),
-            0,
+            figure.labels_on_marks, 0,
             "{name}: a diagram label sits on another label or a dot; the label placement in \
              src/diagram/labels.rs found no clear spot among the offsets its caller gave"
         );
         assert_eq!(
-            count("cut"),
-            0,
+            figure.texts_cut, 0,
             "{name}: a text of the diagram runs past its edge (a table longer than the figure?): \
              what is cut off cannot be read, and nothing says it is missing"
         );
-        table.push_str(&format!("{name}: {}\n", count("on_lines")));
-        let undrawn = stdout
-            .split("\"diagram_legend_undrawn\":[")
-            .nth(1)
-            .and_then(|s| s.split(']').next())
-            .expect("diagram_legend_undrawn in the summary");
-        assert_eq!(
-            undrawn, "",
-            "{name}: the diagram's legend explains styles it never drew: {undrawn}"
+        table.push_str(&format!("{name}: {}\n", figure.labels_on_lines));
+        assert!(
+            figure.legend_undrawn.is_empty(),
+            "{name}: the diagram's legend explains styles it never drew: {:?}",
+            figure.legend_undrawn
         );
-        let unexplained = stdout
-            .split("\"diagram_unexplained\":[")
-            .nth(1)
-            .and_then(|s| s.split(']').next())
-            .expect("diagram_unexplained in the summary");
-        styles.push_str(&format!("{name}: [{unexplained}]\n"));
+        styles.push_str(&format!("{name}: {:?}\n", figure.unexplained).replace(", ", ","));
     }
     insta::assert_snapshot!("diagram_labels_on_lines", table);
     // The other way round, ray-coloured styles drawn that the legend does not show: each

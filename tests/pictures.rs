@@ -108,9 +108,17 @@ fn ch07_images_diagrams_and_heat_maps_match_the_references() {
         "ch07_termination-rays",
         IMAGE_TOLERANCE,
     );
+    refs.finish();
+}
+
+#[test]
+fn ch07_closed_and_nested_glass_images_match_the_references() {
+    let mut refs = References::default();
+    // The other two scenes at 320×240, as the page shows them (each of their rays costs as
+    // much as the corridor's: 2.7 s and 0.9 s of a test run at 640×480).
     for scene in ["closed", "nested_glass"] {
-        let (out, diagram, _) =
-            render_chapter(CH07, &format!("ch07_images_{scene}"), &["--scene", scene]);
+        let args = ["--scene", scene, "--width", "320", "--height", "240"];
+        let (out, diagram, _) = render_chapter(CH07, &format!("ch07_images_{scene}"), &args);
         refs.check(&out, &format!("ch07_termination-{scene}"), IMAGE_TOLERANCE);
         refs.check(
             &beside(&out, "rays"),
@@ -163,13 +171,19 @@ fn ch09_images_and_diagram_match_the_references() {
 #[test]
 fn ch10_images_and_diagram_match_the_references() {
     // At 320×240: the default (one ray per pixel, 16 points of each area light), and 16 rays
-    // per pixel through a lens of aperture 0.3 focused on the middle sphere.
+    // per pixel through a lens of aperture 0.3 focused on the middle sphere, each ray lit
+    // from one point of each light (docs/ch10_lens.md: as good as 16 points per ray, for
+    // a tenth of the time).
     let small = ["--width", "320", "--height", "240"];
     let mut refs = References::default();
     let (out, diagram, _) = render_chapter(CH10, "ch10_images", &small);
     refs.check(&out, "ch10_sampling", IMAGE_TOLERANCE);
     refs.check(&diagram, "ch10_sampling-diagram", IMAGE_TOLERANCE);
-    let lens = [&small[..], &["--spp", "16", "--aperture", "0.3"]].concat();
+    let lens = [
+        &small[..],
+        &["--spp", "16", "--aperture", "0.3", "--light-samples", "1"],
+    ]
+    .concat();
     let (out, _, _) = render_chapter(CH10, "ch10_images_lens", &lens);
     refs.check(&out, "ch10_sampling-lens", IMAGE_TOLERANCE);
     refs.finish();

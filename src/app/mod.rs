@@ -8,7 +8,7 @@ use std::sync::atomic::AtomicUsize;
 
 use crate::camera::Camera;
 use crate::cli::{self, ChapterCli, Command, Frame, Opt, Options};
-use crate::diagram::{Diagram, Drawing};
+use crate::diagram::{Diagram, Drawing, Figure};
 use crate::output;
 use crate::render::{Render, RenderOptions, compute_image};
 use crate::scene::Scene;
@@ -87,20 +87,10 @@ pub fn run<O: Own, I: IntoIterator<Item = std::ffi::OsString>>(
     let rows_done = AtomicUsize::new(0);
     let show = !options.quiet && std::io::stderr().is_terminal();
     let render = with_progress(chapter.name, camera.height(), &rows_done, show, || {
-        render(chapter, &own, &options, (&scene, &camera), Some(&rows_done))
+        let progress = Some(&rows_done);
+        render(chapter, &own, &options, (&scene, &camera), progress, false)
     });
-    let drawing = |render: &Render| {
-        own.draw(
-            &Drawing {
-                chapter: chapter.name,
-                scene: &scene,
-                camera: &camera,
-                settings: &options.settings,
-                probes: &render.probes,
-            },
-            &chapter.diagram,
-        )
-    };
+    let drawing = |render: &Render| draw(chapter, &own, &options, (&scene, &camera), render);
     match write_outputs(own.heat_maps(), render, &options, drawing) {
         Ok(written) => {
             report(chapter.name, &written, &options, &scene, &own.json());
@@ -160,6 +150,7 @@ fn render<O: Own>(
     options: &Options,
     (scene, camera): (&Scene, &Camera),
     progress: Option<&AtomicUsize>,
+    probe_rows_only: bool,
 ) -> Render {
     let probe = options
         .explain
@@ -171,6 +162,7 @@ fn render<O: Own>(
         progress,
         pixel_stats: !own.heat_maps().is_empty() || options.settings.bvh.is_some(),
         pixels: own.pixels(),
+        probe_rows_only,
     };
     let tracer = Tracer::new(scene, options.settings);
     compute_image(
@@ -201,13 +193,48 @@ impl<O: Own> Chapter<O> {
         let (scene, camera) = build_scene(self, &own, &options).map_err(|r| match r {
             Refused::Arguments(reason) | Refused::Scene(reason) => reason,
         })?;
-        let render = render(self, &own, &options, (&scene, &camera), None);
+        let render = render(self, &own, &options, (&scene, &camera), None, false);
         Ok(Rendered {
             scene,
             camera,
             render,
         })
     }
+
+    /// The ray diagram as the binary would draw it with `args`, in-process and writing
+    /// nothing. Only the rows holding the probe pixels are traced (the image is not
+    /// needed), so it costs a small part of a run; the one-line reason when refused.
+    pub fn figure<I>(&self, args: I) -> Result<Figure, String>
+    where
+        I: IntoIterator<Item = std::ffi::OsString>,
+    {
+        let (options, own) = self.parse(args)?.ok_or("--help draws nothing")?;
+        let (scene, camera) = build_scene(self, &own, &options).map_err(|r| match r {
+            Refused::Arguments(reason) | Refused::Scene(reason) => reason,
+        })?;
+        let render = render(self, &own, &options, (&scene, &camera), None, true);
+        Ok(draw(self, &own, &options, (&scene, &camera), &render))
+    }
+}
+
+/// The chapter's diagram of a render's probe pixels.
+fn draw<O: Own>(
+    chapter: &Chapter<O>,
+    own: &O,
+    options: &Options,
+    (scene, camera): (&Scene, &Camera),
+    render: &Render,
+) -> Figure {
+    own.draw(
+        &Drawing {
+            chapter: chapter.name,
+            scene,
+            camera,
+            settings: &options.settings,
+            probes: &render.probes,
+        },
+        &chapter.diagram,
+    )
 }
 
 /// Why a scene could not be built: arguments it refused (exit status 2), or a scene or
