@@ -1268,3 +1268,100 @@ fn a_smooth_triangles_normal_is_unit_length_between_its_corners() {
         hit.normal.length()
     );
 }
+
+#[test]
+fn a_hit_shrinks_the_search_so_the_tree_skips_what_lies_behind_it() {
+    // 64 balls of radius 0.4 in a row down the view, centres at z = −2, −3, …, −65, and a
+    // ray from the origin straight down the row: it hits the first ball at t = 1.6, and
+    // every other ball's box begins at t ≥ 2.6. Once the hit is found the search must stop
+    // at t = 1.6, so no box behind it is opened: the tree tests the objects of the first
+    // ball's leaf and no more (a leaf holds at most 8). A tree that kept searching to the
+    // ray's end would test all 64, and still find the right hit: only this count shows it.
+    let mut scene = Scene::new(
+        whitted::camera::CameraSettings::look_at(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0), 45.0),
+        Vec3::ONE,
+    );
+    for k in 0..64 {
+        let centre = Vec3::new(0.0, 0.0, -2.0 - k as f32);
+        let matte = whitted::scene::Material::matte(Vec3::ONE);
+        scene = scene.with("ball", Shape::sphere(centre, 0.4), matte);
+    }
+    let r = ray(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+    for kind in [BvhKind::Sah, BvhKind::Midpoint] {
+        let tree = scene.clone().with_bvh(kind);
+        let before = whitted::bvh::thread_counts();
+        let hit = tree
+            .closest_hit(&r, TRange::FORWARD)
+            .map(|h| (h.object, h.t));
+        let tests = whitted::bvh::thread_counts().1 - before.1;
+        assert!(
+            hit.is_some_and(|(o, t)| o == 0 && (t - 1.6).abs() < 1e-5),
+            "the {} tree must find the first ball at t = 1.6: {hit:?}",
+            kind.name()
+        );
+        assert!(
+            tests <= 8,
+            "the {} tree tested {tests} of the 64 balls for a ray whose hit at t = 1.6 is in \
+             the first ball's leaf: after a hit, the search's t_max must shrink to it \
+             (Bvh::closest), so that boxes behind the hit are never opened",
+            kind.name()
+        );
+    }
+}
+
+#[test]
+fn a_smooth_triangle_s_shading_normal_has_length_1() {
+    // Corner normals x, y and z, 90° apart, on the triangle (1,0,0), (0,1,0), (0,0,1) (whose
+    // own normal is (1,1,1)/√3). At the centre, b = (1/3, 1/3, 1/3), the interpolated normal
+    // is (1,1,1)/3, of length 1/√3 = 0.577: it must be normalised to (1,1,1)/√3, or every
+    // dot product that shades with it comes out 0.577 times too small.
+    let corners = [Vec3::X, Vec3::Y, Vec3::Z];
+    let t = Triangle::smooth(corners, [Vec3::X, Vec3::Y, Vec3::Z]).expect("a valid triangle");
+    for b in [[1.0 / 3.0; 3], [0.5, 0.25, 0.25], [0.1, 0.1, 0.8]] {
+        let n = t.shading_normal(b);
+        assert!(
+            (n.length() - 1.0).abs() < 1e-6,
+            "the shading normal at barycentrics {b:?} has length {}: the interpolated corner \
+             normals must be normalised (Triangle::shading_normal)",
+            n.length()
+        );
+    }
+    let centre = t.shading_normal([1.0 / 3.0; 3]);
+    assert!(
+        (centre - Vec3::ONE / 3f32.sqrt()).length() < 1e-6,
+        "at the centre the shading normal is (1,1,1)/√3, got {centre}"
+    );
+}
+
+#[test]
+fn a_tiny_triangle_is_hit_as_a_large_one_is() {
+    // The triangle (0,0,0), (s,0,0), (0,s,0) at z = −1 and a ray from the origin straight at
+    // its inside point (s/4, s/4, −1): a hit at t ≈ 1 whatever the size s. The edge
+    // functions, and Möller–Trumbore's determinant e₁·(d × e₂) = s², shrink with the square
+    // of the size: at s = 10⁻⁴ they are 10⁻⁸, so a fixed threshold such as the textbook's
+    // |det| < 10⁻⁶ throws every hit away. Only an exact 0 (a ray in the triangle's plane)
+    // may be refused. (Smaller still, the watertight test's bound on t's rounding error
+    // refuses by design: at s = 10⁻⁶, a thousandth of a pixel across at this distance, the
+    // shear's rounding, which the bound counts at the scale of the distance (`t_error`, after
+    // pbrt-v4 §6.5.3), is a third of the triangle's width, and t = 1 cannot be told from 0.)
+    for s in [1.0f32, 1e-2, 1e-4] {
+        let z = Vec3::new(0.0, 0.0, -1.0);
+        let t = Triangle::new(z, z + Vec3::new(s, 0.0, 0.0), z + Vec3::new(0.0, s, 0.0))
+            .expect("a valid triangle");
+        let r = ray(Vec3::ZERO, Vec3::new(s / 4.0, s / 4.0, -1.0));
+        let want = Vec3::new(s / 4.0, s / 4.0, -1.0).length();
+        let got = t.hit(&r, TRange::FORWARD).map(|h| h.t);
+        assert!(
+            got.is_some_and(|t| (t - want).abs() < 1e-5),
+            "a triangle of side {s:e} hit head-on at t = {want}: the watertight test found \
+             {got:?}; a threshold on the determinant must not depend on the triangle's size \
+             (Triangle::hit may refuse only det = 0)"
+        );
+        let mt = moller_trumbore(&t, &r, TRange::FORWARD);
+        assert!(
+            mt.is_some_and(|t| (t - want).abs() < 1e-5),
+            "a triangle of side {s:e} hit head-on at t = {want}: Möller–Trumbore found {mt:?}; \
+             its determinant is {s:e}² here, so a fixed threshold on it refuses small triangles"
+        );
+    }
+}

@@ -1096,3 +1096,52 @@ fn a_tiny_ball_of_light_lights_as_the_point_light_at_its_centre() {
          at its centre does: {p}; got {b} (each sample carries 1/16 of the light)"
     );
 }
+
+#[test]
+fn each_point_of_an_area_light_carries_its_share_of_the_light() {
+    // A ball of light of radius 0.001 five units above a matte floor, seen straight down,
+    // and a point light of the same colour at its centre. Every one of the ball's 16 points
+    // is within 0.001 of the centre, so it lights the floor as the point light does to about
+    // 0.001 / 5 = 2·10⁻⁴: each point must carry 1/16 of the ball's colour. Carrying all of it
+    // would make the floor 16 times as bright.
+    let camera = CameraSettings {
+        up: Vec3::new(0.0, 0.0, -1.0),
+        ..CameraSettings::look_at(Vec3::new(0.0, 2.0, 0.0), Vec3::ZERO, 40.0)
+    };
+    let floor = Scene::new(camera, Vec3::ZERO).with(
+        "floor",
+        Shape::plane(Vec3::ZERO, Vec3::Y),
+        Material {
+            ambient: 0.0,
+            ..Material::matte(Vec3::ONE)
+        },
+    );
+    let ball = floor.clone().with_area_light(Light::Sphere(SphereLight {
+        center: Vec3::new(0.0, 5.0, 0.0),
+        radius: 0.001,
+        color: Vec3::ONE,
+    }));
+    let mut point = floor;
+    point.lights = vec![Light::Point(whitted::light::PointLight {
+        position: Vec3::new(0.0, 5.0, 0.0),
+        color: Vec3::ONE,
+    })];
+    let settings = TraceSettings {
+        max_depth: 0,
+        light_samples: 16,
+        ..TraceSettings::DEFAULT
+    };
+    let (b, p) = (
+        render(&ball, settings, (8, 8, 1)),
+        render(&point, settings, (8, 8, 1)),
+    );
+    for (i, (b, p)) in b.iter().zip(&p).enumerate() {
+        assert!(
+            p.x > 0.0 && (b.x / p.x - 1.0).abs() < 1e-3,
+            "pixel {i}: a ball of light of radius 0.001 lights the floor {:.4} times as \
+             brightly as a point light at its centre; each of its 16 points must carry 1/16 \
+             of its colour (direct_illumination's share)",
+            b.x / p.x
+        );
+    }
+}
