@@ -285,6 +285,14 @@ mod tests {
             48,
         )
         .unwrap();
+        // The image's y runs down, the camera's v up: the top row looks above the view.
+        let (top, bottom) = (cam.ray_at(32.0, 0.0).dir, cam.ray_at(32.0, 48.0).dir);
+        assert!(
+            top.dot(cam.v()) > 0.0 && bottom.dot(cam.v()) < 0.0,
+            "the ray through the top of the image must point up (along v) and the one through \
+             the bottom down: y runs down the image and up in the world (Camera::ray_at's \
+             1 − 2y/height)"
+        );
         for &(x, y) in &[(0.0, 0.0), (64.0, 48.0), (10.25, 40.5), (32.0, 24.0)] {
             let (px, py) = cam.pixel_of(cam.ray_at(x, y).dir).unwrap();
             assert!(

@@ -80,10 +80,16 @@ fn pixels_are_square_for_any_aspect_ratio() {
         let down = (on_plane(i, j + 1) - on_plane(i, j)).length();
         let expected = 2.0 * (25.0f32).to_radians().tan() / height as f32;
         assert!(
-            (across / down - 1.0).abs() < 1e-4 && (down / expected - 1.0).abs() < 1e-4,
-            "{width}×{height}: a pixel is {across} wide and {down} tall on the image plane; both \
-             should be {expected} = 2·tan(fov/2)/height for the 50° field of view (the image \
-             plane at distance 1 is 2·tan(fov/2) high: is the field of view halved, in radians?)"
+            (down / expected - 1.0).abs() < 1e-4,
+            "{width}×{height}: a pixel is {down} tall on the image plane; it should be \
+             {expected} = 2·tan(fov/2)/height for the 50° field of view (the image plane at \
+             distance 1 is 2·tan(fov/2) high: is the field of view halved, in radians?)"
+        );
+        assert!(
+            (across / down - 1.0).abs() < 1e-4,
+            "{width}×{height}: a pixel is {across} wide and {down} tall on the image plane: \
+             pixels must be square, so the image plane's half width is its half height times \
+             the aspect width/height (Camera::new's half_width)"
         );
         // And so the horizontal field of view is 2·atan(aspect · tan(φ/2)).
         let hfov = angle_degrees(

@@ -494,6 +494,11 @@ fn a_camera_just_above_a_huge_sphere_gets_t_right() {
     }
     println!("stable: worst relative error {worst:.1e}; textbook: {worst_textbook:.1e}");
     assert!(
+        worst < 0.5,
+        "stable form: t off by {worst:e} relative, far more than rounding could do: the hit \
+         must be the nearest root in front of the ray (t₀ before t₁, Sphere::hit)"
+    );
+    assert!(
         worst < 1e-4,
         "stable form: t off by {worst:e} relative (textbook: {worst_textbook:e})"
     );

@@ -157,7 +157,9 @@ fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
     }
     assert_eq!(
         false_shadows, 0,
-        "{false_shadows} of {n} floor points hidden from a light on the ball's surface"
+        "{false_shadows} of {n} floor points hidden from a light on the ball's surface: a \
+         shadow ray must stop just short of the light (t_max a little under its distance, \
+         spawn_ray_to), not run on into what lies behind it"
     );
     assert!(
         strict_false_shadows > 0,
@@ -187,7 +189,9 @@ fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
     }
     assert_eq!(
         hidden, 0,
-        "a light lying on the floor was hidden by the floor {hidden} times"
+        "a light lying on the floor was hidden by the floor {hidden} times: a shadow ray must \
+         start off the surface it leaves (spawn_ray_to's offset), or it hits that surface \
+         again at t ≈ 0 (shadow acne)"
     );
 }
 

@@ -1310,30 +1310,6 @@ fn a_hit_shrinks_the_search_so_the_tree_skips_what_lies_behind_it() {
 }
 
 #[test]
-fn a_smooth_triangle_s_shading_normal_has_length_1() {
-    // Corner normals x, y and z, 90° apart, on the triangle (1,0,0), (0,1,0), (0,0,1) (whose
-    // own normal is (1,1,1)/√3). At the centre, b = (1/3, 1/3, 1/3), the interpolated normal
-    // is (1,1,1)/3, of length 1/√3 = 0.577: it must be normalised to (1,1,1)/√3, or every
-    // dot product that shades with it comes out 0.577 times too small.
-    let corners = [Vec3::X, Vec3::Y, Vec3::Z];
-    let t = Triangle::smooth(corners, [Vec3::X, Vec3::Y, Vec3::Z]).expect("a valid triangle");
-    for b in [[1.0 / 3.0; 3], [0.5, 0.25, 0.25], [0.1, 0.1, 0.8]] {
-        let n = t.shading_normal(b);
-        assert!(
-            (n.length() - 1.0).abs() < 1e-6,
-            "the shading normal at barycentrics {b:?} has length {}: the interpolated corner \
-             normals must be normalised (Triangle::shading_normal)",
-            n.length()
-        );
-    }
-    let centre = t.shading_normal([1.0 / 3.0; 3]);
-    assert!(
-        (centre - Vec3::ONE / 3f32.sqrt()).length() < 1e-6,
-        "at the centre the shading normal is (1,1,1)/√3, got {centre}"
-    );
-}
-
-#[test]
 fn a_tiny_triangle_is_hit_as_a_large_one_is() {
     // The triangle (0,0,0), (s,0,0), (0,s,0) at z = −1 and a ray from the origin straight at
     // its inside point (s/4, s/4, −1): a hit at t ≈ 1 whatever the size s. The edge

@@ -25,6 +25,9 @@ pub struct Canvas {
     /// them.
     pub(super) strokes: Vec<(Vec2, Vec2)>,
     pub(super) marks: Vec<Area>,
+    /// Filled circles (objects cut by the plane), in pixels: a label over one is harder to
+    /// read, so placing avoids them where it can.
+    pub(super) disks: Vec<(Vec2, f32)>,
     /// Labels asked for, placed when the drawing is finished and every line is known.
     pub(super) requests: Vec<LabelRequest>,
     /// The styles drawn in the plot (not in the legend), and the legend's entries: so that
@@ -118,6 +121,7 @@ impl Canvas {
             clip: None,
             placed: Vec::new(),
             strokes: Vec::new(),
+            disks: Vec::new(),
             marks: Vec::new(),
             requests: Vec::new(),
             drawn: Vec::new(),
@@ -286,6 +290,7 @@ impl Canvas {
         };
         if let Some(color) = fill {
             self.fill_px(&path, color, true);
+            self.disks.push((c, radius * self.scale));
         }
         if let Some(pen) = outline {
             self.stroke_px(&path, &pen, true);

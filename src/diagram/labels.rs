@@ -89,7 +89,7 @@ impl Canvas {
                     continue;
                 }
                 let (boxes, lines) = self.conflicts(&b);
-                let cost = 10 * boxes + lines + penalty;
+                let cost = 10 * boxes + lines + self.disks_under(&b) + penalty;
                 if best.as_ref().is_none_or(|(c, ..)| cost < *c) {
                     best = Some((cost, (boxes, lines), off, anchor, b));
                 }
@@ -142,6 +142,17 @@ impl Canvas {
             .filter(|(p, q)| segment_meets_box(*p, *q, &inner))
             .count();
         (boxes, lines)
+    }
+
+    /// How many filled circles lie under a label in box `b` (each costs as a line does).
+    fn disks_under(&self, b: &Area) -> usize {
+        let inner = (b.0 + 2.0, b.1 + 2.0, b.2 - 2.0, b.3 - 2.0);
+        (self.disks.iter())
+            .filter(|(c, r)| {
+                let nearest = Vec2::new(c.x.clamp(inner.0, inner.2), c.y.clamp(inner.1, inner.3));
+                nearest.distance(*c) < *r
+            })
+            .count()
     }
 
     /// Keeps labels out of a pixel box (a legend, a title).
@@ -242,8 +253,26 @@ impl Canvas {
             .rfind(|&l| l <= target)
             .unwrap_or(k);
         let y = self.area.3 - 22.0;
-        let x1 = self.area.2 - 24.0;
-        let x0 = x1 - len * self.scale;
+        // In the bottom right corner, or the bottom left when fewer lines and labels wait
+        // there: a bar among a ray's lines, or beside its "miss", reads as part of the ray.
+        let width = len * self.scale;
+        let busy = |x0: f32| {
+            let zone = (x0 - 40.0, y - 70.0, x0 + width + 40.0, self.area.3);
+            let lines = (self.strokes.iter())
+                .filter(|(p, q)| segment_meets_box(*p, *q, &zone))
+                .count();
+            let labels = (self.requests.iter())
+                .filter(|r| overlaps(&zone, &(r.at.x, r.at.y, r.at.x, r.at.y)))
+                .count();
+            lines + labels
+        };
+        let (right, left) = (self.area.2 - 24.0 - width, self.area.0 + 24.0);
+        let x0 = if busy(left) < busy(right) {
+            left
+        } else {
+            right
+        };
+        let x1 = x0 + width;
         let pen = Pen::solid(palette::BLACK, 2.0);
         self.polyline_px(
             &[

@@ -288,6 +288,8 @@ fn draw_objects(
             &[
                 (Vec2::new(0.0, -14.0), Anchor::Center),
                 (Vec2::new(0.0, -36.0), Anchor::Center),
+                (Vec2::new(-14.0, -8.0), Anchor::Right),
+                (Vec2::new(14.0, -8.0), Anchor::Left),
             ],
             palette::BLACK,
         );
