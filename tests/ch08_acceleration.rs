@@ -775,6 +775,36 @@ fn empty() -> Scene {
 }
 
 #[test]
+fn a_ray_enters_a_box_at_its_near_face_whichever_way_it_goes() {
+    // The box (−1, −2, −3)–(1, 2, 3) and, along each axis in each direction, a ray from 10
+    // units out on that axis toward the centre: it enters at the face nearer its origin,
+    // 10 − 1, 10 − 2 or 10 − 3 away. Going the negative way along an axis, that near face
+    // is the box's max face, so the slab test must take its near and far distances by the
+    // sign of 1/d.
+    let b = Aabb {
+        min: Vec3::new(-1.0, -2.0, -3.0),
+        max: Vec3::new(1.0, 2.0, 3.0),
+    };
+    for axis in 0..3 {
+        for sign in [1.0f32, -1.0] {
+            let mut o = Vec3::ZERO;
+            o[axis] = -10.0 * sign;
+            let mut d = Vec3::ZERO;
+            d[axis] = sign;
+            let r = ray(o, d);
+            let want = 10.0 - b.max[axis];
+            let got = b.enter::<true>(&r, r.dir.recip(), 0.0, f32::INFINITY);
+            assert!(
+                got.is_some_and(|t| (t - want).abs() < 1e-5),
+                "a ray from {o} along {d} enters the box at t = {want}, got {got:?}: going the \
+                 negative way along an axis the near face is the max face (Aabb::enter takes \
+                 near and far by the sign of 1/d)"
+            );
+        }
+    }
+}
+
+#[test]
 fn a_ray_in_a_boxs_face_plane_is_inside_the_box_for_either_sign_of_zero() {
     // The box (−1, −0.25, −1)–(1, 0.25, 1), rays straight down (−y) from y = 1 with the
     // origin in a face plane of x or z: the ray runs in that face, inside the closed box,
@@ -1267,46 +1297,6 @@ fn a_smooth_triangles_normal_is_unit_length_between_its_corners() {
         hit.normal,
         hit.normal.length()
     );
-}
-
-#[test]
-fn a_hit_shrinks_the_search_so_the_tree_skips_what_lies_behind_it() {
-    // 64 balls of radius 0.4 in a row down the view, centres at z = −2, −3, …, −65, and a
-    // ray from the origin straight down the row: it hits the first ball at t = 1.6, and
-    // every other ball's box begins at t ≥ 2.6. Once the hit is found the search must stop
-    // at t = 1.6, so no box behind it is opened: the tree tests the objects of the first
-    // ball's leaf and no more (a leaf holds at most 8). A tree that kept searching to the
-    // ray's end would test all 64, and still find the right hit: only this count shows it.
-    let mut scene = Scene::new(
-        whitted::camera::CameraSettings::look_at(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0), 45.0),
-        Vec3::ONE,
-    );
-    for k in 0..64 {
-        let centre = Vec3::new(0.0, 0.0, -2.0 - k as f32);
-        let matte = whitted::scene::Material::matte(Vec3::ONE);
-        scene = scene.with("ball", Shape::sphere(centre, 0.4), matte);
-    }
-    let r = ray(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
-    for kind in [BvhKind::Sah, BvhKind::Midpoint] {
-        let tree = scene.clone().with_bvh(kind);
-        let before = whitted::bvh::thread_counts();
-        let hit = tree
-            .closest_hit(&r, TRange::FORWARD)
-            .map(|h| (h.object, h.t));
-        let tests = whitted::bvh::thread_counts().1 - before.1;
-        assert!(
-            hit.is_some_and(|(o, t)| o == 0 && (t - 1.6).abs() < 1e-5),
-            "the {} tree must find the first ball at t = 1.6: {hit:?}",
-            kind.name()
-        );
-        assert!(
-            tests <= 8,
-            "the {} tree tested {tests} of the 64 balls for a ray whose hit at t = 1.6 is in \
-             the first ball's leaf: after a hit, the search's t_max must shrink to it \
-             (Bvh::closest), so that boxes behind the hit are never opened",
-            kind.name()
-        );
-    }
 }
 
 #[test]

@@ -567,6 +567,12 @@ fn a_catalogue_index_is_relative_to_air_and_is_not_divided_by_it_again() {
     // 1.0003 it would be 66.27°. Follow the prism scene's central ray through both faces
     // with the scene's own materials and chapter 6's refract, and measure the deviation.
     let n_d = 1.78472f64;
+    assert!(
+        (f64::from(SF11.index(LINE_D)) - n_d).abs() < 1e-4,
+        "SF11's index at the d line (587.56 nm) is {}, the catalogue's {n_d}: the formulas \
+         take λ in micrometres (Formula::index)",
+        SF11.index(LINE_D)
+    );
     let expected = (2.0 * (n_d * 0.5).asin() - std::f64::consts::FRAC_PI_3).to_degrees();
     let scene = prism(&SF11);
     let glass = scene

@@ -320,7 +320,9 @@ fn a_point_off_the_plane_of_focus_blurs_into_the_thin_lens_circle_of_confusion()
     eprintln!("circle of confusion: measured {measured:.2} px, thin lens {expected:.2} px");
     assert!(
         (measured - expected).abs() < 1.0,
-        "the blur disk is {measured:.2} px wide; the thin-lens formula says {expected:.2} px"
+        "the blur disk is {measured:.2} px wide; the thin-lens formula says {expected:.2} px \
+         (a lens ray starts at a point of the lens disk and passes through the point in \
+         focus: Sampling::weighted_ray)"
     );
 }
 
@@ -495,7 +497,9 @@ fn error_falls_as_the_inverse_square_root_for_random_points_and_faster_when_stra
         report.push_str(&format!("{}: {s:.3} {points:?}\n", sampler.name()));
         assert!(
             range.contains(&s),
-            "{}: RMSE falls with slope {s:.3} on log–log axes; expected within {range:?}\n{report}",
+            "{}: RMSE falls with slope {s:.3} on log–log axes; expected within {range:?} (a \
+             stratified sampler puts its points one to a cell of a grid over the pixel; an \
+             independent one falls as n^(−1/2), a slope of −0.5)\n{report}",
             sampler.name()
         );
     }
