@@ -590,7 +590,8 @@ fn adaptive_sampling_traces_corners_and_splits_only_where_they_differ() {
         assert_eq!(
             primaries(&flat, level).0,
             corners,
-            "a flat image at level {level} costs its corners only"
+            "a flat image at level {level} costs its corners only: a square is split only where \
+             its corners differ by more than the threshold (Adaptive's rule)"
         );
     }
     let rays: Vec<u64> = (0..=3).map(|level| primaries(&edge, level).0).collect();
