@@ -416,6 +416,7 @@ fn far_and_small_spheres_stay_exact_with_the_stable_form() {
             "{distance:>8.0}  textbook   {tb_wrong:>25}  {tb_worst:>22.1e}\n"
         ));
     }
+    common::before_snapshot("far_sphere_errors", &table);
     insta::assert_snapshot!("far_sphere_errors", table);
 }
 
@@ -459,12 +460,11 @@ fn grazing_rays_just_outside_the_sphere_miss() {
         textbook_hits > n / 2,
         "the textbook form should fail on most of these (docs/numerics.md), got {textbook_hits} of {n}"
     );
-    insta::assert_snapshot!(
-        "grazing_rays",
-        format!(
-            "{n} grazing misses: stable form reports {stable_hits} hits, textbook form {textbook_hits}"
-        )
+    let reviewed = format!(
+        "{n} grazing misses: stable form reports {stable_hits} hits, textbook form {textbook_hits}"
     );
+    common::before_snapshot("grazing_rays", &reviewed);
+    insta::assert_snapshot!("grazing_rays", reviewed);
 }
 
 #[test]
@@ -560,6 +560,7 @@ fn probe_pixel_rays_are_as_reviewed() {
             "$ ch02_intersection --explain {probe}\n{stdout}\n"
         ));
     }
+    common::before_snapshot("ch02_probe_rays", &text);
     insta::assert_snapshot!("ch02_probe_rays", text);
 }
 
@@ -648,6 +649,7 @@ fn chords_from_the_surface_keep_their_digits() {
             "{theta:>7.0e}  {worst_closest:>16.1e}   {worst_surface:>16.1e}   ({checked} chords)\n"
         ));
     }
+    common::before_snapshot("chords_from_the_surface", &table);
     insta::assert_snapshot!("chords_from_the_surface", table);
 }
 

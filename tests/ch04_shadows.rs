@@ -165,12 +165,11 @@ fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
         strict_false_shadows > 0,
         "with t_max = distance some should fail (docs/numerics.md); none did — is the case still hard?"
     );
-    insta::assert_snapshot!(
-        "light_on_a_surface",
-        format!(
-            "{n} floor points, light on a ball's surface: t_max = distance hides it from {strict_false_shadows}, t_max = (1 − 1e-4)·distance from {false_shadows}"
-        )
+    let reviewed = format!(
+        "{n} floor points, light on a ball's surface: t_max = distance hides it from {strict_false_shadows}, t_max = (1 − 1e-4)·distance from {false_shadows}"
     );
+    common::before_snapshot("light_on_a_surface", &reviewed);
+    insta::assert_snapshot!("light_on_a_surface", reviewed);
 
     // And a light lying on the floor itself, seen from the upper half of the ball: the floor
     // is where the light is, not in front of it.
@@ -303,6 +302,7 @@ fn spawned_rays_never_hit_their_own_surface_and_never_leak_at_any_scale() {
             }
         }
     }
+    common::before_snapshot("offset_policies", &table);
     insta::assert_snapshot!("offset_policies", table);
 }
 
@@ -345,6 +345,7 @@ fn acne_in_the_chapter_image_for_each_policy() {
             "--offset {policy}: {acne} acne pixels of 307200\n"
         ));
     }
+    common::before_snapshot("acne_pixels", &table);
     insta::assert_snapshot!("acne_pixels", table);
 }
 
@@ -356,6 +357,7 @@ fn probe_pixel_shadow_rays_are_as_reviewed() {
     // cool light 1 at (5, 3.5, 3) is clear. n·l > 0 for both (both lights are above the
     // floor). The blocked light adds nothing.
     let (_, _, stdout) = render_chapter(EXE, "ch04_probe", &["--explain", "250,320"]);
+    common::before_snapshot("ch04_probe_rays", &stdout);
     insta::assert_snapshot!("ch04_probe_rays", stdout);
 }
 

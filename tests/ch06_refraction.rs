@@ -388,6 +388,7 @@ fn schlicks_largest_error_is_as_measured() {
             "1 → {eta_out}: largest |Schlick − exact| = {worst:.4}\n"
         ));
     }
+    common::before_snapshot("schlick_error", &text);
     insta::assert_snapshot!("schlick_error", text);
 }
 
@@ -520,10 +521,9 @@ fn under_water_rays_past_the_critical_angle_reflect_totally() {
             && shallow.contains("weight (1.0000, 1.0000, 1.0000)"),
         "a shallow ray should be totally reflected:\n{shallow}"
     );
-    insta::assert_snapshot!(
-        "underwater_probe_trees",
-        format!("$ --explain 320,20\n{steep}\n$ --explain 320,240\n{shallow}")
-    );
+    let reviewed = format!("$ --explain 320,20\n{steep}\n$ --explain 320,240\n{shallow}");
+    common::before_snapshot("underwater_probe_trees", &reviewed);
+    insta::assert_snapshot!("underwater_probe_trees", reviewed);
 }
 
 #[test]
@@ -537,6 +537,7 @@ fn probe_pixel_ray_tree_is_as_reviewed() {
         "ch06_probe",
         &["--explain", "320,240", "--max-depth", "2"],
     );
+    common::before_snapshot("ch06_probe_tree", &stdout);
     insta::assert_snapshot!("ch06_probe_tree", stdout);
 }
 

@@ -276,12 +276,11 @@ fn nested_glass_grows_exponentially_without_the_weight_rule() {
         weighted * 20 < d14,
         "the weight rule (0.01) traced {weighted}, depth 14 alone {d14}"
     );
-    insta::assert_snapshot!(
-        "nested_glass_growth",
-        format!(
-            "one ray through three nested glass spheres: depth 5 → {d5}, 10 → {d10}, 14 → {d14} secondary rays; weight 0.01 (depth 64) → {weighted}"
-        )
+    let reviewed = format!(
+        "one ray through three nested glass spheres: depth 5 → {d5}, 10 → {d10}, 14 → {d14} secondary rays; weight 0.01 (depth 64) → {weighted}"
     );
+    common::before_snapshot("nested_glass_growth", &reviewed);
+    insta::assert_snapshot!("nested_glass_growth", reviewed);
 }
 
 #[test]
@@ -303,6 +302,7 @@ fn probe_pixel_tree_is_as_reviewed() {
         stdout.contains("weight below min weight (weight (0.2824, 0.2824, 0.2824))"),
         "{stdout}"
     );
+    common::before_snapshot("ch07_probe_tree", &stdout);
     insta::assert_snapshot!("ch07_probe_tree", stdout);
 }
 

@@ -293,16 +293,15 @@ fn meshes_have_no_holes_along_their_edges() {
         grid_mt > 0,
         "Möller–Trumbore should leak through some exact seams of the grid; it did not"
     );
-    insta::assert_snapshot!(
-        "holes_along_edges",
-        format!(
-            "rays at each mesh's shared edges and corners: 100000\n\
-             icosphere 1000 units out, random points on edges: watertight {sphere_wt}, \
-             Möller–Trumbore {sphere_mt}\n\
-             flat 32 × 32 grid, exact edge midpoints: watertight {grid_wt}, \
-             Möller–Trumbore {grid_mt}\n"
-        )
+    let reviewed = format!(
+        "rays at each mesh's shared edges and corners: 100000\n\
+         icosphere 1000 units out, random points on edges: watertight {sphere_wt}, \
+         Möller–Trumbore {sphere_mt}\n\
+         flat 32 × 32 grid, exact edge midpoints: watertight {grid_wt}, \
+         Möller–Trumbore {grid_mt}\n"
     );
+    common::before_snapshot("holes_along_edges", &reviewed);
+    insta::assert_snapshot!("holes_along_edges", reviewed);
 }
 
 #[test]

@@ -807,12 +807,14 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
         );
         styles.push_str(&format!("{name}: {:?}\n", figure.unexplained).replace(", ", ","));
     }
+    common::before_snapshot("diagram_labels_on_lines", &table);
     insta::assert_snapshot!("diagram_labels_on_lines", table);
     // The other way round, ray-coloured styles drawn that the legend does not show: each
     // reviewed, and each is labelled where it is drawn instead (ch01: the field-of-view arc
     // and the probe's pixel centre; ch03: light 1's L1 and R1; ch07: the tree's edges,
     // drawn in the colour of the node they lead to, whose dot the legend shows, and dashed
     // where the × entry says the branch was cut). A new one shows here.
+    common::before_snapshot("diagram_styles_not_in_the_legend", &styles);
     insta::assert_snapshot!("diagram_styles_not_in_the_legend", styles);
 }
 

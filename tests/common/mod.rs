@@ -361,3 +361,34 @@ pub fn unlit_ball() -> (whitted::scene::Scene, whitted::Vec3) {
 pub fn straight_down() -> whitted::ray::Ray {
     whitted::ray::Ray::new(whitted::Vec3::new(0.0, 5.0, 0.0), whitted::Vec3::NEG_Y).expect("a ray")
 }
+
+/// Says in words what a changed reviewed snapshot means, before insta prints the
+/// difference and how to accept it: call it just before `insta::assert_snapshot!(name, new)`.
+/// A snapshot holds what a chapter prints (a probe's ray tree, a table of errors); it
+/// changes when the code does, rightly or not, and only the chapter's known-answer tests
+/// can say which. So when one of them failed too, that failure is the one to read, and
+/// accepting the snapshot would hide the mistake.
+pub fn before_snapshot(name: &str, new: &str) {
+    let file = format!("{}__{name}.snap", env!("CARGO_CRATE_NAME"));
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/snapshots")
+        .join(&file);
+    let Ok(old) = std::fs::read_to_string(&path) else {
+        return; // a new snapshot: insta says so itself
+    };
+    // The reviewed text follows the header between the two `---` lines.
+    let body = old
+        .strip_prefix("---\n")
+        .and_then(|rest| rest.split_once("\n---\n"))
+        .map_or(old.as_str(), |(_, body)| body);
+    if body.trim_end() != new.trim_end() {
+        eprintln!(
+            "The reviewed snapshot `{name}` (tests/snapshots/{file}) changed: the difference \
+             follows. If another test of this chapter failed as well, read that one first: it \
+             names the idea that broke, this difference follows from it, and accepting the \
+             snapshot would hide the mistake. Accept it (`cargo insta review`, or rename the \
+             .snap.new file over it) only when every other test passes and the change is \
+             what you meant.\n"
+        );
+    }
+}
