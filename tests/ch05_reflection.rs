@@ -66,7 +66,9 @@ fn facing_mirrors_match_the_closed_form_at_every_depth() {
         let want = a * (1.0 - rho.powi(depth as i32 + 1)) / (1.0 - rho);
         assert!(
             (color - Vec3::splat(want)).abs().max_element() < 1e-6,
-            "depth {depth}: {color} vs closed form {want}"
+            "depth limit {depth}: {color} vs the closed form a·(1 − ρ^(N+1))/(1 − ρ) = {want}: \
+             with a depth limit of N the ray meets the mirrors N + 1 times, at depths 0 to N \
+             (a hit at depth N spawns no reflected ray: the depth rule is depth >= N)"
         );
         assert_eq!(
             ctx.counts.reflection,

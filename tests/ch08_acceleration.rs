@@ -137,7 +137,9 @@ fn rays_along_shared_edges_pick_the_same_triangle_as_the_list() {
             .map(|h| (h.object, h.t));
         assert_eq!(
             a, b,
-            "ray at corner {p}: the tree and the list pick different hits"
+            "ray at corner {p}: the tree finds (object, t) = {b:?}, testing every object \
+             {a:?}: the tree must find exactly the list's hit, the nearest, with ties to \
+             the earliest object (Bvh::closest visits both children of a node it enters)"
         );
         ties += usize::from(a.is_some());
     }
