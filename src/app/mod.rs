@@ -189,10 +189,7 @@ impl<O: Own> Chapter<O> {
     where
         I: IntoIterator<Item = std::ffi::OsString>,
     {
-        let (options, own) = self.parse(args)?.ok_or("--help renders nothing")?;
-        let (scene, camera) = build_scene(self, &own, &options).map_err(|r| match r {
-            Refused::Arguments(reason) | Refused::Scene(reason) => reason,
-        })?;
+        let (options, own, (scene, camera)) = self.built(args)?;
         let render = render(self, &own, &options, (&scene, &camera), None, false);
         Ok(Rendered {
             scene,
@@ -208,12 +205,22 @@ impl<O: Own> Chapter<O> {
     where
         I: IntoIterator<Item = std::ffi::OsString>,
     {
-        let (options, own) = self.parse(args)?.ok_or("--help draws nothing")?;
-        let (scene, camera) = build_scene(self, &own, &options).map_err(|r| match r {
-            Refused::Arguments(reason) | Refused::Scene(reason) => reason,
-        })?;
+        let (options, own, (scene, camera)) = self.built(args)?;
         let render = render(self, &own, &options, (&scene, &camera), None, true);
         Ok(draw(self, &own, &options, (&scene, &camera), &render))
+    }
+
+    /// The options, the own part, the scene and its camera for `args`, as the binary would
+    /// build them (writing nothing), or the one-line reason they are refused.
+    fn built<I>(&self, args: I) -> Result<Built<O>, String>
+    where
+        I: IntoIterator<Item = std::ffi::OsString>,
+    {
+        let (options, own) = self.parse(args)?.ok_or("--help renders nothing")?;
+        let built = build_scene(self, &own, &options).map_err(|r| match r {
+            Refused::Arguments(reason) | Refused::Scene(reason) => reason,
+        })?;
+        Ok((options, own, built))
     }
 }
 
@@ -236,6 +243,10 @@ fn draw<O: Own>(
         &chapter.diagram,
     )
 }
+
+/// What [`Chapter::built`] gives: the options, the chapter's own part, the scene and its
+/// camera.
+type Built<O> = (Options, O, (Scene, Camera));
 
 /// Why a scene could not be built: arguments it refused (exit status 2), or a scene or
 /// camera that is unusable (status 1).
