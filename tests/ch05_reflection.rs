@@ -67,8 +67,9 @@ fn facing_mirrors_match_the_closed_form_at_every_depth() {
         assert!(
             (color - Vec3::splat(want)).abs().max_element() < 1e-6,
             "depth limit {depth}: {color} vs the closed form a·(1 − ρ^(N+1))/(1 − ρ) = {want}: \
-             with a depth limit of N the ray meets the mirrors N + 1 times, at depths 0 to N \
-             (a hit at depth N spawns no reflected ray: the depth rule is depth >= N)"
+             with a depth limit of N and the default weight limit of 0 (which no weight \
+             falls below), the ray meets the mirrors N + 1 times, at depths 0 to \
+             N: TraceSettings::stops must stop a hit at depth N, and no hit before it"
         );
         assert_eq!(
             ctx.counts.reflection,
