@@ -82,7 +82,8 @@ fn a_shadow_needs_something_between_the_point_and_the_light() {
     let s = floor_scene(Some(Vec3::new(0.0, 13.0, 0.0)));
     assert!(
         !shadowed(&s, &floor_hit(&s, 0.0, 0.0), light),
-        "a ball beyond the light must not shadow"
+        "a ball beyond the light (from t = 12 on, the light at t = 10) must not shadow: a \
+         shadow ray stops at the light, t_max just under its distance (spawn_ray_to)"
     );
     // A ball behind the point (below the floor, centre y = −3): the ray never goes there.
     let s = floor_scene(Some(Vec3::new(0.0, -3.0, 0.0)));

@@ -567,7 +567,8 @@ fn schlick_leaving_glass_uses_the_angle_outside() {
     let got = f64::from(schlick(0.9, 1.5));
     assert!(
         (got - want).abs() < 1e-6,
-        "Schlick leaving glass: R = {got}, want {want} (from the transmitted angle)"
+        "Schlick leaving glass: R = {got}, want {want} = R₀ + (1 − R₀)(1 − cos θ)⁵ with \
+         R₀ = ((1 − η)/(1 + η))² = 0.04 and θ the angle outside, the transmitted one"
     );
 }
 
