@@ -36,7 +36,7 @@ pub struct RenderOptions<'a> {
     pub pixels: Option<&'a dyn PixelRule>,
     /// Trace only the rows that hold a probe pixel, and leave the rest black: the probes'
     /// logs (and so the diagram) are exactly the full render's, since rows are independent,
-    /// for a few hundredth of the time. The image and the counts are the probe rows' only.
+    /// for a few hundredths of the time. The image and the counts are the probe rows' only.
     pub probe_rows_only: bool,
 }
 
@@ -383,8 +383,8 @@ impl<'s> RowTally<'s> {
 }
 
 /// Runs `render_row` on each of `rows` (with its `y`), on `threads` worker threads (0: one
-/// per core), and returns the rows' results in row order with the number of threads used. Without a
-/// thread pool, serially: the result is the same either way.
+/// per core), and returns the rows' results in row order with the number of threads used.
+/// Without a thread pool, serially: the result is the same either way.
 fn in_parallel<T: Send>(
     threads: usize,
     rows: Vec<(u32, Row<'_>)>,

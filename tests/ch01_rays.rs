@@ -282,6 +282,5 @@ fn probe_pixel_rays_are_as_reviewed() {
         let (_, _, stdout) = render_chapter(EXE, "ch01_probe_rays", args);
         text.push_str(&format!("$ ch01_rays {}\n{stdout}\n", args.join(" ")));
     }
-    common::before_snapshot("ch01_probe_rays", &text);
-    insta::assert_snapshot!("ch01_probe_rays", text);
+    crate::reviewed_snapshot!("ch01_probe_rays", text);
 }

@@ -416,8 +416,7 @@ fn far_and_small_spheres_stay_exact_with_the_stable_form() {
             "{distance:>8.0}  textbook   {tb_wrong:>25}  {tb_worst:>22.1e}\n"
         ));
     }
-    common::before_snapshot("far_sphere_errors", &table);
-    insta::assert_snapshot!("far_sphere_errors", table);
+    crate::reviewed_snapshot!("far_sphere_errors", table);
 }
 
 #[test]
@@ -463,8 +462,7 @@ fn grazing_rays_just_outside_the_sphere_miss() {
     let reviewed = format!(
         "{n} grazing misses: stable form reports {stable_hits} hits, textbook form {textbook_hits}"
     );
-    common::before_snapshot("grazing_rays", &reviewed);
-    insta::assert_snapshot!("grazing_rays", reviewed);
+    crate::reviewed_snapshot!("grazing_rays", reviewed);
 }
 
 #[test]
@@ -560,8 +558,7 @@ fn probe_pixel_rays_are_as_reviewed() {
             "$ ch02_intersection --explain {probe}\n{stdout}\n"
         ));
     }
-    common::before_snapshot("ch02_probe_rays", &text);
-    insta::assert_snapshot!("ch02_probe_rays", text);
+    crate::reviewed_snapshot!("ch02_probe_rays", text);
 }
 
 /// Both roots, in `f64`, of the line the `f32` ray really is (its `d` is unit length only to
@@ -649,8 +646,7 @@ fn chords_from_the_surface_keep_their_digits() {
             "{theta:>7.0e}  {worst_closest:>16.1e}   {worst_surface:>16.1e}   ({checked} chords)\n"
         ));
     }
-    common::before_snapshot("chords_from_the_surface", &table);
-    insta::assert_snapshot!("chords_from_the_surface", table);
+    crate::reviewed_snapshot!("chords_from_the_surface", table);
 }
 
 #[test]

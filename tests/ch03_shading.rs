@@ -240,8 +240,7 @@ fn probe_pixel_terms_are_as_reviewed() {
     // (r·v)^60 ≈ 0.53; the cool light 1 at (5, 3.5, 3) is low on the other side: diffuse only,
     // r·v ≈ 0.19 gives no highlight. The red channel sums past 1 (the image clamps it).
     let (_, _, stdout) = render_chapter(EXE, "ch03_probe", &["--explain", "100,200"]);
-    common::before_snapshot("ch03_probe_terms", &stdout);
-    insta::assert_snapshot!("ch03_probe_terms", stdout);
+    crate::reviewed_snapshot!("ch03_probe_terms", stdout);
 }
 
 #[test]

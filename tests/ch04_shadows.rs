@@ -169,8 +169,7 @@ fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
     let reviewed = format!(
         "{n} floor points, light on a ball's surface: t_max = distance hides it from {strict_false_shadows}, t_max = (1 − 1e-4)·distance from {false_shadows}"
     );
-    common::before_snapshot("light_on_a_surface", &reviewed);
-    insta::assert_snapshot!("light_on_a_surface", reviewed);
+    crate::reviewed_snapshot!("light_on_a_surface", reviewed);
 
     // And a light lying on the floor itself, seen from the upper half of the ball: the floor
     // is where the light is, not in front of it.
@@ -303,8 +302,7 @@ fn spawned_rays_never_hit_their_own_surface_and_never_leak_at_any_scale() {
             }
         }
     }
-    common::before_snapshot("offset_policies", &table);
-    insta::assert_snapshot!("offset_policies", table);
+    crate::reviewed_snapshot!("offset_policies", table);
 }
 
 #[test]
@@ -346,8 +344,7 @@ fn acne_in_the_chapter_image_for_each_policy() {
             "--offset {policy}: {acne} acne pixels of 307200\n"
         ));
     }
-    common::before_snapshot("acne_pixels", &table);
-    insta::assert_snapshot!("acne_pixels", table);
+    crate::reviewed_snapshot!("acne_pixels", table);
 }
 
 #[test]
@@ -358,8 +355,7 @@ fn probe_pixel_shadow_rays_are_as_reviewed() {
     // cool light 1 at (5, 3.5, 3) is clear. n·l > 0 for both (both lights are above the
     // floor). The blocked light adds nothing.
     let (_, _, stdout) = render_chapter(EXE, "ch04_probe", &["--explain", "250,320"]);
-    common::before_snapshot("ch04_probe_rays", &stdout);
-    insta::assert_snapshot!("ch04_probe_rays", stdout);
+    crate::reviewed_snapshot!("ch04_probe_rays", stdout);
 }
 
 #[test]

@@ -165,6 +165,5 @@ fn probe_pixel_ray_tree_is_as_reviewed() {
     // (0.8·0.85 = 0.68) and the right one again (0.578); depth 3 stops there. Each hit also
     // sends a shadow ray to each light in front of it.
     let (_, _, stdout) = render_chapter(EXE, "ch05_probe", &["--explain", "340,240"]);
-    common::before_snapshot("ch05_probe_tree", &stdout);
-    insta::assert_snapshot!("ch05_probe_tree", stdout);
+    crate::reviewed_snapshot!("ch05_probe_tree", stdout);
 }

@@ -388,8 +388,7 @@ fn schlicks_largest_error_is_as_measured() {
             "1 → {eta_out}: largest |Schlick − exact| = {worst:.4}\n"
         ));
     }
-    common::before_snapshot("schlick_error", &text);
-    insta::assert_snapshot!("schlick_error", text);
+    crate::reviewed_snapshot!("schlick_error", text);
 }
 
 #[test]
@@ -522,8 +521,7 @@ fn under_water_rays_past_the_critical_angle_reflect_totally() {
         "a shallow ray should be totally reflected:\n{shallow}"
     );
     let reviewed = format!("$ --explain 320,20\n{steep}\n$ --explain 320,240\n{shallow}");
-    common::before_snapshot("underwater_probe_trees", &reviewed);
-    insta::assert_snapshot!("underwater_probe_trees", reviewed);
+    crate::reviewed_snapshot!("underwater_probe_trees", reviewed);
 }
 
 #[test]
@@ -537,8 +535,7 @@ fn probe_pixel_ray_tree_is_as_reviewed() {
         "ch06_probe",
         &["--explain", "320,240", "--max-depth", "2"],
     );
-    common::before_snapshot("ch06_probe_tree", &stdout);
-    insta::assert_snapshot!("ch06_probe_tree", stdout);
+    crate::reviewed_snapshot!("ch06_probe_tree", stdout);
 }
 
 #[test]

@@ -279,8 +279,7 @@ fn nested_glass_grows_exponentially_without_the_weight_rule() {
     let reviewed = format!(
         "one ray through three nested glass spheres: depth 5 → {d5}, 10 → {d10}, 14 → {d14} secondary rays; weight 0.01 (depth 64) → {weighted}"
     );
-    common::before_snapshot("nested_glass_growth", &reviewed);
-    insta::assert_snapshot!("nested_glass_growth", reviewed);
+    crate::reviewed_snapshot!("nested_glass_growth", reviewed);
 }
 
 #[test]
@@ -302,8 +301,7 @@ fn probe_pixel_tree_is_as_reviewed() {
         stdout.contains("weight below min weight (weight (0.2824, 0.2824, 0.2824))"),
         "{stdout}"
     );
-    common::before_snapshot("ch07_probe_tree", &stdout);
-    insta::assert_snapshot!("ch07_probe_tree", stdout);
+    crate::reviewed_snapshot!("ch07_probe_tree", stdout);
 }
 
 /// The per-pixel statistics behind the heat maps are written in place, row by row, from

@@ -82,10 +82,11 @@ fn trees_equal_list(list: &Scene, count: usize, seed: u64) {
 }
 
 // Random rays, each through both trees (SAH and midpoint) and the list: 100 000 among
-// spheres of many sizes (300, and 40 for a small tree), and 20 000 among meshes, whose list
-// is 897 objects long (each ray costs three times the 300 spheres' and a fifth as many
-// keep the test under a second; rays exactly along the meshes' shared edges, where the tie
-// rule decides, are the next test's). One test per scene, so that they run side by side.
+// spheres of many sizes (300, and 40 for a small tree), and 20 000 among meshes. The meshes'
+// list is 897 objects long, so each of its rays costs three times a ray among 300 spheres;
+// a fifth as many rays keep the test under a second. (Rays exactly along the meshes' shared
+// edges, where the tie rule decides, are the next test's.) One test per scene, so that they
+// run side by side.
 
 #[test]
 fn the_tree_finds_the_same_object_and_t_as_testing_every_object() {
@@ -302,8 +303,7 @@ fn meshes_have_no_holes_along_their_edges() {
          flat 32 × 32 grid, exact edge midpoints: watertight {grid_wt}, \
          Möller–Trumbore {grid_mt}\n"
     );
-    common::before_snapshot("holes_along_edges", &reviewed);
-    insta::assert_snapshot!("holes_along_edges", reviewed);
+    crate::reviewed_snapshot!("holes_along_edges", reviewed);
 }
 
 #[test]

@@ -636,6 +636,9 @@ fn the_your_scene_example_runs_with_the_full_command_line() {
     }
 }
 
+/// How a test asks one chapter for its diagram (`figure_of` with that chapter).
+type Draw = fn(&[&str]) -> whitted::diagram::Figure;
+
 /// A chapter's diagram for a command line, drawn in-process (`Chapter::figure`).
 fn figure_of<O: Own>(chapter: Chapter<O>, args: &[&str]) -> whitted::diagram::Figure {
     let args = args.iter().map(std::ffi::OsString::from);
@@ -651,33 +654,33 @@ fn the_diagram_drawn_from_the_probe_rows_alone_is_the_binarys() {
     // the binary's diagram and the in-process one must be the same bytes, for chapter 12's
     // adaptive supersampling (whose rule remembers the corners of the pixel to its left) and
     // chapter 7's tree of rays.
-    let runs: [(&str, usize, &[&str]); 2] = [
+    let runs: [(&str, usize, Draw, &[&str]); 2] = [
         (
             "ch12_whitted1980 --adaptive 0.05",
             11,
+            |a| figure_of(ch12::chapter(), a),
             &["--adaptive", "0.05"],
         ),
         (
             "ch07_termination --scene nested_glass",
             6,
+            |a| figure_of(ch07::chapter(), a),
             &["--scene", "nested_glass"],
         ),
     ];
     let small = ["--width", "320", "--height", "240"];
-    for (name, k, args) in runs {
+    for (name, k, draw, args) in runs {
         let args = &[&small[..], args].concat();
         let dir = scratch_dir(&format!("probe_rows_{k}"));
         let (code, _, stderr) = run_in(CHAPTERS[k], &dir, args);
         assert_eq!(code, Some(0), "{name}: {stderr}");
-        let figure = match k {
-            11 => figure_of(ch12::chapter(), args),
-            _ => figure_of(ch07::chapter(), args),
-        };
+        let figure = draw(args);
         let binary = image::open(dir.join("diagram.png")).expect("the binary's diagram");
         assert!(
             binary.to_rgb8().into_raw() == whitted::diagram::rgb_bytes(&figure.pixmap),
             "{name}: the diagram drawn from the probe rows alone differs from the full run's: \
-             a row's rays depend on another row's (src/render.rs must keep rows independent)"
+             probe_rows_only traced other rows than the probes', or a row's rays depend on \
+             another row's (src/render.rs must keep rows independent)"
         );
     }
 }
@@ -694,7 +697,6 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
     // default size: `Chapter::figure` traces only the rows holding the probe pixels, which
     // give the same probe rays as the whole image (rows are independent), so the 23
     // diagrams cost well under a second each instead of a render each.
-    type Draw = fn(&[&str]) -> whitted::diagram::Figure;
     let runs: [(&str, Draw, &[&str]); 23] = [
         ("ch01_rays", |a| figure_of(ch01::chapter(), a), &[]),
         ("ch02_intersection", |a| figure_of(ch02::chapter(), a), &[]),
@@ -769,26 +771,12 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
     ];
     let mut table = String::from("run: labels with a line through them\n");
     let mut styles = String::from("run: ray-coloured styles drawn but not in the legend\n");
-    // Drawn two at a time (this machine's cores), each on one thread, checked in order.
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let figures = std::sync::Mutex::new((0..runs.len()).map(|_| None).collect::<Vec<_>>());
-    std::thread::scope(|s| {
-        for _ in 0..2 {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some(&(_, draw, args)) = runs.get(i) else {
-                        break;
-                    };
-                    let figure = draw(&[&["--threads", "1"][..], args].concat());
-                    figures.lock().unwrap()[i] = Some(figure);
-                }
-            });
-        }
-    });
-    let figures = figures.into_inner().unwrap();
+    // Drawn side by side (rayon keeps their order), each on one thread, checked in order.
+    use rayon::prelude::*;
+    let figures: Vec<_> = (runs.par_iter())
+        .map(|&(_, draw, args)| draw(&[&["--threads", "1"][..], args].concat()))
+        .collect();
     for ((name, _, _), figure) in runs.iter().zip(figures) {
-        let figure = figure.expect("every diagram was drawn");
         assert_eq!(
             figure.labels_on_marks, 0,
             "{name}: a diagram label sits on another label or a dot; the label placement in \
@@ -805,17 +793,20 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
             "{name}: the diagram's legend explains styles it never drew: {:?}",
             figure.legend_undrawn
         );
-        styles.push_str(&format!("{name}: {:?}\n", figure.unexplained).replace(", ", ","));
+        let unexplained: Vec<String> = figure
+            .unexplained
+            .iter()
+            .map(|s| format!("{s:?}"))
+            .collect();
+        styles.push_str(&format!("{name}: [{}]\n", unexplained.join(",")));
     }
-    common::before_snapshot("diagram_labels_on_lines", &table);
-    insta::assert_snapshot!("diagram_labels_on_lines", table);
+    crate::reviewed_snapshot!("diagram_labels_on_lines", table);
     // The other way round, ray-coloured styles drawn that the legend does not show: each
     // reviewed, and each is labelled where it is drawn instead (ch01: the field-of-view arc
     // and the probe's pixel centre; ch03: light 1's L1 and R1; ch07: the tree's edges,
     // drawn in the colour of the node they lead to, whose dot the legend shows, and dashed
     // where the × entry says the branch was cut). A new one shows here.
-    common::before_snapshot("diagram_styles_not_in_the_legend", &styles);
-    insta::assert_snapshot!("diagram_styles_not_in_the_legend", styles);
+    crate::reviewed_snapshot!("diagram_styles_not_in_the_legend", styles);
 }
 
 #[test]

@@ -46,6 +46,7 @@ fn figure(values: &[u32], width: u32, height: u32, title: &str, unit: &str) -> F
     // As wide as the map and the bar with its labels (or the mean below it), or as the
     // title over a tiny map.
     let text_w = |t: &str, size: f32| super::text::width(t, size).ceil() as u32;
+    // At least 138 pixels, the room the bar always had, so that the usual maps keep their size.
     let right = (32 + text_w(&label(max), LABEL_SIZE))
         .max(text_w(&mean, LABEL_SIZE))
         .max(138);

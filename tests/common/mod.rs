@@ -362,8 +362,19 @@ pub fn straight_down() -> whitted::ray::Ray {
     whitted::ray::Ray::new(whitted::Vec3::new(0.0, 5.0, 0.0), whitted::Vec3::NEG_Y).expect("a ray")
 }
 
+/// `insta::assert_snapshot!(name, value)` for a snapshot whose content was reviewed, with
+/// [`before_snapshot`]'s words first when it changed.
+#[macro_export]
+macro_rules! reviewed_snapshot {
+    ($name:literal, $value:expr) => {{
+        let reviewed = $value;
+        $crate::common::before_snapshot($name, &reviewed);
+        insta::assert_snapshot!($name, reviewed);
+    }};
+}
+
 /// Says in words what a changed reviewed snapshot means, before insta prints the
-/// difference and how to accept it: call it just before `insta::assert_snapshot!(name, new)`.
+/// difference and how to accept it ([`reviewed_snapshot!`] calls it).
 /// A snapshot holds what a chapter prints (a probe's ray tree, a table of errors); it
 /// changes when the code does, rightly or not, and only the chapter's known-answer tests
 /// can say which. So when one of them failed too, that failure is the one to read, and
