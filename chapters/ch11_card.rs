@@ -20,6 +20,7 @@ use whitted::cli::{Frame, Opt};
 use whitted::diagram::{self, Diagram, Drawing, Figure};
 use whitted::own::{Own, OwnFlag, Run};
 use whitted::ray::Ray;
+use whitted::raylog::Shade;
 use whitted::render::PixelRule;
 use whitted::scenes::card::card;
 use whitted::tracer::Tracer;
@@ -81,6 +82,10 @@ impl Own for Card {
     #[inline]
     fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
         card::trace(tracer, ray)
+    }
+
+    fn shade(&self) -> Shade {
+        card::card_note_terms
     }
 
     fn flags() -> &'static [OwnFlag<Self>] {

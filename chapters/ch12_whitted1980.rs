@@ -20,6 +20,7 @@ use whitted::cli::{Frame, Opt};
 use whitted::diagram::{self, Diagram, Drawing, Figure};
 use whitted::own::{Own, OwnFlag, Run};
 use whitted::ray::Ray;
+use whitted::raylog::Shade;
 use whitted::render::PixelRule;
 use whitted::scenes::whitted1980::whitted1980;
 use whitted::tracer::{TraceSettings, Tracer};
@@ -101,6 +102,13 @@ impl Own for Whitted1980 {
         match self.model {
             Model::Paper => trace_paper(tracer, ray),
             Model::Workbook => tracer.trace_primary(ray),
+        }
+    }
+
+    fn shade(&self) -> Shade {
+        match self.model {
+            Model::Paper => whitted1980::paper_terms,
+            Model::Workbook => whitted::shading::phong_terms,
         }
     }
 

@@ -22,14 +22,15 @@ use glam::{DVec2, Vec3};
 
 use crate::bvh::BvhKind;
 use crate::camera::Camera;
-use crate::intersection::Shape;
-use crate::offset::{OffsetPolicy, spawn_ray};
+use crate::intersection::{Hit, Shape};
+use crate::offset::OffsetPolicy;
 use crate::output::srgb_to_linear;
 use crate::random::CRand;
 use crate::ray::{Branch, Ray, RayKind, TRange};
-use crate::raylog::LightNote;
+use crate::raylog::{LightNote, Terms};
 use crate::render::{PixelRule, RowRule, Trace};
 use crate::sampling::{Filter, Lens, SampleIndex, Sampler, Sampling};
+use crate::scene::Scene;
 use crate::scenes::card::{FOCUS, LENS_SIDE};
 use crate::shading::reflect;
 use crate::tracer::{MAX_DEPTH, TraceSettings, Tracer};
@@ -103,53 +104,58 @@ pub fn trace_card(
     range: TRange,
     branch: Branch,
 ) -> Vec3 {
-    let hit = card_hit(t, ray, range);
-    t.log.ray(branch, ray, range, hit.as_ref());
-    let Some(hit) = hit else {
+    let Some(hit) = t.first_hit_by((ray, range, branch), card_hit) else {
         return t.scene.sky.color(ray.dir);
     };
     // One point of the light, jittered, and Lambert's term towards it: 0 where the light
     // is behind the surface or hidden.
-    let light = t.scene.lights[0];
-    let target = light.point(hit.point, numbers.light_uniforms(t, branch.depth));
-    let l = (target - hit.point).normalize();
+    let light = t.light_point_at(&hit, 0, numbers.light_uniforms(t, branch.depth));
+    let l = (light.position - hit.point).normalize();
     let n = hit.normal;
     let n_dot_l = n.dot(l);
     let facing = n_dot_l >= 0.0;
-    let shadowed = facing && t.in_shadow(&hit, target);
-    let b = if facing && !shadowed { n_dot_l } else { 0.0 };
+    let shadowed = facing && t.in_shadow(&hit, light.position);
     let r = reflect(-ray.dir, n);
-    let highlight = if b > 0.0 { l.dot(r).powi(99) } else { 0.0 };
-    t.log.light(|| LightNote {
-        ray: None,
-        light: 0,
-        light_sample: 0,
-        point: hit.point,
-        normal: n,
-        view: -ray.dir,
-        to_light: l,
-        n_dot_l,
-        r_dot_v: l.dot(r),
-        diffuse: Vec3::splat(b),
-        specular: Vec3::splat(highlight),
-        shadowed,
-    });
+    let (b, highlight) = card_terms(n_dot_l, shadowed, l.dot(r));
     if let Shape::Plane(_) = t.scene.objects()[hit.object].shape() {
         // The floor: its checker, dimly lit.
         return checker(hit.point) * (0.2 * b + 0.1);
     }
     // A sphere: the highlight, and half of what the mirror direction sees.
-    let k = Vec3::splat(0.5);
-    let child = branch.child(RayKind::Reflection, k);
-    if let Some(rule) = t.settings.stops(branch.depth, child.weight) {
-        t.log
-            .pruned(branch.depth, RayKind::Reflection, child.weight, rule);
-        return Vec3::splat(highlight);
-    }
-    let (reflected, range) = spawn_ray(&hit, r, t.settings.offset);
-    Vec3::splat(highlight) + k * trace_card(t, numbers, &reflected, range, child)
+    let mirror = (r, RayKind::Reflection, Vec3::splat(0.5));
+    Vec3::splat(highlight)
+        + t.trace_secondary_with(&hit, mirror, branch, |t, ray, range, child| {
+            trace_card(t, numbers, ray, range, child)
+        })
 }
 // ANCHOR_END: trace_card
+
+/// The card's Lambert term `b` and highlight `(l·r)^99` for a light at `n·l` whose shadow
+/// ray was `shadowed`, with `r` the mirror direction: both 0 where the light is behind the
+/// surface or hidden.
+pub fn card_terms(n_dot_l: f32, shadowed: bool, l_dot_r: f32) -> (f32, f32) {
+    let b = if n_dot_l >= 0.0 && !shadowed {
+        n_dot_l
+    } else {
+        0.0
+    };
+    let highlight = if b > 0.0 { l_dot_r.powi(99) } else { 0.0 };
+    (b, highlight)
+}
+
+/// The card's terms of a noted light point (the ray log's [`Shade`](crate::raylog::Shade)
+/// for chapter 11), by [`card_terms`]: `b` as the diffuse term, the highlight as the
+/// specular one, `l·r` as the cosine.
+pub fn card_note_terms(_: &Scene, _: &Hit, note: &LightNote) -> Terms {
+    let r = reflect(note.view, note.normal);
+    let l_dot_r = note.to_light.dot(r);
+    let (b, highlight) = card_terms(note.n_dot_l, note.shadowed, l_dot_r);
+    Terms {
+        diffuse: Vec3::splat(b),
+        specular: Vec3::splat(highlight),
+        r_dot_v: l_dot_r,
+    }
+}
 
 // ANCHOR: card_hit
 /// The card's first hit: like [`Scene::closest_hit`](crate::scene::Scene::closest_hit),
@@ -157,11 +163,11 @@ pub fn trace_card(
 /// alone, so a ray that starts inside a sphere (the spheres of "aek" overlap) passes
 /// through its wall; the workbook's spheres are hit from inside too (glass needs that),
 /// and a mirror ray caught inside one would bounce there to the depth limit.
-fn card_hit(t: &Tracer, ray: &Ray, range: TRange) -> Option<crate::intersection::Hit> {
+fn card_hit(scene: &Scene, ray: &Ray, range: TRange) -> Option<Hit> {
     let mut range = range;
     loop {
-        let hit = t.scene.closest_hit(ray, range)?;
-        let sphere = matches!(t.scene.objects()[hit.object].shape(), Shape::Sphere(_));
+        let hit = scene.closest_hit(ray, range)?;
+        let sphere = matches!(scene.objects()[hit.object].shape(), Shape::Sphere(_));
         let inside_sphere = !hit.front_face && sphere;
         if !inside_sphere {
             return Some(hit);

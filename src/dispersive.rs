@@ -34,9 +34,7 @@ pub fn trace_white(
     range: TRange,
     branch: Branch,
 ) -> Vec3 {
-    let hit = t.scene.closest_hit(ray, range);
-    t.log.ray(branch, ray, range, hit.as_ref());
-    let Some(hit) = hit else {
+    let Some(hit) = t.first_hit(ray, range, branch) else {
         return t.scene.sky.color(ray.dir);
     };
     let color = t.direct_illumination(&hit, -ray.dir);
@@ -48,7 +46,7 @@ pub fn trace_white(
         k_r,
         k_t,
         refracted,
-    } = t.split(&hit, ray.dir, None);
+    } = t.split(&hit, ray.dir, branch);
     let reflected = reflect(-ray.dir, hit.facing_normal());
     let mut color = color + white(t, mode, &hit, reflected, branch, RayKind::Reflection, k_r);
     if let Some(refracted) = refracted {
@@ -68,10 +66,9 @@ fn white(
     kind: RayKind,
     k: Vec3,
 ) -> Vec3 {
-    match t.secondary(hit, dir, parent, kind, k) {
-        Some((ray, range, child)) => k * trace_white(t, mode, &ray, range, child),
-        None => Vec3::ZERO,
-    }
+    t.trace_secondary_with(hit, (dir, kind, k), parent, |t, ray, range, child| {
+        trace_white(t, mode, ray, range, child)
+    })
 }
 
 /// Whether the white ray that found `hit` splits there: the surface lets light through
@@ -99,16 +96,17 @@ pub fn trace_dispersed(
     let mut k_r = Vec3::ZERO;
     for i in 0..mode.rays() {
         let band = band_at(i);
-        k_r += band.weight * t.split(hit, ray.dir, Some(band.wavelength)).k_r;
+        let one = branch.with_wavelength(band.wavelength);
+        k_r += band.weight * t.split(hit, ray.dir, one).k_r;
     }
     let mirror = reflect(-ray.dir, hit.facing_normal());
     let mut color = white(t, mode, hit, mirror, branch, RayKind::Reflection, k_r);
     // One refracted ray per band, which keeps its wavelength from here on.
     for i in 0..mode.rays() {
         let band = band_at(i);
-        let split = t.split(hit, ray.dir, Some(band.wavelength));
+        let parent = branch.with_wavelength(band.wavelength);
+        let split = t.split(hit, ray.dir, parent);
         if let Some(refracted) = split.refracted {
-            let parent = branch.with_wavelength(band.wavelength);
             let k_t = band.weight * split.k_t;
             color += t.trace_secondary(hit, refracted, parent, RayKind::Refraction, k_t);
         }

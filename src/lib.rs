@@ -90,6 +90,7 @@ pub mod metrics;
 pub mod offset;
 pub mod output;
 pub mod own;
+pub mod query;
 pub mod random;
 pub mod ray;
 pub mod raylog;

@@ -1,6 +1,18 @@
-//! What lights the scene: the lights, and the sky a ray sees when it hits nothing.
+//! What lights the scene: the lights, the points each lights a hit from, and the sky a ray
+//! sees when it hits nothing.
+//!
+//! A light answers for itself: [`Tracer::light_points`] gives the points of every light
+//! that light a hit, each with its share of its light's colour (a point light: its one
+//! point and its whole colour; an area light, chapter 10: its samples, each with
+//! `colour / samples`). So the course's `direct_illumination` loops over points and knows
+//! no kind of light. The same call is where the ray log notes what each point did at a
+//! probe pixel's hit, so no course function holds a logging call.
 
 use glam::Vec3;
+
+use crate::intersection::Hit;
+use crate::sampling::{SampleIndex, Sampling};
+use crate::tracer::Tracer;
 
 /// The closed set of lights: a point, and from chapter 10 two area lights, a ball and a
 /// rectangle, which light a hit from many points and so cast soft shadows.
@@ -88,6 +100,146 @@ impl Light {
         }
     }
     // ANCHOR_END: light_point
+}
+
+/// One point a hit is lit from: where it is, how much light it sends (its share of its
+/// light's colour), and which point of which light it is (for the ray log and `--explain`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LightPoint {
+    /// Where shadow rays aim, and `l` points.
+    pub position: Vec3,
+    /// Linear RGB: the light's colour, divided among its points.
+    pub share: Vec3,
+    /// The light's index in `Scene::lights`.
+    pub light: usize,
+    /// Which of the light's points (0 for a point light).
+    pub sample: u32,
+}
+
+/// The points of every light of a scene that light one hit, light by light: what
+/// [`Tracer::light_points`] returns. It borrows the scene only, so the loop over it may
+/// call the tracer (`in_shadow`).
+#[derive(Clone, Debug)]
+pub struct LightPoints<'s> {
+    lights: &'s [Light],
+    sampling: Sampling,
+    sample: SampleIndex,
+    light_samples: u32,
+    from: Vec3,
+    /// The light and the point of it that come next.
+    light: usize,
+    point: u32,
+}
+
+impl Iterator for LightPoints<'_> {
+    type Item = LightPoint;
+
+    #[inline]
+    fn next(&mut self) -> Option<LightPoint> {
+        loop {
+            let light = self.lights.get(self.light)?;
+            let samples = points_of(light, self.light_samples);
+            if self.point < samples {
+                let sample = self.point;
+                self.point += 1;
+                return Some(self.point_of(light, sample, samples));
+            }
+            (self.light, self.point) = (self.light + 1, 0);
+        }
+    }
+}
+
+impl LightPoints<'_> {
+    /// Point `sample` of `samples` of the current light: a point light's position and its
+    /// whole colour; an area light's point placed by the render's sampler, with its share.
+    #[inline]
+    fn point_of(&self, light: &Light, sample: u32, samples: u32) -> LightPoint {
+        let (position, share) = match light {
+            Light::Point(p) => (p.position, p.color),
+            _ => (
+                self.area_point(light, sample, samples),
+                light.color() / samples as f32,
+            ),
+        };
+        LightPoint {
+            position,
+            share,
+            light: self.light,
+            sample,
+        }
+    }
+
+    // ANCHOR: area_point
+    /// Point `sample` of `samples` of an area light, seen from the hit (kept out of line:
+    /// point lights, all of chapters 3–9's, never call it): placed by the render's sampler,
+    /// in the dimension of that light, among the `n × samples` points of the pixel's `n`
+    /// samples (so the light's points are spread over the pixel's rays too).
+    #[inline(never)]
+    fn area_point(&self, light: &Light, sample: u32, samples: u32) -> Vec3 {
+        if samples == 1 && !light.has_area() {
+            return light.position();
+        }
+        let s = SampleIndex {
+            k: self.sample.k * samples + sample,
+            n: self.sample.n * samples,
+            ..self.sample
+        };
+        let u = self.sampling.sampler.point(s, 2 + self.light as u32);
+        light.point(self.from, u)
+    }
+    // ANCHOR_END: area_point
+}
+
+/// How many points of `light` a hit is lit from: `light_samples` for an area light, one
+/// for a point light (or an area light of no area, which is a point).
+pub fn points_of(light: &Light, light_samples: u32) -> u32 {
+    if light.has_area() {
+        light_samples.max(1)
+    } else {
+        1
+    }
+}
+
+impl<'s> Tracer<'s> {
+    /// The points of every light that light `hit`, each with its share of its light
+    /// ([`LightPoints`]). None for a surface the lights cannot change (no diffuse term and
+    /// no highlight: chapter 9's lamps, which shine by themselves), so it casts no shadow
+    /// ray. For a probe pixel, the ray log notes each point here (what `--explain` and the
+    /// diagrams show of the lights at a hit).
+    pub fn light_points(&mut self, hit: &Hit) -> LightPoints<'s> {
+        let m = &self.scene.objects()[hit.object].material;
+        let lit = m.diffuse != 0.0 || m.specular != 0.0;
+        let points = LightPoints {
+            lights: if lit { &self.scene.lights } else { &[] },
+            sampling: self.settings.sampling,
+            sample: self.sample(),
+            light_samples: self.settings.light_samples,
+            from: hit.point,
+            light: 0,
+            point: 0,
+        };
+        if self.log.rays.is_some() {
+            for point in points.clone() {
+                self.log.light_point(hit, &point);
+            }
+        }
+        points
+    }
+
+    /// One point of light `index` placed by `u ∈ [0, 1)²` rather than by the render's
+    /// sampler (chapter 11's card draws its own numbers), with the whole of the light's
+    /// colour; noted in the ray log like [`Tracer::light_points`]' points.
+    pub fn light_point_at(&mut self, hit: &Hit, index: usize, u: glam::DVec2) -> LightPoint {
+        let light = self.scene.lights[index];
+        let point = LightPoint {
+            position: light.point(hit.point, u),
+            share: light.color(),
+            light: index,
+            sample: 0,
+        };
+        self.log.light_point(hit, &point);
+        point
+    }
 }
 
 /// What a ray that hits nothing sees. The closed set of skies: one colour everywhere, and

@@ -202,18 +202,36 @@ impl Material {
     /// How light splits where a ray of unit direction `d` meets this material at `hit`
     /// (chapter 6): an opaque material keeps its mirror colour and spawns no refracted ray;
     /// one that lets light through is split by Fresnel, on the side the ray crosses from.
-    pub fn split(&self, hit: &Hit, d: Vec3, fresnel: Fresnel) -> Split {
+    pub fn split(&self, hit: &Hit, d: Vec3, fresnel: Fresnel, wavelength: Option<f32>) -> Split {
         if self.transmission == Vec3::ZERO {
             return Split::opaque(self.reflectance);
         }
-        self.fresnel_split(hit, d, fresnel)
+        self.fresnel_split(hit, d, fresnel, wavelength)
     }
 
     /// Fresnel's split at `hit` whatever the transmission (see [`split`]): which way the
     /// ray crosses, then Snell and Fresnel.
-    pub fn fresnel_split(&self, hit: &Hit, d: Vec3, fresnel: Fresnel) -> Split {
-        let crossing = interface(hit.normal, hit.front_face, self.ior, self.outside_ior);
+    pub fn fresnel_split(
+        &self,
+        hit: &Hit,
+        d: Vec3,
+        fresnel: Fresnel,
+        wavelength: Option<f32>,
+    ) -> Split {
+        let ior = self.ior_at(wavelength);
+        let crossing = interface(hit.normal, hit.front_face, ior, self.outside_ior);
         split(self.reflectance, self.transmission, d, crossing, fresnel)
+    }
+
+    /// The index for a ray of one `wavelength` (nm; chapter 9): the medium's at that
+    /// wavelength where the material has one, else `ior` (for white light, or a material
+    /// whose index does not depend on the wavelength).
+    #[inline]
+    pub fn ior_at(&self, wavelength: Option<f32>) -> f32 {
+        match (wavelength, self.medium) {
+            (Some(lambda), Some(medium)) => medium.index(lambda),
+            _ => self.ior,
+        }
     }
 
     /// This material with another highlight exponent.

@@ -24,6 +24,12 @@ pub trait Own: Clone + Sync + Sized + 'static {
     /// The chapter's `trace()` for a primary ray.
     fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3;
 
+    /// The chapter's lighting model as the ray log reads it (how `--explain` and the
+    /// diagrams get each light's terms): Phong's unless the chapter lights its own way.
+    fn shade(&self) -> crate::raylog::Shade {
+        crate::shading::phong_terms
+    }
+
     /// The chapter's own command-line options, in the order `--help` lists them (after the
     /// shared ones).
     fn flags() -> &'static [OwnFlag<Self>] {

@@ -57,9 +57,7 @@ impl Tracer<'_> {
     /// weight).
     pub fn trace(&mut self, ray: &Ray, range: TRange, branch: Branch) -> Vec3 {
         // The first hit.
-        let hit = self.scene.closest_hit(ray, range);
-        self.log.ray(branch, ray, range, hit.as_ref());
-        let Some(hit) = hit else {
+        let Some(hit) = self.first_hit(ray, range, branch) else {
             return self.scene.sky.color(ray.dir);
         };
 
@@ -71,7 +69,7 @@ impl Tracer<'_> {
             k_r,
             k_t,
             refracted,
-        } = self.split(&hit, ray.dir, branch.wavelength);
+        } = self.split(&hit, ray.dir, branch);
 
         // The reflected ray, r = 2(n·l)n − l with l = −d, weighted by k_r.
         let reflected = reflect(-ray.dir, hit.facing_normal());
@@ -103,8 +101,23 @@ impl Tracer<'_> {
         kind: RayKind,
         k: Vec3,
     ) -> Vec3 {
+        self.trace_secondary_with(hit, (dir, kind, k), parent, Tracer::trace)
+    }
+
+    /// [`Tracer::trace_secondary`] with the chapter's own `trace` for the spawned ray (open
+    /// recursion): chapter 9's white rays and chapter 12's model recurse into their own
+    /// `trace` through the same three ways to stop. `(dir, kind, k)` is the ray to spawn:
+    /// its direction, its kind and its factor.
+    #[inline]
+    pub fn trace_secondary_with(
+        &mut self,
+        hit: &Hit,
+        (dir, kind, k): (Vec3, RayKind, Vec3),
+        parent: Branch,
+        trace: impl FnOnce(&mut Self, &Ray, TRange, Branch) -> Vec3,
+    ) -> Vec3 {
         match self.secondary(hit, dir, parent, kind, k) {
-            Some((ray, range, child)) => k * self.trace(&ray, range, child),
+            Some((ray, range, child)) => k * trace(self, &ray, range, child),
             None => Vec3::ZERO,
         }
     }
@@ -138,29 +151,22 @@ impl Tracer<'_> {
     }
     // ANCHOR_END: trace_secondary
 
-    /// The [`Split`] at `hit` for a ray of direction `d`: chapter 6's Fresnel split for a
-    /// material that lets light through, the mirror colour alone for an opaque one
-    /// ([`Material::split`](crate::scene::Material::split)). A ray of one `wavelength`
-    /// (chapter 9) refracts with the material's index at that wavelength.
+    /// The [`Split`] at `hit` for a ray of direction `d` on `branch`: chapter 6's Fresnel
+    /// split for a material that lets light through, the mirror colour alone for an opaque
+    /// one ([`Material::split`](crate::scene::Material::split)). The material answers its
+    /// index for the branch's light ([`Material::ior_at`](crate::scene::Material::ior_at):
+    /// chapter 9's rays of one wavelength refract with the index at that wavelength).
     ///
     /// With the material rule off (chapter 7 measures what it saves), an opaque surface
     /// also works out the refracted ray it gives no weight, so that it is traced.
     #[inline]
-    pub fn split(&self, hit: &Hit, d: Vec3, wavelength: Option<f32>) -> Split {
+    pub fn split(&self, hit: &Hit, d: Vec3, branch: Branch) -> Split {
         let m = &self.scene.objects()[hit.object].material;
-        let at_wavelength;
-        let m = match (wavelength, m.medium) {
-            (Some(lambda), Some(medium)) => {
-                at_wavelength = m.with_ior(medium.index(lambda));
-                &at_wavelength
-            }
-            _ => m,
-        };
-        let fresnel = self.settings.fresnel;
+        let (fresnel, wavelength) = (self.settings.fresnel, branch.wavelength);
         if self.settings.material_stop {
-            m.split(hit, d, fresnel)
+            m.split(hit, d, fresnel, wavelength)
         } else {
-            m.fresnel_split(hit, d, fresnel)
+            m.fresnel_split(hit, d, fresnel, wavelength)
         }
     }
 }

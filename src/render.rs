@@ -350,7 +350,7 @@ impl<'s> RowTally<'s> {
         self.tree.0 += nodes;
         self.tree.1 += tests - self.tree_before.1;
         let nodes = nodes as u32;
-        let Some((index, probe)) = self.probe.take() else {
+        let Some((index, mut probe)) = self.probe.take() else {
             let log = &mut self.tracer.log;
             let (rays, acne, depth) = self.before;
             let stats = PixelStats {
@@ -362,6 +362,7 @@ impl<'s> RowTally<'s> {
             log.max_depth_reached = log.max_depth_reached.max(depth);
             return stats;
         };
+        let rays = probe.take_rays().unwrap_or_default();
         let log = probe.log;
         self.acne_pixels += u64::from(log.self_occluded > 0);
         self.tracer.log.add_counts(&log);
@@ -375,7 +376,7 @@ impl<'s> RowTally<'s> {
             y,
             samples: spp,
             color,
-            log: log.rays.unwrap_or_default(),
+            log: rays,
         };
         self.logs.push((index, pixel));
         stats

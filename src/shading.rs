@@ -21,11 +21,9 @@
 use glam::Vec3;
 
 use crate::intersection::Hit;
-use crate::light::Light;
 use crate::ray::Ray;
-use crate::raylog::LightNote;
-use crate::sampling::SampleIndex;
-use crate::scene::Material;
+use crate::raylog::{LightNote, Terms};
+use crate::scene::{Material, Scene};
 use crate::tracer::Tracer;
 
 // ANCHOR: reflect
@@ -68,6 +66,24 @@ pub fn phong(
     (diffuse, specular, r_dot_v)
 }
 
+/// Phong's terms of one noted light point, as [`Tracer::direct_illumination`] computes them
+/// (the ray log's [`Shade`](crate::raylog::Shade) for every chapter that lights by Phong):
+/// nothing for a light behind the surface or in shadow.
+pub fn phong_terms(scene: &Scene, hit: &Hit, note: &LightNote) -> Terms {
+    let m = &scene.objects()[hit.object].material;
+    if note.n_dot_l <= 0.0 || note.shadowed {
+        return Terms::default();
+    }
+    let vectors = (note.normal, note.to_light, note.view);
+    let (diffuse, specular, r_dot_v) =
+        phong(m, m.color_at(hit.point), vectors, note.n_dot_l, note.share);
+    Terms {
+        diffuse,
+        specular,
+        r_dot_v,
+    }
+}
+
 impl Tracer<'_> {
     // ANCHOR: direct_illumination
     /// The course's `directIllumination()`: the light that reaches the eye from `hit`
@@ -75,60 +91,23 @@ impl Tracer<'_> {
     /// in front of the surface and (with shadows on) not in shadow. `view` is the unit
     /// vector from the hit point towards the eye.
     pub fn direct_illumination(&mut self, hit: &Hit, view: Vec3) -> Vec3 {
-        let scene = self.scene;
-        let m = &scene.objects()[hit.object].material;
+        let m = &self.scene.objects()[hit.object].material;
         let n = hit.facing_normal();
         // Ambient: light from everywhere, whatever the lights do.
         let albedo = m.color_at(hit.point);
-        let mut color = m.ambient * albedo * scene.ambient;
-        // A surface the lights cannot change (no diffuse term, no highlight: chapter 9's
-        // lamps) needs no shadow ray.
-        if m.diffuse == 0.0 && m.specular == 0.0 {
-            return color;
-        }
-        for (index, light) in scene.lights.iter().enumerate() {
-            // Chapter 10: an area light lights the point from several of its points, each
-            // with its share of the light; a point light from its one point.
-            let (samples, share) = match light {
-                Light::Point(p) => (1, p.color),
-                _ => {
-                    let n = self.light_samples(light);
-                    (n, light.color() / n as f32)
-                }
-            };
-            for sample in 0..samples {
-                let target = match light {
-                    Light::Point(p) => p.position,
-                    _ => self.light_point(light, index, sample, samples, hit.point),
-                };
-                let l = (target - hit.point).normalize();
-                let n_dot_l = n.dot(l);
-                // A light behind the surface adds nothing; with shadows on (chapter 4), nor
-                // does a light something else hides.
-                let facing = n_dot_l > 0.0;
-                let shadowed = facing && self.settings.shadows && self.in_shadow(hit, target);
-                let lit = facing && !shadowed;
-                let (diffuse, specular, r_dot_v) = if lit {
-                    phong(m, albedo, (n, l, view), n_dot_l, share)
-                } else {
-                    (Vec3::ZERO, Vec3::ZERO, 0.0)
-                };
-                color += diffuse + specular;
-                self.log.light(|| LightNote {
-                    ray: None,
-                    light: index,
-                    light_sample: sample,
-                    point: hit.point,
-                    normal: n,
-                    view,
-                    to_light: l,
-                    n_dot_l,
-                    r_dot_v,
-                    diffuse,
-                    specular,
-                    shadowed,
-                });
+        let mut color = m.ambient * albedo * self.scene.ambient;
+        // Each point of each light, with its share of the light (a point light: one point).
+        for point in self.light_points(hit) {
+            let l = (point.position - hit.point).normalize();
+            let n_dot_l = n.dot(l);
+            // A light behind the surface adds nothing; with shadows on (chapter 4), nor
+            // does a light something else hides.
+            let in_front = n_dot_l > 0.0;
+            if !in_front || (self.settings.shadows && self.in_shadow(hit, point.position)) {
+                continue;
             }
+            let (diffuse, specular, _) = phong(m, albedo, (n, l, view), n_dot_l, point.share);
+            color += diffuse + specular;
         }
         color
     }
@@ -144,41 +123,4 @@ impl Tracer<'_> {
         }
     }
     // ANCHOR_END: trace_local
-}
-
-impl Tracer<'_> {
-    /// How many points of `light` a hit is lit from: the settings' `light_samples` for an
-    /// area light, one for a point light (or an area light of no area, which is a point).
-    pub fn light_samples(&self, light: &Light) -> u32 {
-        if light.has_area() {
-            self.settings.light_samples.max(1)
-        } else {
-            1
-        }
-    }
-
-    /// Point `sample` of `samples` of light number `index`, seen from `from` (kept out of
-    /// line: point lights, all of chapters 3–9's, never call it): placed by the
-    /// render's sampler, in the dimension of that light, among the `n × samples` points of
-    /// the pixel's `n` samples (so the light's points are spread over the pixel's rays too).
-    #[inline(never)]
-    pub fn light_point(
-        &self,
-        light: &Light,
-        index: usize,
-        sample: u32,
-        samples: u32,
-        from: Vec3,
-    ) -> Vec3 {
-        if samples == 1 && !light.has_area() {
-            return light.position();
-        }
-        let s = SampleIndex {
-            k: self.sample().k * samples + sample,
-            n: self.sample().n * samples,
-            ..self.sample()
-        };
-        let u = self.settings.sampling.sampler.point(s, 2 + index as u32);
-        light.point(from, u)
-    }
 }

@@ -21,11 +21,10 @@
 use glam::Vec3;
 
 use crate::bvh::BvhKind;
-use crate::intersection::Hit;
 use crate::offset::OffsetPolicy;
 pub use crate::ray::Branch;
 use crate::ray::{Ray, TRange};
-use crate::raylog::{Pruned, TraceLog};
+use crate::raylog::{Pruned, Shade, TraceLog};
 use crate::refraction::Fresnel;
 use crate::sampling::{SampleIndex, Sampling};
 use crate::scene::Scene;
@@ -37,6 +36,10 @@ pub struct Tracer<'s> {
     pub scene: &'s Scene,
     pub settings: TraceSettings,
     pub log: TraceLog,
+    /// The chapter's lighting model as the ray log reads it: how a probe pixel's light
+    /// notes get their terms ([`Shade`]); Phong's ([`crate::shading::phong_terms`]) unless
+    /// the chapter lights its own way (the card, Whitted's 1980 model).
+    pub shade: Shade,
     /// Which sample of which pixel is being traced: what chapter 10's area lights draw
     /// their points from, and what the log numbers each primary ray by. Private: only
     /// [`Tracer::set_sample`] changes it, and it changes both, so the two cannot disagree.
@@ -54,6 +57,7 @@ impl<'s> Tracer<'s> {
             scene,
             settings,
             log: TraceLog::counting(),
+            shade: crate::shading::phong_terms,
             sample: SampleIndex::FIRST,
         }
     }
@@ -64,6 +68,7 @@ impl<'s> Tracer<'s> {
             scene,
             settings,
             log: TraceLog::logging(),
+            shade: crate::shading::phong_terms,
             sample: SampleIndex::FIRST,
         }
     }
@@ -82,11 +87,21 @@ impl<'s> Tracer<'s> {
 
     /// The same scene and settings with a fresh log, logging or not.
     pub fn fresh(&self, logging: bool) -> Tracer<'s> {
-        if logging {
+        let mut fresh = if logging {
             Tracer::logging(self.scene, self.settings)
         } else {
             Tracer::new(self.scene, self.settings)
-        }
+        };
+        fresh.shade = self.shade;
+        fresh
+    }
+
+    /// The rays this tracer kept (a logging tracer's), their light notes given their terms
+    /// by the chapter's lighting model; `None` for a tracer that only counts.
+    pub fn take_rays(&mut self) -> Option<crate::raylog::RayLog> {
+        let mut rays = self.log.rays.take()?;
+        rays.shade_notes(self.scene, self.shade);
+        Some(rays)
     }
 
     // ANCHOR: trace_direction
@@ -108,15 +123,6 @@ impl<'s> Tracer<'s> {
         }
     }
     // ANCHOR_END: trace_direction
-
-    /// The first hit of a primary ray (`t > 0`), counted and, for a probe, logged: where
-    /// chapters 2 to 4's `trace()` starts.
-    pub fn primary_hit(&mut self, ray: &Ray) -> Option<Hit> {
-        let hit = self.scene.closest_hit(ray, TRange::FORWARD);
-        self.log
-            .ray(Branch::PRIMARY, ray, TRange::FORWARD, hit.as_ref());
-        hit
-    }
 
     // ANCHOR: trace_first_hit
     /// Chapter 2's `trace()`: follow a primary ray to its first hit and show *which object*

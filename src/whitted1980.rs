@@ -49,10 +49,11 @@
 use glam::Vec3;
 
 use crate::intersection::Hit;
-use crate::offset::{FIXED_T_MIN, OffsetPolicy, spawn_ray};
+use crate::offset::{FIXED_T_MIN, OffsetPolicy};
 use crate::ray::{Branch, Ray, RayKind, TRange};
-use crate::raylog::LightNote;
+use crate::raylog::{LightNote, Terms};
 use crate::refraction::{interface, refract};
+use crate::scene::Scene;
 use crate::shading::reflect;
 use crate::tracer::{TraceSettings, Tracer};
 
@@ -112,9 +113,7 @@ pub fn half_way_highlight(n: Vec3, l: Vec3, v: Vec3, exponent: f32) -> f32 {
 /// Whitted's 1980 model: the colour seen along `ray`,
 /// `I = I_a + k_d Σ (N·L_j) + k_s Σ (N·L'_j)^n + k_s S + k_t T`.
 pub fn trace_whitted1980(t: &mut Tracer, ray: &Ray, range: TRange, branch: Branch) -> Vec3 {
-    let hit = t.scene.closest_hit(ray, range);
-    t.log.ray(branch, ray, range, hit.as_ref());
-    let Some(hit) = hit else {
+    let Some(hit) = t.first_hit(ray, range, branch) else {
         return t.scene.sky.color(ray.dir);
     };
     let m = t.scene.objects()[hit.object].material;
@@ -152,36 +151,40 @@ pub fn trace_whitted1980(t: &mut Tracer, ray: &Ray, range: TRange, branch: Branc
 fn lights_1980(t: &mut Tracer, hit: &Hit, v: Vec3, k_d: Vec3, k_s: f32, exponent: f32) -> Vec3 {
     let n = hit.facing_normal();
     let mut sum = Vec3::ZERO;
-    for (j, light) in t.scene.lights.iter().enumerate() {
-        let target = light.position();
-        let l = (target - hit.point).normalize();
+    for light in t.light_points(hit) {
+        let l = (light.position - hit.point).normalize();
         let n_dot_l = n.dot(l);
         let facing = n_dot_l > 0.0;
-        let shadowed = facing && t.settings.shadows && t.in_shadow(hit, target);
-        let (diffuse, specular) = if facing && !shadowed {
+        if facing && !(t.settings.shadows && t.in_shadow(hit, light.position)) {
             let highlight = half_way_highlight(n, l, v, exponent);
-            (k_d * n_dot_l, Vec3::splat(k_s * highlight))
-        } else {
-            (Vec3::ZERO, Vec3::ZERO)
-        };
-        let intensity = light.color();
-        sum += (diffuse + specular) * intensity;
-        t.log.light(|| LightNote {
-            ray: None,
-            light: j,
-            light_sample: 0,
-            point: hit.point,
-            normal: n,
-            view: v,
-            to_light: l,
-            n_dot_l,
-            r_dot_v: reflect(l, n).dot(v),
-            diffuse: diffuse * intensity,
-            specular: specular * intensity,
-            shadowed,
-        });
+            sum += (k_d * n_dot_l + Vec3::splat(k_s * highlight)) * light.share;
+        }
     }
     sum
+}
+
+/// The paper's terms of a noted light point (the ray log's [`Shade`](crate::raylog::Shade)
+/// for chapter 12's paper model): `k_d (N·L_j)` and `k_s (N·L'_j)^n`, times the light's
+/// intensity, for a light in front and not in shadow; the Phong cosine `R·V` for the
+/// diagram's angle.
+pub fn paper_terms(scene: &Scene, hit: &Hit, note: &LightNote) -> Terms {
+    let m = &scene.objects()[hit.object].material;
+    let (n, l, v) = (note.normal, note.to_light, note.view);
+    let r_dot_v = reflect(l, n).dot(v);
+    let lit = note.n_dot_l > 0.0 && !note.shadowed;
+    if !lit {
+        return Terms {
+            r_dot_v,
+            ..Terms::default()
+        };
+    }
+    let k_d = m.diffuse * m.color_at(hit.point);
+    let highlight = half_way_highlight(n, l, v, m.shininess);
+    Terms {
+        diffuse: k_d * note.n_dot_l * note.share,
+        specular: Vec3::splat(m.specular * highlight) * note.share,
+        r_dot_v,
+    }
 }
 
 /// `k ·` the light along `dir` from `hit` (`S` or `T`), unless `k` is zero or the
@@ -194,16 +197,7 @@ fn secondary_1980(
     kind: RayKind,
     k: Vec3,
 ) -> Vec3 {
-    if k == Vec3::ZERO {
-        return Vec3::ZERO;
-    }
-    let child = parent.child(kind, k);
-    if let Some(rule) = t.settings.stops(parent.depth, child.weight) {
-        t.log.pruned(parent.depth, kind, child.weight, rule);
-        return Vec3::ZERO;
-    }
-    let (ray, range) = spawn_ray(hit, dir, t.settings.offset);
-    k * trace_whitted1980(t, &ray, range, child)
+    t.trace_secondary_with(hit, (dir, kind, k), parent, trace_whitted1980)
 }
 
 /// The paper's `trace()` for a primary ray.

@@ -249,8 +249,8 @@ fn exercises() -> Vec<Exercise> {
             page: "ch03_shading.md",
             number: 2,
             file: "src/shading.rs",
-            from: "let facing = n_dot_l > 0.0;",
-            to: "let facing = true;",
+            from: "let in_front = n_dot_l > 0.0;",
+            to: "let in_front = true;",
             outcome: Outcome::Fails(
                 "ch03_shading",
                 &["the_classic_known_answers", "light behind the surface"],
@@ -376,9 +376,9 @@ fn exercises() -> Vec<Exercise> {
         Exercise {
             page: "ch09_dispersion.md",
             number: 2,
-            file: "src/reflection.rs",
-            from: "m.with_ior(medium.index(lambda))",
-            to: "m.with_ior(m.ior + 0.0 * lambda)",
+            file: "src/material.rs",
+            from: "(Some(lambda), Some(medium)) => medium.index(lambda),",
+            to: "(Some(lambda), Some(_)) => self.ior + 0.0 * lambda,",
             outcome: Outcome::Fails(
                 "ch09_dispersion",
                 &["the_chapters_prism_bends_each_wavelength_as_snells_law_says"],

@@ -164,7 +164,8 @@ fn render<O: Own>(
         pixels: own.pixels(),
         probe_rows_only,
     };
-    let tracer = Tracer::new(scene, options.settings);
+    let mut tracer = Tracer::new(scene, options.settings);
+    tracer.shade = own.shade();
     compute_image(
         camera,
         &tracer,

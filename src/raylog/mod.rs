@@ -8,7 +8,9 @@
 use glam::Vec3;
 
 use crate::intersection::Hit;
+use crate::light::LightPoint;
 use crate::ray::{Branch, Ray, RayKind, TRange};
+use crate::scene::Scene;
 
 mod explain;
 pub use explain::{explain, num, vec3};
@@ -67,15 +69,21 @@ pub struct RayNode {
     pub wavelength: Option<f32>,
 }
 
-/// What `direct_illumination` found for one light at one hit (chapter 3).
+/// What one point of one light did at one hit (chapter 3): noted when the course function
+/// asks for the hit's light points ([`Tracer::light_points`](crate::tracer::Tracer::light_points)),
+/// marked shadowed when its shadow ray is blocked, and given its terms by the chapter's
+/// lighting model ([`Shade`]) when the probe pixel is done.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LightNote {
-    /// Log index of the ray whose hit was lit (filled in by [`TraceLog::light`]).
+    /// Log index of the ray whose hit was lit.
     pub ray: Option<usize>,
     /// Index of the light in `Scene::lights`.
     pub light: usize,
     /// Which of the light's points (chapter 10's area lights; 0 for a point light).
     pub light_sample: u32,
+    /// The light point's position and share of the light's colour.
+    pub target: Vec3,
+    pub share: Vec3,
     pub point: Vec3,
     /// Unit normal, turned towards the viewer.
     pub normal: Vec3,
@@ -84,12 +92,27 @@ pub struct LightNote {
     /// Unit vector towards the light.
     pub to_light: Vec3,
     pub n_dot_l: f32,
-    /// 0 when the light is behind the surface or in shadow (no highlight was computed).
+    /// The terms the chapter's lighting model gives (see [`Terms`]).
     pub r_dot_v: f32,
     pub diffuse: Vec3,
     pub specular: Vec3,
     pub shadowed: bool,
 }
+
+/// A light point's terms at a hit, as a chapter's lighting model gives them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Terms {
+    pub diffuse: Vec3,
+    pub specular: Vec3,
+    /// The cosine the highlight is raised from (0 where the model computed none).
+    pub r_dot_v: f32,
+}
+
+/// A chapter's lighting model as the log reads it: the terms of one noted light point at
+/// `hit` (a hit of the ray the note hangs under), with the note's `shadowed` already known.
+/// The course function computes the same terms with the same functions; this is how the
+/// diagrams and `--explain` get them without a logging call in the course function.
+pub type Shade = fn(&Scene, &Hit, &LightNote) -> Terms;
 
 /// Why a ray that could have been spawned was not (chapter 7).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -166,9 +189,23 @@ impl RayLog {
         keys
     }
 
-    /// What `direct_illumination` noted, light by light, at the hit of logged ray `ray`.
+    /// What the lights did, point by point, at the hit of logged ray `ray`.
     pub fn lights_at(&self, ray: usize) -> impl Iterator<Item = &LightNote> {
         self.lights.iter().filter(move |n| n.ray == Some(ray))
+    }
+
+    /// Gives every light note its terms, by the chapter's lighting model `shade`: once the
+    /// pixel is done, when every note knows whether it was in shadow.
+    pub fn shade_notes(&mut self, scene: &Scene, shade: Shade) {
+        for note in &mut self.lights {
+            let hit = note.ray.and_then(|ray| self.nodes[ray].hit.as_ref());
+            if let Some(hit) = hit {
+                let terms = shade(scene, hit, note);
+                note.diffuse = terms.diffuse;
+                note.specular = terms.specular;
+                note.r_dot_v = terms.r_dot_v;
+            }
+        }
     }
 }
 
@@ -268,14 +305,14 @@ impl TraceLog {
         }
     }
 
-    /// Notes a shadow ray and what blocked it (`blocker`: the object and its `t`); it hangs
-    /// under the ray whose hit it leaves. `hit_on` builds the blocker's full hit, and is
-    /// called only when logging.
+    /// Notes a shadow ray towards `target` and what blocked it (`blocker`: the object and
+    /// its `t`); it hangs under the ray whose hit it leaves, and a blocked one marks the
+    /// light note of `target` at that hit shadowed. `hit_on` builds the blocker's full hit,
+    /// and is called only when logging.
     #[inline]
     pub fn shadow_ray(
         &mut self,
-        ray: &Ray,
-        range: TRange,
+        (ray, range, target): (&Ray, TRange, Vec3),
         blocker: Option<(usize, f32)>,
         hit_on: impl FnOnce(usize, f32) -> Hit,
     ) {
@@ -283,6 +320,9 @@ impl TraceLog {
             (Some(_), Some((object, t))) => Some(hit_on(object, t)),
             _ => None,
         };
+        if hit.is_some() {
+            self.mark_shadowed(target);
+        }
         let branch = Branch {
             kind: RayKind::Shadow,
             ..Branch::PRIMARY
@@ -310,13 +350,48 @@ impl TraceLog {
         }
     }
 
-    /// Keeps what a light did at the hit being worked on, when logging; `note` is not even
-    /// built otherwise.
-    #[inline]
-    pub fn light(&mut self, note: impl FnOnce() -> LightNote) {
+    /// Notes light point `point` at `hit`, the hit of the ray being worked on, when
+    /// logging: the direction to it and `n·l` with the normal facing the ray. Its terms
+    /// come when the pixel is done ([`RayLog::shade_notes`]).
+    pub(crate) fn light_point(&mut self, hit: &Hit, point: &LightPoint) {
         let ray = self.path.last().copied();
-        if let Some(log) = self.rays.as_mut() {
-            log.lights.push(LightNote { ray, ..note() });
+        let Some(log) = self.rays.as_mut() else {
+            return;
+        };
+        let view = ray.map_or(Vec3::ZERO, |r| -log.nodes[r].ray.dir);
+        let normal = hit.facing_normal();
+        let to_light = (point.position - hit.point).normalize();
+        log.lights.push(LightNote {
+            ray,
+            light: point.light,
+            light_sample: point.sample,
+            target: point.position,
+            share: point.share,
+            point: hit.point,
+            normal,
+            view,
+            to_light,
+            n_dot_l: normal.dot(to_light),
+            r_dot_v: 0.0,
+            diffuse: Vec3::ZERO,
+            specular: Vec3::ZERO,
+            shadowed: false,
+        });
+    }
+
+    /// Marks the first note of the hit being worked on that aims at `target` and is not yet
+    /// marked: its shadow ray was blocked.
+    fn mark_shadowed(&mut self, target: Vec3) {
+        let ray = self.path.last().copied();
+        let Some(log) = self.rays.as_mut() else {
+            return;
+        };
+        let note = (log.lights.iter_mut().rev())
+            .take_while(|n| n.ray == ray)
+            .filter(|n| n.target == target && !n.shadowed)
+            .last();
+        if let Some(note) = note {
+            note.shadowed = true;
         }
     }
 

@@ -1,0 +1,93 @@
+//! The scene queries the course functions make, as the tracer makes them: each asks the
+//! scene ([`Scene::closest_hit`](crate::scene::Scene::closest_hit),
+//! [`Scene::any_hit`](crate::scene::Scene::any_hit)), counts the ray by kind and, for a
+//! probe pixel, keeps it in the ray log. This is where rays are counted and logged, so the
+//! course's `trace`, `direct_illumination` and `in_shadow` hold no logging call.
+
+use glam::Vec3;
+
+use crate::intersection::{Hit, Shape};
+use crate::ray::{Branch, Ray, TRange};
+use crate::scene::Scene;
+use crate::tracer::Tracer;
+
+impl Tracer<'_> {
+    /// The first hit along `ray` with `t` in `range` (the scene's closest-hit query), the
+    /// ray counted as `branch` says (its kind, depth and weight) and, for a probe pixel,
+    /// logged under its parent with what it hit.
+    #[inline]
+    pub fn first_hit(&mut self, ray: &Ray, range: TRange, branch: Branch) -> Option<Hit> {
+        let hit = self.scene.closest_hit(ray, range);
+        self.log.ray(branch, ray, range, hit.as_ref());
+        hit
+    }
+
+    /// [`Tracer::first_hit`] with a closest-hit query of the chapter's own (chapter 11's
+    /// card counts a sphere only from outside), counted and logged the same way.
+    #[inline]
+    pub fn first_hit_by(
+        &mut self,
+        (ray, range, branch): (&Ray, TRange, Branch),
+        query: impl FnOnce(&Scene, &Ray, TRange) -> Option<Hit>,
+    ) -> Option<Hit> {
+        let hit = query(self.scene, ray, range);
+        self.log.ray(branch, ray, range, hit.as_ref());
+        hit
+    }
+
+    /// The first hit of a primary ray (`t > 0`): where chapters 2 to 4's `trace()` starts.
+    pub fn primary_hit(&mut self, ray: &Ray) -> Option<Hit> {
+        self.first_hit(ray, TRange::FORWARD, Branch::PRIMARY)
+    }
+
+    /// Which object, if any, blocks the shadow ray `ray` (hits count in `range`) from `hit`
+    /// to the light at `light`, and at what `t`: the scene's any-hit query (the first
+    /// blocker found will do), the ray counted and, for a probe pixel, logged under the ray
+    /// whose hit it leaves, with the light's note marked shadowed when it is blocked.
+    ///
+    /// A shadow ray blocked by the very object it starts on is
+    /// counted as *acne* (`TraceLog::self_occluded`) when that cannot really happen: a line
+    /// meets a plane (or a triangle) only once, and a ray leaving the *outside* of a sphere (a front-face
+    /// hit) cannot meet the sphere again. From the inside of a sphere (a back-face hit,
+    /// inside glass) the far wall really can be in the way, so that is not counted.
+    #[inline]
+    pub fn shadow_blocker(
+        &mut self,
+        hit: &Hit,
+        light: Vec3,
+        ray: &Ray,
+        range: TRange,
+    ) -> Option<(usize, f32)> {
+        let blocker = self.scene.any_hit(ray, range);
+        // Whether the ray's own surface is in its way, asked of that surface itself: which
+        // blocker `any_hit` reports first depends on the order it tries objects in (a
+        // BVH's differs from the list's), and the acne count must not.
+        // (A ray that heads into its own surface, as a shadow ray from a smooth triangle
+        // can, towards a light the shading normal faces and the surface does not, really
+        // is blocked by it: not acne.)
+        if let Some((blocker, _)) = blocker {
+            let own = &self.scene.objects()[hit.object].shape();
+            let outward = if hit.front_face {
+                hit.geometric
+            } else {
+                -hit.geometric
+            };
+            let impossible = ray.dir.dot(outward) > 0.0
+                && match own {
+                    Shape::Plane(_) | Shape::Triangle(_) => true,
+                    Shape::Sphere(_) => hit.front_face,
+                };
+            let formula = self.scene.sphere_formula;
+            // When the blocker found is the surface itself, that is the answer already.
+            let self_hit =
+                impossible && (blocker == hit.object || own.hit_t(ray, range, formula).is_some());
+            self.log.self_occluded += u64::from(self_hit);
+        }
+        let scene = self.scene;
+        self.log
+            .shadow_ray((ray, range, light), blocker, |object, t| {
+                scene.hit_on(ray, object, t)
+            });
+        blocker
+    }
+}
