@@ -102,6 +102,7 @@ pub mod scene;
 pub mod scenes;
 pub mod shading;
 pub mod shadows;
+pub mod tally;
 pub mod tracer;
 pub mod whitted1980;
 

@@ -1,7 +1,7 @@
 //! What lights the scene: the lights, the points each lights a hit from, and the sky a ray
 //! sees when it hits nothing.
 //!
-//! A light answers for itself: [`Tracer::light_points`] gives the points of every light
+//! A light answers for itself: [`Tracer::light_points`](crate::tracer::Tracer::light_points) gives the points of every light
 //! that light a hit, each with its share of its light's colour (a point light: its one
 //! point and its whole colour; an area light, chapter 10: its samples, each with
 //! `colour / samples`). So the course's `direct_illumination` loops over points and knows
@@ -10,9 +10,7 @@
 
 use glam::Vec3;
 
-use crate::intersection::Hit;
 use crate::sampling::{SampleIndex, Sampling};
-use crate::tracer::Tracer;
 
 /// The closed set of lights: a point, and from chapter 10 two area lights, a ball and a
 /// rectangle, which light a hit from many points and so cast soft shadows.
@@ -117,7 +115,7 @@ pub struct LightPoint {
 }
 
 /// The points of every light of a scene that light one hit, light by light: what
-/// [`Tracer::light_points`] returns. It borrows the scene only, so the loop over it may
+/// [`Tracer::light_points`](crate::tracer::Tracer::light_points) returns. It borrows the scene only, so the loop over it may
 /// call the tracer (`in_shadow`).
 #[derive(Clone, Debug)]
 pub struct LightPoints<'s> {
@@ -129,6 +127,27 @@ pub struct LightPoints<'s> {
     /// The light and the point of it that come next.
     light: usize,
     point: u32,
+}
+
+impl<'s> LightPoints<'s> {
+    /// The points of `lights` that light the point `from`: `light_samples` points of each
+    /// area light, placed by `sampling` for `sample` of its pixel; one of each point light.
+    pub fn new(
+        lights: &'s [Light],
+        (sampling, sample): (Sampling, SampleIndex),
+        light_samples: u32,
+        from: Vec3,
+    ) -> LightPoints<'s> {
+        LightPoints {
+            lights,
+            sampling,
+            sample,
+            light_samples,
+            from,
+            light: 0,
+            point: 0,
+        }
+    }
 }
 
 impl Iterator for LightPoints<'_> {
@@ -197,48 +216,6 @@ pub fn points_of(light: &Light, light_samples: u32) -> u32 {
         light_samples.max(1)
     } else {
         1
-    }
-}
-
-impl<'s> Tracer<'s> {
-    /// The points of every light that light `hit`, each with its share of its light
-    /// ([`LightPoints`]). None for a surface the lights cannot change (no diffuse term and
-    /// no highlight: chapter 9's lamps, which shine by themselves), so it casts no shadow
-    /// ray. For a probe pixel, the ray log notes each point here (what `--explain` and the
-    /// diagrams show of the lights at a hit).
-    pub fn light_points(&mut self, hit: &Hit) -> LightPoints<'s> {
-        let m = &self.scene.objects()[hit.object].material;
-        let lit = m.diffuse != 0.0 || m.specular != 0.0;
-        let points = LightPoints {
-            lights: if lit { &self.scene.lights } else { &[] },
-            sampling: self.settings.sampling,
-            sample: self.sample(),
-            light_samples: self.settings.light_samples,
-            from: hit.point,
-            light: 0,
-            point: 0,
-        };
-        if self.log.rays.is_some() {
-            for point in points.clone() {
-                self.log.light_point(hit, &point);
-            }
-        }
-        points
-    }
-
-    /// One point of light `index` placed by `u ∈ [0, 1)²` rather than by the render's
-    /// sampler (chapter 11's card draws its own numbers), with the whole of the light's
-    /// colour; noted in the ray log like [`Tracer::light_points`]' points.
-    pub fn light_point_at(&mut self, hit: &Hit, index: usize, u: glam::DVec2) -> LightPoint {
-        let light = self.scene.lights[index];
-        let point = LightPoint {
-            position: light.point(hit.point, u),
-            share: light.color(),
-            light: index,
-            sample: 0,
-        };
-        self.log.light_point(hit, &point);
-        point
     }
 }
 

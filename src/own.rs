@@ -14,8 +14,9 @@ use glam::Vec3;
 
 use crate::diagram::{Diagram, Drawing, Figure};
 use crate::ray::Ray;
-use crate::render::{PixelRule, PixelStats};
+use crate::render::PixelRule;
 use crate::scene::Scene;
+pub use crate::tally::HeatMap;
 use crate::tracer::{TraceSettings, Tracer};
 
 /// What a chapter brings of its own. `Clone` and `Sync`: the chapter's value is copied
@@ -114,15 +115,6 @@ impl<O> SceneFn<O> {
             SceneFn::FromOptions(make) => make(own),
         }
     }
-}
-
-/// A heat map of one per-pixel figure: the file name's suffix, the figure, the title and
-/// the unit.
-pub struct HeatMap {
-    pub suffix: &'static str,
-    pub field: fn(&PixelStats) -> u32,
-    pub title: &'static str,
-    pub unit: &'static str,
 }
 
 /// A chapter whose only own part is its `trace()`.

@@ -1,15 +1,26 @@
-//! The scene queries the course functions make, as the tracer makes them: each asks the
-//! scene ([`Scene::closest_hit`](crate::scene::Scene::closest_hit),
-//! [`Scene::any_hit`](crate::scene::Scene::any_hit)), counts the ray by kind and, for a
-//! probe pixel, keeps it in the ray log. This is where rays are counted and logged, so the
+//! The queries the course functions make, as the tracer makes them: the scene's hits
+//! ([`Scene::closest_hit`](crate::scene::Scene::closest_hit),
+//! [`Scene::any_hit`](crate::scene::Scene::any_hit)), each ray counted by kind and, for a
+//! probe pixel, kept in the ray log; and the points the lights light a hit from
+//! ([`LightPoints`]), noted there too. This is where rays are counted and logged, so the
 //! course's `trace`, `direct_illumination` and `in_shadow` hold no logging call.
 
 use glam::Vec3;
 
 use crate::intersection::{Hit, Shape};
+use crate::light::{LightPoint, LightPoints};
 use crate::ray::{Branch, Ray, TRange};
 use crate::scene::Scene;
+use crate::tally::Tally;
 use crate::tracer::Tracer;
+
+/// Shadow rays blocked by the very surface they leave, where that cannot really happen:
+/// shadow acne (chapter 4). The summary counts the pixels with at least one.
+pub static ACNE: Tally = Tally {
+    name: "acne",
+    what: "shadow rays blocked by the surface they leave",
+    slot: 0,
+};
 
 impl Tracer<'_> {
     /// The first hit along `ray` with `t` in `range` (the scene's closest-hit query), the
@@ -46,7 +57,7 @@ impl Tracer<'_> {
     /// whose hit it leaves, with the light's note marked shadowed when it is blocked.
     ///
     /// A shadow ray blocked by the very object it starts on is
-    /// counted as *acne* (`TraceLog::self_occluded`) when that cannot really happen: a line
+    /// counted as *acne* ([`ACNE`]) when that cannot really happen: a line
     /// meets a plane (or a triangle) only once, and a ray leaving the *outside* of a sphere (a front-face
     /// hit) cannot meet the sphere again. From the inside of a sphere (a back-face hit,
     /// inside glass) the far wall really can be in the way, so that is not counted.
@@ -81,7 +92,7 @@ impl Tracer<'_> {
             // When the blocker found is the surface itself, that is the answer already.
             let self_hit =
                 impossible && (blocker == hit.object || own.hit_t(ray, range, formula).is_some());
-            self.log.self_occluded += u64::from(self_hit);
+            ACNE.add(u64::from(self_hit));
         }
         let scene = self.scene;
         self.log
@@ -89,5 +100,48 @@ impl Tracer<'_> {
                 scene.hit_on(ray, object, t)
             });
         blocker
+    }
+}
+
+impl<'s> Tracer<'s> {
+    /// The points of every light that light `hit`, each with its share of its light
+    /// ([`LightPoints`]). None for a surface the lights cannot change (no diffuse term and
+    /// no highlight: chapter 9's lamps, which shine by themselves), so it casts no shadow
+    /// ray. For a probe pixel, the ray log notes each point here (what `--explain` and the
+    /// diagrams show of the lights at a hit).
+    pub fn light_points(&mut self, hit: &Hit) -> LightPoints<'s> {
+        let m = &self.scene.objects()[hit.object].material;
+        let lit = m.diffuse != 0.0 || m.specular != 0.0;
+        let lights = if lit { &self.scene.lights[..] } else { &[] };
+        let sampling = (self.settings.sampling, self.sample());
+        let points = LightPoints::new(lights, sampling, self.settings.light_samples, hit.point);
+        if self.log.rays.is_some() {
+            for point in points.clone() {
+                self.note_light_point(hit, &point);
+            }
+        }
+        points
+    }
+
+    /// One point of light `index` placed by `u ∈ [0, 1)²` rather than by the render's
+    /// sampler (chapter 11's card draws its own numbers), with the whole of the light's
+    /// colour; noted in the ray log like [`Tracer::light_points`]' points.
+    pub fn light_point_at(&mut self, hit: &Hit, index: usize, u: glam::DVec2) -> LightPoint {
+        let light = self.scene.lights[index];
+        let point = LightPoint {
+            position: light.point(hit.point, u),
+            share: light.color(),
+            light: index,
+            sample: 0,
+        };
+        self.note_light_point(hit, &point);
+        point
+    }
+
+    /// Notes `point` at `hit` in the ray log (a probe pixel's; nothing otherwise).
+    #[inline]
+    fn note_light_point(&mut self, hit: &Hit, point: &LightPoint) {
+        let at = (point.position, point.share);
+        self.log.light_point(hit, at, (point.light, point.sample));
     }
 }

@@ -16,6 +16,8 @@ use crate::camera::Camera;
 use crate::ray::Ray;
 use crate::raylog::{PixelLog, RayCounts, TraceLog};
 use crate::sampling::SampleIndex;
+pub use crate::tally::PixelStats;
+use crate::tally::{self, SLOTS, Tally};
 use crate::tracer::Tracer;
 
 /// How to render, apart from the scene and the camera.
@@ -29,7 +31,8 @@ pub struct RenderOptions<'a> {
     pub probes: Vec<(u32, u32)>,
     /// Counts finished rows, for a progress indicator; `None` for no progress.
     pub progress: Option<&'a AtomicUsize>,
-    /// Keep each pixel's ray count, deepest ray and tree nodes (for the heat maps).
+    /// Keep what each pixel cost ([`PixelStats`]: its rays, its deepest ray, its share of
+    /// every figure the modules count), for the heat maps.
     pub pixel_stats: bool,
     /// How a pixel is made from its rays, when not as the mean of `spp` rays placed by the
     /// sampling ([`mean_of_samples`]): a chapter's own [`PixelRule`].
@@ -98,19 +101,14 @@ pub struct Render {
     pub pixels: Vec<Vec3>,
     pub counts: RayCounts,
     pub max_depth_reached: u32,
-    /// Shadow rays blocked by the surface they started on (chapter 4; 0 before).
-    pub self_occluded_rays: u64,
-    /// Pixels with at least one such ray: the pixels shadow acne spoils.
-    pub acne_pixels: u64,
+    /// Each slot's figure ([`crate::tally`]) over the whole render, and the pixels whose
+    /// share of it is not zero: ask with [`Render::total`] and [`Render::pixels_with`].
+    tallies: [u64; SLOTS],
+    tally_pixels: [u64; SLOTS],
     /// One per probe pixel, in the order asked.
     pub probes: Vec<PixelLog>,
-    /// Per pixel, row-major: rays traced and the deepest ray; empty unless
-    /// `RenderOptions::pixel_stats`.
+    /// Per pixel, row-major: what it cost; empty unless `RenderOptions::pixel_stats`.
     pub pixel_stats: Vec<PixelStats>,
-    /// Chapter 8: tree nodes visited and objects tested by all the render's rays (0
-    /// without a tree; [`crate::bvh`]).
-    pub nodes_visited: u64,
-    pub object_tests: u64,
     /// Wall-clock time of the render alone.
     pub seconds: f64,
     /// Worker threads actually used.
@@ -121,17 +119,16 @@ impl Render {
     pub fn pixel(&self, x: u32, y: u32) -> Vec3 {
         self.pixels[(y * self.width + x) as usize]
     }
-}
 
-/// What one pixel cost (chapter 7's heat maps).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct PixelStats {
-    /// Rays traced for the pixel, all kinds, all samples.
-    pub rays: u32,
-    /// The deepest reflection or refraction level its rays reached.
-    pub depth: u32,
-    /// Chapter 8: tree nodes its rays visited (0 without a tree).
-    pub nodes: u32,
+    /// Figure `tally` over the whole render (shadow acne's rays, the tree's nodes…).
+    pub fn total(&self, tally: &Tally) -> u64 {
+        self.tallies[tally.slot]
+    }
+
+    /// The pixels whose share of figure `tally` is not zero (the pixels acne spoils).
+    pub fn pixels_with(&self, tally: &Tally) -> u64 {
+        self.tally_pixels[tally.slot]
+    }
 }
 
 // ANCHOR: compute_image
@@ -261,15 +258,16 @@ impl Image {
 
     /// The finished render: the rows' tallies summed in row order.
     fn finish(self, rows: (Vec<RowTally>, usize), spp: u32, seconds: f64) -> Render {
-        let (tallies, threads) = rows;
-        let (mut log, mut acne_pixels, mut probes) = (TraceLog::counting(), 0, Vec::new());
-        let (mut nodes_visited, mut object_tests) = (0, 0);
-        for tally in tallies {
-            log.add_counts(&tally.tracer.log);
-            acne_pixels += tally.acne_pixels;
-            probes.extend(tally.logs);
-            nodes_visited += tally.tree.0;
-            object_tests += tally.tree.1;
+        let (rows, threads) = rows;
+        let (mut log, mut probes) = (TraceLog::counting(), Vec::new());
+        let (mut tallies, mut tally_pixels) = ([0; SLOTS], [0; SLOTS]);
+        for row in rows {
+            log.add_counts(&row.tracer.log);
+            probes.extend(row.logs);
+            for slot in 0..SLOTS {
+                tallies[slot] += row.tallies[slot];
+                tally_pixels[slot] += row.tally_pixels[slot];
+            }
         }
         probes.sort_by_key(|(index, _)| *index);
         Render {
@@ -279,36 +277,35 @@ impl Image {
             pixels: self.pixels,
             counts: log.counts,
             max_depth_reached: log.max_depth_reached,
-            self_occluded_rays: log.self_occluded,
-            acne_pixels,
+            tallies,
+            tally_pixels,
             probes: probes.into_iter().map(|(_, log)| log).collect(),
             pixel_stats: self.stats,
-            nodes_visited,
-            object_tests,
             seconds,
             threads,
         }
     }
 }
 
-/// A row's tracer and what its pixels add up to: their ray counts, the pixels shadow acne
-/// spoils, and the logs of its probe pixels (with their place in `RenderOptions::probes`).
+/// A row's tracer and what its pixels add up to: their ray counts, each figure the modules
+/// count ([`crate::tally`]) and the pixels with a share of it, and the logs of its probe
+/// pixels (with their place in `RenderOptions::probes`).
 ///
-/// One tracer counts the whole row; a pixel's own figures (for the heat maps and the acne
-/// count) are what the counts grew by while it was traced. A probe pixel gets a logging
-/// tracer of its own, whose counts join the row's when the pixel is done.
+/// One tracer counts the whole row; a pixel's own figures (for the heat maps) are what the
+/// counts grew by while it was traced. A probe pixel gets a logging tracer of its own,
+/// whose counts join the row's when the pixel is done.
 struct RowTally<'s> {
     tracer: Tracer<'s>,
     /// The row's probe pixels: column and place in `RenderOptions::probes`.
     probes: Vec<(u32, usize)>,
     /// The probe pixel being traced, with its place and its tracer.
     probe: Option<(usize, Tracer<'s>)>,
-    /// The row's rays, acne rays and deepest ray before the pixel being traced.
-    before: (u64, u64, u32),
-    /// The thread's tree counts (nodes, tests) before the pixel, and the row's totals.
-    tree_before: (u64, u64),
-    tree: (u64, u64),
-    acne_pixels: u64,
+    /// The row's rays and deepest ray before the pixel being traced, and the thread's
+    /// figures then.
+    before: (u64, u32),
+    tallies_before: [u64; SLOTS],
+    tallies: [u64; SLOTS],
+    tally_pixels: [u64; SLOTS],
     logs: Vec<(usize, PixelLog)>,
 }
 
@@ -321,23 +318,23 @@ impl<'s> RowTally<'s> {
                 .map(|(i, p)| (p.0, i))
                 .collect(),
             probe: None,
-            before: (0, 0, 0),
-            tree_before: (0, 0),
-            tree: (0, 0),
-            acne_pixels: 0,
+            before: (0, 0),
+            tallies_before: [0; SLOTS],
+            tallies: [0; SLOTS],
+            tally_pixels: [0; SLOTS],
             logs: Vec::new(),
         }
     }
 
     /// The tracer for pixel `x` of the row.
     fn start_pixel(&mut self, x: u32) -> &mut Tracer<'s> {
-        self.tree_before = crate::bvh::thread_counts();
+        self.tallies_before = tally::read_all();
         if let Some(&(_, index)) = self.probes.iter().find(|(px, _)| *px == x) {
             let probe = self.probe.insert((index, self.tracer.fresh(true)));
             return &mut probe.1;
         }
         let log = &mut self.tracer.log;
-        self.before = (log.counts.total(), log.self_occluded, log.max_depth_reached);
+        self.before = (log.counts.total(), log.max_depth_reached);
         log.max_depth_reached = 0;
         &mut self.tracer
     }
@@ -345,31 +342,32 @@ impl<'s> RowTally<'s> {
     /// What pixel `(x, y)` (of `spp` samples, `color`) cost, once it is traced; a probe
     /// pixel's log is kept.
     fn end_pixel(&mut self, (x, y, spp): (u32, u32, u32), color: Vec3) -> PixelStats {
-        let (nodes, tests) = crate::bvh::thread_counts();
-        let nodes = nodes - self.tree_before.0;
-        self.tree.0 += nodes;
-        self.tree.1 += tests - self.tree_before.1;
-        let nodes = nodes as u32;
+        let now = tally::read_all();
+        let mut shares = [0; SLOTS];
+        for slot in 0..SLOTS {
+            let share = now[slot] - self.tallies_before[slot];
+            self.tallies[slot] += share;
+            self.tally_pixels[slot] += u64::from(share > 0);
+            shares[slot] = share as u32;
+        }
         let Some((index, mut probe)) = self.probe.take() else {
             let log = &mut self.tracer.log;
-            let (rays, acne, depth) = self.before;
+            let (rays, depth) = self.before;
             let stats = PixelStats {
                 rays: (log.counts.total() - rays) as u32,
                 depth: log.max_depth_reached,
-                nodes,
+                tallies: shares,
             };
-            self.acne_pixels += u64::from(log.self_occluded > acne);
             log.max_depth_reached = log.max_depth_reached.max(depth);
             return stats;
         };
         let rays = probe.take_rays().unwrap_or_default();
         let log = probe.log;
-        self.acne_pixels += u64::from(log.self_occluded > 0);
         self.tracer.log.add_counts(&log);
         let stats = PixelStats {
             rays: log.counts.total() as u32,
             depth: log.max_depth_reached,
-            nodes,
+            tallies: shares,
         };
         let pixel = PixelLog {
             x,

@@ -37,9 +37,10 @@ pub struct Tracer<'s> {
     pub settings: TraceSettings,
     pub log: TraceLog,
     /// The chapter's lighting model as the ray log reads it: how a probe pixel's light
-    /// notes get their terms ([`Shade`]); Phong's ([`crate::shading::phong_terms`]) unless
-    /// the chapter lights its own way (the card, Whitted's 1980 model).
-    pub shade: Shade,
+    /// notes get their terms ([`Shade`]). The runner sets the chapter's
+    /// ([`Own::shade`](crate::own::Own::shade): Phong's unless the chapter lights its own
+    /// way); `None` leaves the terms at zero.
+    pub shade: Option<Shade>,
     /// Which sample of which pixel is being traced: what chapter 10's area lights draw
     /// their points from, and what the log numbers each primary ray by. Private: only
     /// [`Tracer::set_sample`] changes it, and it changes both, so the two cannot disagree.
@@ -57,7 +58,7 @@ impl<'s> Tracer<'s> {
             scene,
             settings,
             log: TraceLog::counting(),
-            shade: crate::shading::phong_terms,
+            shade: None,
             sample: SampleIndex::FIRST,
         }
     }
@@ -68,7 +69,7 @@ impl<'s> Tracer<'s> {
             scene,
             settings,
             log: TraceLog::logging(),
-            shade: crate::shading::phong_terms,
+            shade: None,
             sample: SampleIndex::FIRST,
         }
     }
@@ -100,7 +101,9 @@ impl<'s> Tracer<'s> {
     /// by the chapter's lighting model; `None` for a tracer that only counts.
     pub fn take_rays(&mut self) -> Option<crate::raylog::RayLog> {
         let mut rays = self.log.rays.take()?;
-        rays.shade_notes(self.scene, self.shade);
+        if let Some(shade) = self.shade {
+            rays.shade_notes(self.scene, shade);
+        }
         Some(rays)
     }
 

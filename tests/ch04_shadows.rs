@@ -381,7 +381,10 @@ fn the_error_bound_picture_does_not_depend_on_the_scenes_scale() {
             &RenderOptions::default(),
             |t, ray| t.trace_local(ray),
         );
-        (to_srgb8(r.width, r.height, &r.pixels), r.acne_pixels)
+        (
+            to_srgb8(r.width, r.height, &r.pixels),
+            r.pixels_with(&whitted::query::ACNE),
+        )
     };
     let near = whitted::scenes::lit_spheres();
     let far = near

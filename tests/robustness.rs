@@ -503,3 +503,30 @@ fn the_runner_refuses_a_scene_that_refused_something_and_writes_nothing() {
         "nothing may be written for an unusable scene"
     );
 }
+
+#[test]
+fn every_counted_figure_has_a_slot_of_its_own() {
+    // The render loop reads each slot of the thread's counts around every pixel; two
+    // figures in one slot would add into each other and both be wrong.
+    let figures = [
+        &whitted::query::ACNE,
+        &whitted::bvh::NODES,
+        &whitted::bvh::TESTS,
+    ];
+    for (i, a) in figures.iter().enumerate() {
+        assert!(
+            a.slot < whitted::tally::SLOTS,
+            "{} has slot {}, past the {} slots (whitted::tally::SLOTS)",
+            a.name,
+            a.slot,
+            whitted::tally::SLOTS
+        );
+        for b in &figures[i + 1..] {
+            assert_ne!(
+                a.slot, b.slot,
+                "{} and {} share slot {}: give each figure a slot of its own",
+                a.name, b.name, a.slot
+            );
+        }
+    }
+}

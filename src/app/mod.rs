@@ -165,7 +165,7 @@ fn render<O: Own>(
         probe_rows_only,
     };
     let mut tracer = Tracer::new(scene, options.settings);
-    tracer.shade = own.shade();
+    tracer.shade = Some(own.shade());
     compute_image(
         camera,
         &tracer,

@@ -4,8 +4,9 @@
 use std::path::Path;
 
 use super::written::Written;
-use crate::bvh::Bvh;
+use crate::bvh::{self, Bvh};
 use crate::cli::Options;
+use crate::query::ACNE;
 use crate::render::Render;
 
 /// Rays per second, or 0 when the render was too quick to time.
@@ -22,7 +23,7 @@ fn rays_per_second(render: &Render) -> f64 {
 pub fn summary_line(chapter: &str, render: &Render, nonfinite: usize) -> String {
     let c = &render.counts;
     let acne = if c.shadow > 0 {
-        format!(", {} acne pixels", render.acne_pixels)
+        format!(", {} acne pixels", render.pixels_with(&ACNE))
     } else {
         String::new()
     };
@@ -83,8 +84,8 @@ fn json_path(p: &Path) -> String {
 fn per_ray(render: &Render) -> (f64, f64) {
     let rays = render.counts.total().max(1) as f64;
     (
-        render.nodes_visited as f64 / rays,
-        render.object_tests as f64 / rays,
+        render.total(&bvh::NODES) as f64 / rays,
+        render.total(&bvh::TESTS) as f64 / rays,
     )
 }
 
@@ -146,7 +147,7 @@ pub(super) fn summary_json(
         json_path(&options.out),
         json_path(&options.diagram),
         nonfinite,
-        render.acne_pixels,
+        render.pixels_with(&ACNE),
         w.labels_on_marks,
         w.labels_on_lines,
         w.texts_cut,

@@ -12,7 +12,7 @@ use crate::diagram;
 use crate::output::{self, PngColor};
 use crate::own::HeatMap;
 use crate::raylog;
-use crate::render::{PixelStats, Render};
+use crate::render::Render;
 use crate::scene::Scene;
 
 /// What a finished run wrote, for the report.
@@ -64,13 +64,11 @@ pub(super) fn write_outputs(
     let texts_cut = figure.texts_cut;
     let (legend_undrawn, unexplained) = (figure.legend_undrawn, figure.unexplained);
     let mut heat_maps = Vec::new();
-    let nodes = HeatMap {
-        suffix: "nodes",
-        field: |s: &PixelStats| s.nodes,
-        title: "tree nodes visited per pixel (all rays)",
-        unit: "nodes",
-    };
-    let tree = options.settings.bvh.is_some().then_some(&nodes);
+    let tree = options
+        .settings
+        .bvh
+        .is_some()
+        .then_some(&crate::bvh::NODES_MAP);
     for map in own_maps.iter().chain(tree) {
         let values: Vec<u32> = render.pixel_stats.iter().map(map.field).collect();
         let path = beside(&options.out, map.suffix);

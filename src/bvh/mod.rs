@@ -28,10 +28,9 @@
 //! list, as it does in the list's own loop: an object before the best so far may also hit
 //! at the best `t`, one after it must beat it.
 
-use std::cell::Cell;
-
 use crate::intersection::{Aabb, Shape, SphereFormula, gamma};
 use crate::ray::{Ray, TRange};
+use crate::tally::{self, HeatMap, PixelStats, Tally};
 
 /// How the tree is split; `None` tests every object, as chapters 1–7 do.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -102,23 +101,38 @@ const BINS: usize = 12;
 /// (`docs/ch08_acceleration.md`).
 const SMALL: usize = 16;
 
-thread_local! {
-    /// Nodes visited and objects tested by this thread's queries since it started: the
-    /// renderer reads them before and after each pixel for the heat map and the summary.
-    static COUNTS: Cell<(u64, u64)> = const { Cell::new((0, 0)) };
-}
+/// Tree nodes visited by the queries (counted where the traversal runs; the summary gives
+/// them per ray, the heat map per pixel).
+pub static NODES: Tally = Tally {
+    name: "nodes",
+    what: "tree nodes visited",
+    slot: 1,
+};
 
-/// Nodes visited and objects tested so far on this thread (the renderer reads them around each pixel).
+/// Objects tested by the queries through a tree.
+pub static TESTS: Tally = Tally {
+    name: "tests",
+    what: "objects tested through the tree",
+    slot: 2,
+};
+
+/// The heat map of [`NODES`], written beside the image of a run with a tree.
+pub const NODES_MAP: HeatMap = HeatMap {
+    suffix: "nodes",
+    field: |s: &PixelStats| s.get(&NODES),
+    title: "tree nodes visited per pixel (all rays)",
+    unit: "nodes",
+};
+
+/// Nodes visited and objects tested so far on this thread.
 pub fn thread_counts() -> (u64, u64) {
-    COUNTS.with(Cell::get)
+    (NODES.read(), TESTS.read())
 }
 
 /// Adds one query's nodes and tests to this thread's counts.
+#[inline]
 pub(crate) fn count(nodes: u64, tests: u64) {
-    COUNTS.with(|c| {
-        let (n, t) = c.get();
-        c.set((n + nodes, t + tests));
-    });
+    tally::add_two((&NODES, nodes), (&TESTS, tests));
 }
 
 mod build;

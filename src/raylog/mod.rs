@@ -8,7 +8,6 @@
 use glam::Vec3;
 
 use crate::intersection::Hit;
-use crate::light::LightPoint;
 use crate::ray::{Branch, Ray, RayKind, TRange};
 use crate::scene::Scene;
 
@@ -210,7 +209,7 @@ impl RayLog {
 }
 
 /// What a [`Tracer`](crate::tracer::Tracer) keeps besides the picture: the rays it traced,
-/// counted by kind, the deepest recursion, the shadow acne it saw, and — for a probe pixel
+/// counted by kind, the deepest recursion, and — for a probe pixel
 /// only — every ray in a [`RayLog`].
 ///
 /// The course's functions never pass log indices around: the log knows which ray's hit is
@@ -223,8 +222,6 @@ pub struct TraceLog {
     /// The deepest reflection or refraction level reached (0: primary rays only). Shadow
     /// rays do not count: they end the tree, they do not recurse.
     pub max_depth_reached: u32,
-    /// Shadow rays blocked by the surface they started on: shadow acne (chapter 4).
-    pub self_occluded: u64,
     /// The sample being traced (set with the tracer's, by [`crate::tracer::Tracer::set_sample`]).
     pub(crate) sample: u32,
     /// `Some` only while a probe pixel is traced.
@@ -353,20 +350,28 @@ impl TraceLog {
     /// Notes light point `point` at `hit`, the hit of the ray being worked on, when
     /// logging: the direction to it and `n·l` with the normal facing the ray. Its terms
     /// come when the pixel is done ([`RayLog::shade_notes`]).
-    pub(crate) fn light_point(&mut self, hit: &Hit, point: &LightPoint) {
+    /// `point` is the light point's position and share, and which point of which light it
+    /// is (`light`, `sample`).
+    pub(crate) fn light_point(
+        &mut self,
+        hit: &Hit,
+        point: (Vec3, Vec3),
+        (light, sample): (usize, u32),
+    ) {
         let ray = self.path.last().copied();
         let Some(log) = self.rays.as_mut() else {
             return;
         };
         let view = ray.map_or(Vec3::ZERO, |r| -log.nodes[r].ray.dir);
         let normal = hit.facing_normal();
-        let to_light = (point.position - hit.point).normalize();
+        let (target, share) = point;
+        let to_light = (target - hit.point).normalize();
         log.lights.push(LightNote {
             ray,
-            light: point.light,
-            light_sample: point.sample,
-            target: point.position,
-            share: point.share,
+            light,
+            light_sample: sample,
+            target,
+            share,
             point: hit.point,
             normal,
             view,
@@ -399,7 +404,6 @@ impl TraceLog {
     #[inline]
     pub fn add_counts(&mut self, other: &TraceLog) {
         self.counts.add(&other.counts);
-        self.self_occluded += other.self_occluded;
         self.max_depth_reached = self.max_depth_reached.max(other.max_depth_reached);
     }
 }

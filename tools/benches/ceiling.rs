@@ -381,7 +381,7 @@ fn children(
     hit: &Hit,
     settings: &TraceSettings,
 ) -> [(Vec3, Option<Vec3>); 2] {
-    let split = m.split(hit, ray.dir, settings.fresnel);
+    let split = m.split(hit, ray.dir, settings.fresnel, None);
     [
         (split.k_r, Some(reflect(-ray.dir, hit.facing_normal()))),
         (split.k_t, split.refracted),

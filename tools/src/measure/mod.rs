@@ -89,12 +89,12 @@ pub fn measure_render(
     let r = render.expect("at least one run");
     let rays = r.counts.total().max(1) as f64;
     Sample {
-        nodes_per_ray: r.nodes_visited as f64 / rays,
-        tests_per_ray: r.object_tests as f64 / rays,
+        nodes_per_ray: r.total(&whitted::bvh::NODES) as f64 / rays,
+        tests_per_ray: r.total(&whitted::bvh::TESTS) as f64 / rays,
         seconds: median(&mut times),
         rays_per_pixel: r.counts.total() as f64 / f64::from(width * height),
         image: to_srgb8(r.width, r.height, &r.pixels),
-        acne: r.acne_pixels,
+        acne: r.pixels_with(&whitted::query::ACNE),
     }
 }
 
