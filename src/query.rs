@@ -46,6 +46,20 @@ impl Tracer<'_> {
         hit
     }
 
+    /// Whether chapter 7's depth and weight rules ([`TraceSettings::stops`](crate::tracer::TraceSettings::stops)) stop the ray
+    /// on branch `child`, spawned from the ray on `parent`; for a probe pixel, a stopped
+    /// ray is noted in the ray log with the rule that stopped it.
+    #[inline]
+    pub fn stopped(&mut self, parent: Branch, child: Branch) -> bool {
+        match self.settings.stops(parent.depth, child.weight) {
+            Some(rule) => {
+                self.log.pruned(parent.depth, child.kind, child.weight, rule);
+                true
+            }
+            None => false,
+        }
+    }
+
     /// The first hit of a primary ray (`t > 0`): where chapters 2 to 4's `trace()` starts.
     pub fn primary_hit(&mut self, ray: &Ray) -> Option<Hit> {
         self.first_hit(ray, TRange::FORWARD, Branch::PRIMARY)

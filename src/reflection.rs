@@ -139,10 +139,9 @@ impl Tracer<'_> {
         if self.settings.material_stop && k == Vec3::ZERO {
             return None;
         }
-        // Too deep, or too little weight left to change the pixel: noted, not traced.
+        // Too deep, or too little weight left to change the pixel: not traced.
         let child = parent.child(kind, k);
-        if let Some(rule) = self.settings.stops(parent.depth, child.weight) {
-            self.log.pruned(parent.depth, kind, child.weight, rule);
+        if self.stopped(parent, child) {
             return None;
         }
         // Spawned off the surface (chapter 4).
