@@ -27,15 +27,17 @@ use std::process::Command;
 use whitted::metrics::image_error;
 use whitted::output::Rgb8;
 
-const CHAPTERS: [(&str, &str); 7] = [
-    ("ch01_rays", env!("CARGO_BIN_EXE_ch01_rays")),
-    ("ch02_intersection", env!("CARGO_BIN_EXE_ch02_intersection")),
-    ("ch03_shading", env!("CARGO_BIN_EXE_ch03_shading")),
-    ("ch04_shadows", env!("CARGO_BIN_EXE_ch04_shadows")),
-    ("ch05_reflection", env!("CARGO_BIN_EXE_ch05_reflection")),
-    ("ch06_refraction", env!("CARGO_BIN_EXE_ch06_refraction")),
-    ("ch07_termination", env!("CARGO_BIN_EXE_ch07_termination")),
-];
+/// Chapters 1–7 of the course's list (`whitted::course::CHAPTERS`), each with its binary:
+/// cargo builds them all into the folder chapter 1's is in.
+fn chapters() -> Vec<(&'static str, PathBuf)> {
+    let folder = Path::new(env!("CARGO_BIN_EXE_ch01_rays")).with_file_name("");
+    (whitted::course::CHAPTERS[..7].iter())
+        .map(|c| {
+            let exe = format!("{}{}", c.name, std::env::consts::EXE_SUFFIX);
+            (c.name, folder.join(exe))
+        })
+        .collect()
+}
 
 fn field(json: &str, key: &str) -> f64 {
     let start = json
@@ -109,10 +111,10 @@ fn main() {
         "| chapter | threads | ms | M rays/s | primary | shadow | reflection | refraction | RMSE vs reference | max |"
     );
     println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
-    for (name, exe) in CHAPTERS {
+    for (name, exe) in chapters() {
         let exe = bin_dir
             .as_ref()
-            .map_or_else(|| PathBuf::from(exe), |d| d.join(name));
+            .map_or_else(|| exe.clone(), |d| d.join(name));
         for threads in ["1", "0"] {
             let mut args = vec!["--threads".to_string(), threads.to_string()];
             args.extend_from_slice(&size);
@@ -155,8 +157,8 @@ fn compare(old_dir: &Path, new_dir: Option<&Path>, size: &[String], runs: usize,
     println!("|---|---:|---:|---:|---:|---|");
     let mut args = vec!["--threads".to_string(), "1".to_string()];
     args.extend_from_slice(size);
-    for (name, exe) in CHAPTERS {
-        let new = new_dir.map_or_else(|| PathBuf::from(exe), |d| d.join(name));
+    for (name, exe) in chapters() {
+        let new = new_dir.map_or_else(|| exe.clone(), |d| d.join(name));
         let old = old_dir.join(name);
         let (old_out, new_out) = (dir.join("old.png"), dir.join("new.png"));
         let diagram = dir.join("diagram.png");

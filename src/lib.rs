@@ -79,6 +79,7 @@ pub mod bvh;
 pub mod camera;
 pub mod card;
 pub mod cli;
+pub mod course;
 pub mod diagram;
 pub mod dispersion;
 pub mod dispersive;

@@ -53,7 +53,8 @@ impl Tracer<'_> {
     pub fn stopped(&mut self, parent: Branch, child: Branch) -> bool {
         match self.settings.stops(parent.depth, child.weight) {
             Some(rule) => {
-                self.log.pruned(parent.depth, child.kind, child.weight, rule);
+                self.log
+                    .pruned(parent.depth, child.kind, child.weight, rule);
                 true
             }
             None => false,

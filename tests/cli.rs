@@ -5,6 +5,7 @@
 mod common;
 
 use std::path::Path;
+use std::sync::LazyLock;
 
 use common::{run_chapter, run_into, scratch_dir};
 use whitted::app::{Chapter, Own};
@@ -48,20 +49,15 @@ mod ch11;
 #[path = "../chapters/ch12_whitted1980.rs"]
 mod ch12;
 
-const CHAPTERS: [&str; 12] = [
-    env!("CARGO_BIN_EXE_ch01_rays"),
-    env!("CARGO_BIN_EXE_ch02_intersection"),
-    env!("CARGO_BIN_EXE_ch03_shading"),
-    env!("CARGO_BIN_EXE_ch04_shadows"),
-    env!("CARGO_BIN_EXE_ch05_reflection"),
-    env!("CARGO_BIN_EXE_ch06_refraction"),
-    env!("CARGO_BIN_EXE_ch07_termination"),
-    env!("CARGO_BIN_EXE_ch08_acceleration"),
-    env!("CARGO_BIN_EXE_ch09_dispersion"),
-    env!("CARGO_BIN_EXE_ch10_sampling"),
-    env!("CARGO_BIN_EXE_ch11_card"),
-    env!("CARGO_BIN_EXE_ch12_whitted1980"),
-];
+/// The chapters' binaries, in the course's order (`whitted::course::CHAPTERS`): cargo
+/// builds them all into one folder, the one chapter 1's is in.
+static CHAPTERS: LazyLock<[&'static str; 12]> = LazyLock::new(|| {
+    let folder = Path::new(env!("CARGO_BIN_EXE_ch01_rays")).with_file_name("");
+    whitted::course::CHAPTERS.map(|c| {
+        let exe = folder.join(format!("{}{}", c.name, std::env::consts::EXE_SUFFIX));
+        &*Box::leak(exe.to_string_lossy().into_owned().into_boxed_str())
+    })
+});
 
 /// Runs with outputs in `dir` plus `args`; returns (status, stdout, stderr).
 fn run_in(exe: &str, dir: &Path, args: &[&str]) -> (Option<i32>, String, String) {
@@ -115,7 +111,7 @@ fn bad_arguments_get_one_line_exit_2_and_no_file() {
         &["--spp", "2", "--spp", "2"],
         &["picture.png"],
     ];
-    for exe in CHAPTERS {
+    for exe in *CHAPTERS {
         for args in cases {
             let dir = scratch_dir("bad_arguments");
             let (code, stdout, stderr) = run_in(exe, &dir, args);
@@ -232,7 +228,7 @@ fn an_option_a_chapter_does_not_use_is_rejected_not_ignored() {
 fn an_output_folder_that_is_missing_or_unwritable_is_an_argument_error() {
     // /proc/self is a folder nobody can create files in, not even root (tests may run as
     // root, for whom file permissions are no obstacle).
-    for exe in CHAPTERS {
+    for exe in *CHAPTERS {
         for (case, expected) in [
             ("missing", "does not exist"),
             ("unwritable", "cannot write"),
@@ -268,7 +264,7 @@ fn an_output_folder_that_is_missing_or_unwritable_is_an_argument_error() {
 
 #[test]
 fn help_lists_the_options_this_chapter_uses_and_exits_0() {
-    for exe in CHAPTERS {
+    for exe in *CHAPTERS {
         let run = run_chapter(exe, &["--help"]);
         let text = String::from_utf8_lossy(&run.stdout);
         assert_eq!(run.status.code(), Some(0), "--help must succeed (exit 0)");
@@ -810,61 +806,112 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
 }
 
 #[test]
-fn where_each_chapters_own_options_arrive_is_what_the_chapters_declare() {
-    // whitted::cli::ELSEWHERE says, for the "arrives in" message, which chapter brings each chapter's own
-    // option. It must name every flag of every chapter's own table, with the first chapter
-    // that takes it (adaptive sampling arrives in chapter 10; chapter 12 takes it too), and
-    // nothing else.
-    fn flags<O: Own>(_: &Chapter<O>) -> Vec<&'static str> {
-        O::flags().iter().map(|f| f.flag).collect()
+fn the_course_list_names_each_chapter_and_where_each_option_arrives() {
+    // whitted::course::CHAPTERS is the one list of chapters. Each chapter program's name
+    // and number must be its entry's, and the list must say where every option arrives
+    // (for the "arrives in" messages): a chapter's own option in the first chapter whose
+    // own part takes it (adaptive sampling arrives in chapter 10; chapter 12 takes it too),
+    // a shared one in the first chapter that accepts it; and it names nothing else.
+    fn own<O: Own>(c: &Chapter<O>) -> (u32, &'static str, Vec<&'static str>, Vec<&'static str>) {
+        let cli = whitted::cli::ChapterCli {
+            name: c.name,
+            number: c.number,
+            title: c.title,
+            leaves_out: c.leaves_out,
+            scenes: &[],
+            settings: &c.settings,
+            frame: c.frame,
+        };
+        let shared = (whitted::cli::LATER.iter())
+            .filter(|l| cli.accepts(l))
+            .map(|l| l.flag)
+            .collect();
+        let own = O::flags().iter().map(|f| f.flag).collect();
+        (c.number, c.name, own, shared)
     }
-    let owners: [(u32, Vec<&str>); 12] = [
-        (1, flags(&ch01::chapter())),
-        (2, flags(&ch02::chapter())),
-        (3, flags(&ch03::chapter())),
-        (4, flags(&ch04::chapter())),
-        (5, flags(&ch05::chapter())),
-        (6, flags(&ch06::chapter())),
-        (7, flags(&ch07::chapter())),
-        (8, flags(&ch08::chapter())),
-        (9, flags(&ch09::chapter())),
-        (10, flags(&ch10::chapter())),
-        (11, flags(&ch11::chapter())),
-        (12, flags(&ch12::chapter())),
+    let chapters = [
+        own(&ch01::chapter()),
+        own(&ch02::chapter()),
+        own(&ch03::chapter()),
+        own(&ch04::chapter()),
+        own(&ch05::chapter()),
+        own(&ch06::chapter()),
+        own(&ch07::chapter()),
+        own(&ch08::chapter()),
+        own(&ch09::chapter()),
+        own(&ch10::chapter()),
+        own(&ch11::chapter()),
+        own(&ch12::chapter()),
     ];
-    for (chapter, own) in &owners {
-        for flag in own {
-            let Some(&(_, arrives, _)) = whitted::cli::ELSEWHERE.iter().find(|(f, _, _)| f == flag)
-            else {
-                panic!(
-                    "chapter {chapter}'s own {flag} is missing from cli::whitted::cli::ELSEWHERE"
-                );
-            };
-            let first = owners
+    let course = &whitted::course::CHAPTERS;
+    assert_eq!(
+        chapters.len(),
+        course.len(),
+        "tests/cli.rs reads {} chapter programs, whitted::course::CHAPTERS lists {}: \
+         add the new chapter's program to this test",
+        chapters.len(),
+        course.len()
+    );
+    for ((number, name, own, shared), entry) in chapters.iter().zip(course) {
+        assert_eq!(
+            (*number, *name),
+            (entry.number, entry.name),
+            "chapter {} of whitted::course::CHAPTERS is {}, but its program says it is \
+             chapter {number}, {name}",
+            entry.number,
+            entry.name
+        );
+        for flag in own.iter().chain(shared) {
+            let first = chapters
                 .iter()
-                .find(|(_, flags)| flags.contains(flag))
-                .map(|(n, _)| *n);
+                .find(|(_, _, o, s)| o.contains(flag) || s.contains(flag))
+                .map(|c| c.0);
+            let listed = whitted::course::bringing(flag).map(|c| c.number);
             assert_eq!(
-                Some(arrives),
-                first,
-                "cli::whitted::cli::ELSEWHERE says {flag} arrives in chapter {arrives}; the first chapter \
-                 whose own part takes it is {first:?}"
+                listed, first,
+                "whitted::course::CHAPTERS says {flag} arrives in chapter {listed:?}; the first \
+                 chapter that takes it is {first:?}"
             );
         }
     }
-    for (flag, arrives, _) in whitted::cli::ELSEWHERE {
-        assert!(
-            owners.iter().any(|(_, flags)| flags.contains(&flag)),
-            "cli::whitted::cli::ELSEWHERE names {flag} (chapter {arrives}), which no chapter's own part takes"
-        );
+    for entry in course {
+        for flag in entry.brings {
+            assert!(
+                chapters
+                    .iter()
+                    .any(|(_, _, o, s)| o.contains(flag) || s.contains(flag)),
+                "whitted::course::CHAPTERS says chapter {} brings {flag}, which no chapter takes",
+                entry.number
+            );
+        }
     }
-    for later in &whitted::cli::LATER {
-        assert!(
-            !whitted::cli::ELSEWHERE
-                .iter()
-                .any(|(f, _, _)| *f == later.flag),
-            "{} is both a shared option and a chapter's own",
-            later.flag
-        );
-    }
+}
+
+#[test]
+fn cargo_toml_builds_one_binary_per_chapter_of_the_course() {
+    // Cargo.toml's [[bin]] entries, in order, are the course's chapters: name and program.
+    let toml = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml"))
+        .expect("Cargo.toml");
+    let bins: Vec<(String, String)> = toml
+        .split("[[bin]]")
+        .skip(1)
+        .map(|entry| {
+            let value = |key: &str| {
+                (entry.lines())
+                    .find_map(|l| l.trim().strip_prefix(key))
+                    .and_then(|v| v.trim().strip_prefix('='))
+                    .map(|v| v.trim().trim_matches('"').to_string())
+                    .unwrap_or_default()
+            };
+            (value("name"), value("path"))
+        })
+        .collect();
+    let course: Vec<(String, String)> = (whitted::course::CHAPTERS.iter())
+        .map(|c| (c.name.to_string(), format!("chapters/{}.rs", c.name)))
+        .collect();
+    assert_eq!(
+        bins, course,
+        "Cargo.toml's [[bin]] entries must be the chapters of whitted::course::CHAPTERS, in \
+         order, each built from chapters/NAME.rs"
+    );
 }

@@ -2,9 +2,9 @@
 //! common ones set.
 
 use super::{
-    CHAPTERS, ChapterCli, ELSEWHERE, LATER, MAX_SIDE, MAX_SPP, MAX_THREADS, Opt, Options, choice,
-    in_range, png_path,
+    ChapterCli, LATER, MAX_SIDE, MAX_SPP, MAX_THREADS, Opt, Options, choice, in_range, png_path,
 };
+use crate::course;
 use crate::own::{Own, OwnFlag};
 
 /// The options every chapter takes.
@@ -69,15 +69,15 @@ pub(super) fn flag_of<O: Own>(chapter: &ChapterCli, name: &str) -> Result<Flag<O
     if let Some(own) = O::flags().iter().find(|f| f.flag == name) {
         return Ok(Flag::Own(own));
     }
-    let (arrives, idea) = match LATER.iter().find(|l| l.flag == name) {
-        Some(later) if chapter.accepts(later) => return Ok(Flag::Shared(later.opt)),
-        Some(later) => (later.arrives, later.idea),
-        None => match ELSEWHERE.iter().find(|(f, _, _)| *f == name) {
-            Some(&(_, arrives, idea)) => (arrives, idea),
-            None => return Err(format!("unknown option {name}")),
-        },
+    if let Some(later) = LATER.iter().find(|l| l.flag == name) {
+        if chapter.accepts(later) {
+            return Ok(Flag::Shared(later.opt));
+        }
+    }
+    let Some(there) = course::bringing(name) else {
+        return Err(format!("unknown option {name}"));
     };
-    let there = CHAPTERS[arrives as usize - 1];
+    let (arrives, idea) = (there.number, there.idea);
     // A later chapter that leaves it out (chapter 9 has no field of spheres to count,
     // chapter 11's card no glass).
     let left_out = match chapter.number > arrives {
@@ -85,8 +85,8 @@ pub(super) fn flag_of<O: Own>(chapter: &ChapterCli, name: &str) -> Result<Flag<O
         false => "",
     };
     Err(format!(
-        "{name} is not used by {}: {idea} arrives in {there}{left_out}",
-        chapter.name
+        "{name} is not used by {}: {idea} arrives in {}{left_out}",
+        chapter.name, there.name
     ))
 }
 

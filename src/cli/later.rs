@@ -1,6 +1,6 @@
 //! The shared options that arrive after chapter 1, in one table: what `--help` says of
-//! each, its default, and the chapter that brings it (for the "arrives in" message); and,
-//! for the same message, where each chapter's own options arrive.
+//! each, and its default. Which chapter brings each is the course's list
+//! ([`crate::course::CHAPTERS`]).
 
 use super::{MAX_DEPTH, choice, in_range, number};
 use crate::bvh::BvhKind;
@@ -14,7 +14,7 @@ pub const MAX_LIGHT_SAMPLES: u32 = 4096;
 
 /// A shared option that arrives in a later chapter: a knob of the tracer's settings. A
 /// chapter accepts those that have arrived by it, except those it leaves out; the others
-/// are refused with a message that says where they arrive ([`LATER`]).
+/// are refused with a message that says where they arrive (the course's list).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Opt {
     Offset,
@@ -39,42 +39,7 @@ pub struct Later {
     pub value: &'static str,
     /// One line for `--help`; the default is added from the chapter's settings.
     pub help: &'static str,
-    /// The number of the chapter it arrives in, and the idea that brings it.
-    pub arrives: u32,
-    pub idea: &'static str,
 }
-
-/// The chapters' binaries, in order: chapter `n` is `CHAPTERS[n - 1]` (for the "arrives
-/// in" messages).
-pub const CHAPTERS: [&str; 12] = [
-    "ch01_rays",
-    "ch02_intersection",
-    "ch03_shading",
-    "ch04_shadows",
-    "ch05_reflection",
-    "ch06_refraction",
-    "ch07_termination",
-    "ch08_acceleration",
-    "ch09_dispersion",
-    "ch10_sampling",
-    "ch11_card",
-    "ch12_whitted1980",
-];
-
-/// A chapter's own option, as other chapters refuse it: the flag, the number of the chapter
-/// that brings it, and the idea. (The chapter's own table says the rest: a test checks that
-/// the two agree.)
-pub const ELSEWHERE: [(&str, u32, &str); 9] = [
-    ("--count", 8, "a spatial data structure"),
-    ("--mesh", 8, "a spatial data structure"),
-    ("--dispersion", 9, "dispersion"),
-    ("--wavelengths", 9, "dispersion"),
-    ("--material", 9, "dispersion"),
-    ("--adaptive", 10, "sampling"),
-    ("--max-level", 10, "sampling"),
-    ("--faithful", 11, "the business card"),
-    ("--model", 12, "Whitted's 1980 model"),
-];
 
 /// Every option that arrives after chapter 1, in the order `--help` lists them.
 pub const LATER: [Later; 12] = [
@@ -83,96 +48,72 @@ pub const LATER: [Later; 12] = [
         flag: "--offset",
         value: "POLICY",
         help: "where rays spawned from a surface start: bound (error bound), fixed (t_min 1e-4), none",
-        arrives: 4,
-        idea: "spawned rays",
     },
     Later {
         opt: Opt::MaxDepth,
         flag: "--max-depth",
         value: "N",
         help: "deepest recursion (reflections and refractions)",
-        arrives: 5,
-        idea: "recursion",
     },
     Later {
         opt: Opt::Fresnel,
         flag: "--fresnel",
         value: "F",
         help: "how glass splits reflection and refraction: exact, schlick",
-        arrives: 6,
-        idea: "refraction",
     },
     Later {
         opt: Opt::MinWeight,
         flag: "--min-weight",
         value: "W",
         help: "stop a branch when its weight falls below W (0 = never)",
-        arrives: 7,
-        idea: "the stopping rules",
     },
     Later {
         opt: Opt::MaterialStop,
         flag: "--material-stop",
         value: "S",
         help: "on: no ray a material gives no weight; off, to compare",
-        arrives: 7,
-        idea: "the stopping rules",
     },
     Later {
         opt: Opt::Bvh,
         flag: "--bvh",
         value: "KIND",
         help: "the tree over the objects: sah, midpoint, none (test every object)",
-        arrives: 8,
-        idea: "a spatial data structure",
     },
     Later {
         opt: Opt::Sampler,
         flag: "--sampler",
         value: "NAME",
         help: "where a pixel's rays go: center, grid, jitter, random, r2, halton, sobol",
-        arrives: 10,
-        idea: "sampling",
     },
     Later {
         opt: Opt::Seed,
         flag: "--seed",
         value: "N",
         help: "another, equally good, set of random points (0..=2^64-1)",
-        arrives: 10,
-        idea: "sampling",
     },
     Later {
         opt: Opt::LightSamples,
         flag: "--light-samples",
         value: "N",
         help: "points of each area light a hit is lit from (1..=4096)",
-        arrives: 10,
-        idea: "sampling",
     },
     Later {
         opt: Opt::Aperture,
         flag: "--aperture",
         value: "A",
         help: "the lens opening's diameter, scene units (0 = a pinhole; at most 2F)",
-        arrives: 10,
-        idea: "sampling",
     },
     Later {
         opt: Opt::FocusDistance,
         flag: "--focus-distance",
         value: "F",
         help: "distance along the view at which the lens is in focus (> 0)",
-        arrives: 10,
-        idea: "sampling",
     },
     Later {
         opt: Opt::Filter,
         flag: "--filter",
         value: "F",
         help: "how a pixel's rays are weighted: box (its own square), tent (2 × 2 pixels)",
-        arrives: 10,
-        idea: "sampling",
     },
 ];
 

@@ -1,7 +1,8 @@
 //! The command line every chapter binary shares.
 //!
 //! One parser for all chapters, so that every chapter behaves the same. A chapter accepts
-//! the shared options that have arrived by it ([`LATER`], one table for all), except those
+//! the shared options that have arrived by it ([`LATER`], one table for all; the chapter
+//! each arrives in is the course's list, [`crate::course::CHAPTERS`]), except those
 //! it leaves out, and its own ([`OwnFlag`](crate::own::OwnFlag), from its [`Own`] part); one it does not accept
 //! is an error that says where that option arrives, never silently ignored. Every error is
 //! one line; the binary prints it with a `--help` hint and exits with status 2 before
@@ -15,7 +16,7 @@ mod later;
 mod paths;
 
 use flags::{Flag, apply, flag_of};
-pub use later::{CHAPTERS, ELSEWHERE, LATER, Later, MAX_LIGHT_SAMPLES, Opt};
+pub use later::{LATER, Later, MAX_LIGHT_SAMPLES, Opt};
 pub use paths::beside;
 use paths::name_suffix;
 
@@ -147,7 +148,8 @@ impl ChapterCli<'_> {
     /// Whether the chapter accepts the shared option `later`: it has arrived by this
     /// chapter, and the chapter does not leave it out.
     pub fn accepts(&self, later: &Later) -> bool {
-        later.arrives <= self.number && !self.leaves_out.contains(&later.opt)
+        let arrives = crate::course::bringing(later.flag).map_or(1, |c| c.number);
+        arrives <= self.number && !self.leaves_out.contains(&later.opt)
     }
 }
 
