@@ -14,11 +14,11 @@ use std::process::ExitCode;
 use std::sync::LazyLock;
 
 use whitted::Vec3;
-use whitted::adaptive::{self, AdaptiveArgs, WithAdaptive};
 use whitted::app::Chapter;
 use whitted::app::SceneFn::Fixed;
 use whitted::cli::Frame;
 use whitted::diagram;
+use whitted::own::adaptive::{self, AdaptiveArgs, WithAdaptive};
 use whitted::own::{Own, OwnFlag, Run};
 use whitted::ray::Ray;
 use whitted::render::PixelRule;

@@ -13,11 +13,11 @@ use std::process::ExitCode;
 use std::sync::LazyLock;
 
 use whitted::Vec3;
-use whitted::adaptive::{self, AdaptiveArgs, WithAdaptive};
 use whitted::app::Chapter;
 use whitted::app::SceneFn::Fixed;
 use whitted::cli::{Frame, Opt};
 use whitted::diagram::{self, Diagram, Drawing, Figure};
+use whitted::own::adaptive::{self, AdaptiveArgs, WithAdaptive};
 use whitted::own::{Own, OwnFlag, Run};
 use whitted::ray::Ray;
 use whitted::raylog::Shade;

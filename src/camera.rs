@@ -211,10 +211,10 @@ impl Camera {
         // From the eye through that point.
         // w + s·u + t·v is never shorter than 1 (u, v ⟂ w) and is finite for a valid camera,
         // so it normalises directly.
-        Ray {
-            origin: self.position,
-            dir: (self.w + s * self.u + t * self.v).normalize(),
-        }
+        Ray::from_unit(
+            self.position,
+            (self.w + s * self.u + t * self.v).normalize(),
+        )
     }
     // ANCHOR_END: ray_at
 
@@ -229,7 +229,7 @@ impl Camera {
     /// direction: at `t = distance / (d·w)`. Every ray of one pixel point through a lens
     /// focused at `distance` meets its pinhole ray there (chapter 10).
     pub fn on_plane_of_focus(&self, ray: &Ray, distance: f32) -> Vec3 {
-        ray.at(distance / ray.dir.dot(self.w))
+        ray.at(distance / ray.dir().dot(self.w))
     }
 
     /// Where a direction from the eye pierces the image plane, in continuous pixel
@@ -286,7 +286,7 @@ mod tests {
         )
         .unwrap();
         // The image's y runs down, the camera's v up: the top row looks above the view.
-        let (top, bottom) = (cam.ray_at(32.0, 0.0).dir, cam.ray_at(32.0, 48.0).dir);
+        let (top, bottom) = (cam.ray_at(32.0, 0.0).dir(), cam.ray_at(32.0, 48.0).dir());
         assert!(
             top.dot(cam.v()) > 0.0 && bottom.dot(cam.v()) < 0.0,
             "the ray through the top of the image must point up (along v) and the one through \
@@ -294,7 +294,7 @@ mod tests {
              1 − 2y/height)"
         );
         for &(x, y) in &[(0.0, 0.0), (64.0, 48.0), (10.25, 40.5), (32.0, 24.0)] {
-            let (px, py) = cam.pixel_of(cam.ray_at(x, y).dir).unwrap();
+            let (px, py) = cam.pixel_of(cam.ray_at(x, y).dir()).unwrap();
             assert!(
                 (px - x).abs() < 1e-3 && (py - y).abs() < 1e-3,
                 "pixel_of must undo ray_at: the ray through ({x}, {y}) pierces the image at \

@@ -105,7 +105,7 @@ pub fn trace_card(
     branch: Branch,
 ) -> Vec3 {
     let Some(hit) = t.first_hit_by((ray, range, branch), card_hit) else {
-        return t.scene.sky.color(ray.dir);
+        return t.scene.sky.color(ray.dir());
     };
     // One point of the light, jittered, and Lambert's term towards it: 0 where the light
     // is behind the surface or hidden.
@@ -115,7 +115,7 @@ pub fn trace_card(
     let n_dot_l = n.dot(l);
     let facing = n_dot_l >= 0.0;
     let shadowed = facing && t.in_shadow(&hit, light.position);
-    let r = reflect(-ray.dir, n);
+    let r = reflect(-ray.dir(), n);
     let (b, highlight) = card_terms(n_dot_l, shadowed, l.dot(r));
     if let Shape::Plane(_) = t.scene.objects()[hit.object].shape() {
         // The floor: its checker, dimly lit.
@@ -173,7 +173,7 @@ fn card_hit(scene: &Scene, ray: &Ray, range: TRange) -> Option<Hit> {
             return Some(hit);
         }
         // Past that wall, and look again.
-        range.min = f32::from_bits(hit.t.to_bits() + 1);
+        range = range.after(f32::from_bits(hit.t.to_bits() + 1));
     }
 }
 // ANCHOR_END: card_hit
@@ -253,10 +253,7 @@ pub fn card_ray(camera: &Camera, (x, y): (u32, u32), in_pixel: (f32, f32), lens:
     // The card's a points left (−u) and b up (v).
     let (s, t) = ((lens.x - 0.5) as f32, (lens.y - 0.5) as f32);
     let origin = camera.position() + LENS_SIDE * (-s * camera.u() + t * camera.v());
-    Ray {
-        origin,
-        dir: (focus - origin).normalize(),
-    }
+    Ray::from_unit(origin, (focus - origin).normalize())
 }
 
 /// The card's own pixels ([`faithful_pixel`]), as a rule the render loop follows.

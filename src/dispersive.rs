@@ -35,9 +35,9 @@ pub fn trace_white(
     branch: Branch,
 ) -> Vec3 {
     let Some(hit) = t.first_hit(ray, range, branch) else {
-        return t.scene.sky.color(ray.dir);
+        return t.scene.sky.color(ray.dir());
     };
-    let color = t.direct_illumination(&hit, -ray.dir);
+    let color = t.direct_illumination(&hit, -ray.dir());
     if disperses(t, &hit) {
         return color + trace_dispersed(t, mode, &hit, ray, branch);
     }
@@ -46,8 +46,8 @@ pub fn trace_white(
         k_r,
         k_t,
         refracted,
-    } = t.split(&hit, ray.dir, branch);
-    let reflected = reflect(-ray.dir, hit.facing_normal());
+    } = t.split(&hit, ray.dir(), branch);
+    let reflected = reflect(-ray.dir(), hit.facing_normal());
     let mut color = color + white(t, mode, &hit, reflected, branch, RayKind::Reflection, k_r);
     if let Some(refracted) = refracted {
         color += white(t, mode, &hit, refracted, branch, RayKind::Refraction, k_t);
@@ -97,15 +97,15 @@ pub fn trace_dispersed(
     for i in 0..mode.rays() {
         let band = band_at(i);
         let one = branch.with_wavelength(band.wavelength);
-        k_r += band.weight * t.split(hit, ray.dir, one).k_r;
+        k_r += band.weight * t.split(hit, ray.dir(), one).k_r;
     }
-    let mirror = reflect(-ray.dir, hit.facing_normal());
+    let mirror = reflect(-ray.dir(), hit.facing_normal());
     let mut color = white(t, mode, hit, mirror, branch, RayKind::Reflection, k_r);
     // One refracted ray per band, which keeps its wavelength from here on.
     for i in 0..mode.rays() {
         let band = band_at(i);
         let parent = branch.with_wavelength(band.wavelength);
-        let split = t.split(hit, ray.dir, parent);
+        let split = t.split(hit, ray.dir(), parent);
         if let Some(refracted) = split.refracted {
             let k_t = band.weight * split.k_t;
             color += t.trace_secondary(hit, refracted, parent, RayKind::Refraction, k_t);

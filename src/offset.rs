@@ -86,25 +86,13 @@ pub fn offset_ray_origin(hit: &Hit, dir: Vec3) -> Vec3 {
 /// range in which its hits count, under `policy`.
 pub fn spawn_ray(hit: &Hit, dir: Vec3, policy: OffsetPolicy) -> (Ray, TRange) {
     match policy {
-        OffsetPolicy::None => (
-            Ray {
-                origin: hit.point,
-                dir,
-            },
-            TRange::FORWARD,
-        ),
+        OffsetPolicy::None => (Ray::from_unit(hit.point, dir), TRange::FORWARD),
         OffsetPolicy::FixedTMin(eps) => (
-            Ray {
-                origin: hit.point,
-                dir,
-            },
-            TRange::new(eps, f32::INFINITY),
+            Ray::from_unit(hit.point, dir),
+            TRange::between(eps, f32::INFINITY),
         ),
         OffsetPolicy::ErrorBound => (
-            Ray {
-                origin: offset_ray_origin(hit, dir),
-                dir,
-            },
+            Ray::from_unit(offset_ray_origin(hit, dir), dir),
             TRange::FORWARD,
         ),
     }
@@ -121,10 +109,7 @@ pub fn spawn_ray_to(hit: &Hit, target: Vec3, policy: OffsetPolicy) -> (Ray, TRan
     let to_target = target - origin;
     let distance = to_target.length();
     (
-        Ray {
-            origin,
-            dir: to_target / distance,
-        },
-        TRange::new(t_min, distance * SHADOW_T_MAX_FRACTION),
+        Ray::from_unit(origin, to_target / distance),
+        TRange::between(t_min, distance * SHADOW_T_MAX_FRACTION),
     )
 }

@@ -98,7 +98,7 @@ impl Tracer<'_> {
             } else {
                 -hit.geometric
             };
-            let impossible = ray.dir.dot(outward) > 0.0
+            let impossible = ray.dir().dot(outward) > 0.0
                 && match own {
                     Shape::Plane(_) | Shape::Triangle(_) => true,
                     Shape::Sphere(_) => hit.front_face,

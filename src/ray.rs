@@ -4,16 +4,15 @@ use glam::Vec3;
 
 /// A ray `r(t) = origin + t·dir`.
 ///
-/// `dir` must have unit length: the intersection routines rely on it (the stable sphere
-/// test sets `a = d·d = 1`). Build rays with [`Ray::new`], which checks and normalises.
-/// The fields are public so that the tracer can spawn rays whose direction it already
-/// knows to be unit length (a reflection, a refraction); a ray built by hand with a
-/// direction that is not is outside every routine's contract.
+/// `dir` has unit length and both are finite: the intersection routines rely on it (the
+/// stable sphere test sets `a = d·d = 1`). The fields are private, so a ray is built only
+/// by [`Ray::new`], which checks and normalises, or by [`Ray::from_unit`], for a direction
+/// the tracer already knows to be unit length (a reflection, a refraction).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ray {
-    pub origin: Vec3,
+    origin: Vec3,
     /// Unit direction.
-    pub dir: Vec3,
+    dir: Vec3,
 }
 
 /// Why a ray or a shape could not be built.
@@ -29,6 +28,8 @@ pub enum GeometryError {
     /// A sphere's radius is below the spacing of `f32` numbers at its centre, so that its
     /// surface cannot be told from its centre.
     RadiusBelowSpacing { radius: f32, spacing: f32 },
+    /// A range of `t` with a NaN end or nothing inside (`min ≥ max`).
+    BadRange { min: f32, max: f32 },
     /// A triangle's corners are on one line (or one point): it has no area and no normal.
     NoArea,
     /// A triangle's corners are finite but an edge between them is not: `f32` cannot hold
@@ -49,6 +50,10 @@ impl std::fmt::Display for GeometryError {
                 "the radius {r} is not a positive number whose square f32 can hold (1.1e-19 to 1.8e19)"
             ),
             GeometryError::NoArea => write!(f, "the triangle's corners are on one line"),
+            GeometryError::BadRange { min, max } => write!(
+                f,
+                "the range ({min}, {max}) of t has a NaN end or nothing in it"
+            ),
             GeometryError::EdgeTooLong => write!(
                 f,
                 "an edge of the triangle is longer than f32 can hold (about 3.4e38)"
@@ -99,6 +104,34 @@ impl Ray {
         Ok(Ray { origin, dir })
     }
 
+    /// A ray from `origin` along `dir`, which the caller knows to be of unit length (to
+    /// rounding): a direction the tracer computed from unit vectors, or one [`unit()`]
+    /// returned. Debug builds check it; [`Ray::new`] is the checked way.
+    #[inline]
+    pub fn from_unit(origin: Vec3, dir: Vec3) -> Ray {
+        // A NaN, infinite or zero direction (what arithmetic on bad input gives) is let
+        // through: every routine must answer it with no hit, never a NaN one. A finite one
+        // of another length is a mistake of the caller's.
+        let degenerate = !dir.is_finite() || dir == Vec3::ZERO;
+        debug_assert!(
+            degenerate || (dir.length_squared() - 1.0).abs() < 1e-3,
+            "Ray::from_unit: the direction {dir} is not of unit length"
+        );
+        Ray { origin, dir }
+    }
+
+    /// Where the ray starts.
+    #[inline]
+    pub fn origin(&self) -> Vec3 {
+        self.origin
+    }
+
+    /// The ray's unit direction.
+    #[inline]
+    pub fn dir(&self) -> Vec3 {
+        self.dir
+    }
+
     /// The point `o + t·d`.
     pub fn at(&self, t: f32) -> Vec3 {
         self.origin + t * self.dir
@@ -132,11 +165,13 @@ impl RayKind {
 /// The open interval `(min, max)` of ray parameters in which a hit counts.
 ///
 /// Both ends are excluded. The test is written `t > min && t < max`, so a `NaN` parameter is
-/// never inside, and `t = ±∞` is never inside either when `max` is `f32::INFINITY`.
+/// never inside, and `t = ±∞` is never inside either when `max` is `f32::INFINITY`. Neither
+/// end is NaN: the fields are private, and [`TRange::new`] refuses a NaN end and a range
+/// with nothing in it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TRange {
-    pub min: f32,
-    pub max: f32,
+    min: f32,
+    max: f32,
 }
 
 impl TRange {
@@ -146,8 +181,60 @@ impl TRange {
         max: f32::INFINITY,
     };
 
-    pub fn new(min: f32, max: f32) -> TRange {
+    /// The range `(min, max)`; refused when an end is NaN or `min ≥ max` (nothing inside).
+    pub fn new(min: f32, max: f32) -> Result<TRange, GeometryError> {
+        if min < max {
+            Ok(TRange { min, max })
+        } else {
+            Err(GeometryError::BadRange { min, max })
+        }
+    }
+
+    /// `(min, max)` for ends the tracer computed, which may meet or cross (a shadow ray to
+    /// a light closer than its `t_min`: nothing counts). Debug builds check that neither
+    /// is NaN.
+    #[inline]
+    pub(crate) fn between(min: f32, max: f32) -> TRange {
+        debug_assert!(!(min.is_nan() || max.is_nan()), "a NaN end: ({min}, {max})");
         TRange { min, max }
+    }
+
+    /// Every `t` the parameter can hold, `(f32::MIN, ∞)` (a triangle's surface point at a
+    /// `t` found before).
+    pub const ALL: TRange = TRange {
+        min: f32::MIN,
+        max: f32::INFINITY,
+    };
+
+    /// The lower end: hits count only beyond it.
+    #[inline]
+    pub fn min(&self) -> f32 {
+        self.min
+    }
+
+    /// The upper end: hits count only short of it.
+    #[inline]
+    pub fn max(&self) -> f32 {
+        self.max
+    }
+
+    /// The same range, ending at `t` where that is nearer: after a hit at `t`, only nearer
+    /// hits can beat it.
+    #[inline]
+    pub fn until(self, t: f32) -> TRange {
+        TRange {
+            max: self.max.min(t),
+            ..self
+        }
+    }
+
+    /// The same range, starting at `t` where that is farther.
+    #[inline]
+    pub fn after(self, t: f32) -> TRange {
+        TRange {
+            min: self.min.max(t),
+            ..self
+        }
     }
 
     /// Is `t` strictly inside `(min, max)`? `NaN` is not.

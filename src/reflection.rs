@@ -58,21 +58,21 @@ impl Tracer<'_> {
     pub fn trace(&mut self, ray: &Ray, range: TRange, branch: Branch) -> Vec3 {
         // The first hit.
         let Some(hit) = self.first_hit(ray, range, branch) else {
-            return self.scene.sky.color(ray.dir);
+            return self.scene.sky.color(ray.dir());
         };
 
         // Direct illumination: what the lights do here.
-        let mut color = self.direct_illumination(&hit, -ray.dir);
+        let mut color = self.direct_illumination(&hit, -ray.dir());
 
         // How much is reflected (k_r) and refracted (k_t), and where the refracted ray goes.
         let Split {
             k_r,
             k_t,
             refracted,
-        } = self.split(&hit, ray.dir, branch);
+        } = self.split(&hit, ray.dir(), branch);
 
         // The reflected ray, r = 2(n·l)n − l with l = −d, weighted by k_r.
-        let reflected = reflect(-ray.dir, hit.facing_normal());
+        let reflected = reflect(-ray.dir(), hit.facing_normal());
         color += self.trace_secondary(&hit, reflected, branch, RayKind::Reflection, k_r);
 
         // The refracted ray, weighted by k_t = (1 − R)·transmission.

@@ -192,21 +192,28 @@ impl Scene {
 }
 
 impl Scene {
-    // ANCHOR: closest_hit
-    /// The closest hit of `ray` among all objects, with `t` in `range`.
+    /// The closest hit of `ray` among all objects, with `t` in `range`: through the tree
+    /// when the scene has one (chapter 8: the same hit, testing fewer objects), else by
+    /// chapter 2's [`Scene::closest_in_list`].
+    #[inline]
     pub fn closest_hit(&self, ray: &Ray, range: TRange) -> Option<Hit> {
         debug_assert_unit(ray);
         if let Some(bvh) = self.tree() {
-            // Chapter 8: the tree finds the same hit, testing fewer objects.
             let (object, t) = bvh.closest(&self.objects, ray, range, self.sphere_formula)?;
             return Some(self.hit_on(ray, object, t));
         }
+        self.closest_in_list(ray, range)
+    }
+
+    // ANCHOR: closest_hit
+    /// The closest hit of `ray` among all objects, with `t` in `range`, testing each.
+    pub fn closest_in_list(&self, ray: &Ray, range: TRange) -> Option<Hit> {
         let mut best: Option<(usize, f32)> = None;
         let mut range = range;
         for (index, object) in self.objects.iter().enumerate() {
             if let Some(t) = object.shape.hit_t(ray, range, self.sphere_formula) {
                 // A closer hit: only hits nearer than this one can beat it now.
-                range.max = t;
+                range = range.until(t);
                 best = Some((index, t));
             }
         }
@@ -216,15 +223,22 @@ impl Scene {
     }
     // ANCHOR_END: closest_hit
 
-    // ANCHOR: any_hit
-    /// *Some* hit of `ray` with `t` in `range`, not necessarily the closest: enough to know
-    /// that something is in the way (shadow rays). It stops at the first object that reports
-    /// a hit, and returns that object's index and the hit's `t`.
+    /// *Some* hit of `ray` with `t` in `range`: through the tree when the scene has one
+    /// (chapter 8), else by chapter 4's [`Scene::any_in_list`].
+    #[inline]
     pub fn any_hit(&self, ray: &Ray, range: TRange) -> Option<(usize, f32)> {
         debug_assert_unit(ray);
         if let Some(bvh) = self.tree() {
             return bvh.any(&self.objects, ray, range, self.sphere_formula);
         }
+        self.any_in_list(ray, range)
+    }
+
+    // ANCHOR: any_hit
+    /// *Some* hit of `ray` with `t` in `range`, not necessarily the closest: enough to know
+    /// that something is in the way (shadow rays). It stops at the first object that reports
+    /// a hit, and returns that object's index and the hit's `t`.
+    pub fn any_in_list(&self, ray: &Ray, range: TRange) -> Option<(usize, f32)> {
         self.objects.iter().enumerate().find_map(|(object, o)| {
             o.shape
                 .hit_t(ray, range, self.sphere_formula)
@@ -320,7 +334,7 @@ impl Scene {
             normal: surface.shading,
             geometric: surface.normal,
             error: surface.error,
-            front_face: ray.dir.dot(surface.normal) < 0.0,
+            front_face: ray.dir().dot(surface.normal) < 0.0,
             object,
         }
     }
@@ -337,11 +351,11 @@ impl Scene {
 #[inline]
 fn debug_assert_unit(ray: &Ray) {
     debug_assert!(
-        !ray.dir.is_finite()
-            || ray.dir == Vec3::ZERO
-            || (ray.dir.length_squared() - 1.0).abs() < 1e-3,
+        !ray.dir().is_finite()
+            || ray.dir() == Vec3::ZERO
+            || (ray.dir().length_squared() - 1.0).abs() < 1e-3,
         "a ray's direction must be unit length (|d| = {}): build rays with Ray::new, \
          which normalises, or normalise the direction of a Ray literal",
-        ray.dir.length()
+        ray.dir().length()
     );
 }

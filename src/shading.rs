@@ -118,8 +118,8 @@ impl Tracer<'_> {
     /// for a miss. No reflected or refracted rays yet.
     pub fn trace_local(&mut self, ray: &Ray) -> Vec3 {
         match self.primary_hit(ray) {
-            Some(hit) => self.direct_illumination(&hit, -ray.dir),
-            None => self.scene.sky.color(ray.dir),
+            Some(hit) => self.direct_illumination(&hit, -ray.dir()),
+            None => self.scene.sky.color(ray.dir()),
         }
     }
     // ANCHOR_END: trace_local

@@ -113,7 +113,7 @@ impl<'s> Tracer<'s> {
     /// of azimuth (the angle around `+y`, 0 along `−z`) so that the perspective shows.
     pub fn trace_direction(&mut self, ray: &Ray) -> Vec3 {
         self.log.ray(Branch::PRIMARY, ray, TRange::FORWARD, None);
-        let d = ray.dir;
+        let d = ray.dir();
         let color = (d + Vec3::ONE) * 0.5;
         let elevation = d.y.clamp(-1.0, 1.0).asin().to_degrees();
         let azimuth = d.x.atan2(-d.z).to_degrees();
@@ -135,10 +135,10 @@ impl<'s> Tracer<'s> {
     pub fn trace_first_hit(&mut self, ray: &Ray) -> Vec3 {
         match self.primary_hit(ray) {
             Some(hit) => {
-                let facing = ray.dir.dot(hit.normal).abs();
+                let facing = ray.dir().dot(hit.normal).abs();
                 self.scene.objects()[hit.object].material.color * (0.25 + 0.75 * facing)
             }
-            None => self.scene.sky.color(ray.dir),
+            None => self.scene.sky.color(ray.dir()),
         }
     }
     // ANCHOR_END: trace_first_hit

@@ -114,11 +114,11 @@ pub fn half_way_highlight(n: Vec3, l: Vec3, v: Vec3, exponent: f32) -> f32 {
 /// `I = I_a + k_d Σ (N·L_j) + k_s Σ (N·L'_j)^n + k_s S + k_t T`.
 pub fn trace_whitted1980(t: &mut Tracer, ray: &Ray, range: TRange, branch: Branch) -> Vec3 {
     let Some(hit) = t.first_hit(ray, range, branch) else {
-        return t.scene.sky.color(ray.dir);
+        return t.scene.sky.color(ray.dir());
     };
     let m = t.scene.objects()[hit.object].material;
     let color = m.color_at(hit.point);
-    let (n, v) = (hit.facing_normal(), -ray.dir);
+    let (n, v) = (hit.facing_normal(), -ray.dir());
 
     // I_a: the ambient term.
     let mut i = m.ambient * color * t.scene.ambient;
@@ -137,7 +137,7 @@ pub fn trace_whitted1980(t: &mut Tracer, ray: &Ray, range: TRange, branch: Branc
     // critical angle there is none, and T adds nothing).
     if m.transmission != Vec3::ZERO {
         let crossing = interface(hit.normal, hit.front_face, m.ior, m.outside_ior);
-        if let Some(p) = refract(ray.dir, crossing.0, crossing.1) {
+        if let Some(p) = refract(ray.dir(), crossing.0, crossing.1) {
             let p = p.normalize();
             i += secondary_1980(t, &hit, p, branch, RayKind::Refraction, m.transmission);
         }

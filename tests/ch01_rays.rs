@@ -29,7 +29,7 @@ fn the_centre_ray_points_along_the_view_direction() {
     // With an odd size that is the centre of pixel (50, 50); tolerance: a few f32 roundings
     // of a unit vector, 1e-6.
     let cam = camera(45.0, 101, 101);
-    let d = cam.primary_ray(50, 50, 0).dir;
+    let d = cam.primary_ray(50, 50, 0).dir();
     assert!(
         (d - cam.w()).length() < 1e-6,
         "centre ray {d} should equal the view direction {}",
@@ -37,7 +37,7 @@ fn the_centre_ray_points_along_the_view_direction() {
     );
     // Any size: the continuous point (width/2, height/2).
     let cam = camera(60.0, 640, 480);
-    let d = cam.ray_at(320.0, 240.0).dir;
+    let d = cam.ray_at(320.0, 240.0).dir();
     assert!(
         (d - cam.w()).length() < 1e-6,
         "centre ray {d} should equal the view direction {}",
@@ -52,7 +52,7 @@ fn the_ray_through_the_middle_of_the_top_edge_makes_half_the_vertical_fov() {
     // is good to about 1e-7 rad.
     for fov in [1.0f32, 10.0, 45.0, 90.0, 120.0, 170.0] {
         let cam = camera(fov, 320, 200);
-        let d = cam.ray_at(160.0, 0.0).dir;
+        let d = cam.ray_at(160.0, 0.0).dir();
         let angle = angle_degrees(d, cam.w());
         assert!(
             (angle - f64::from(fov) / 2.0).abs() < 2e-5,
@@ -72,7 +72,7 @@ fn pixels_are_square_for_any_aspect_ratio() {
     for (width, height) in [(200, 125), (125, 200), (640, 480), (7, 300)] {
         let cam = camera(50.0, width, height);
         let on_plane = |i, j| {
-            let d = cam.primary_ray(i, j, 0).dir;
+            let d = cam.primary_ray(i, j, 0).dir();
             d / d.dot(cam.w())
         };
         let (i, j) = (width / 3, height / 3);
@@ -93,8 +93,8 @@ fn pixels_are_square_for_any_aspect_ratio() {
         );
         // And so the horizontal field of view is 2·atan(aspect · tan(φ/2)).
         let hfov = angle_degrees(
-            cam.ray_at(0.0, height as f32 / 2.0).dir,
-            cam.ray_at(width as f32, height as f32 / 2.0).dir,
+            cam.ray_at(0.0, height as f32 / 2.0).dir(),
+            cam.ray_at(width as f32, height as f32 / 2.0).dir(),
         );
         let aspect = f64::from(width) / f64::from(height);
         let expected = 2.0 * (aspect * 25f64.to_radians().tan()).atan().to_degrees();
@@ -217,12 +217,12 @@ fn every_primary_ray_is_unit_length_and_finite() {
             for k in 0..4 {
                 let r = cam.primary_ray(i, j, k);
                 assert!(
-                    r.dir.is_finite() && (r.dir.length() - 1.0).abs() < 1e-6,
+                    r.dir().is_finite() && (r.dir().length() - 1.0).abs() < 1e-6,
                     "pixel ({i},{j}) sample {k}: {:?}",
-                    r.dir
+                    r.dir()
                 );
                 assert_eq!(
-                    r.origin,
+                    r.origin(),
                     cam.position(),
                     "every primary ray starts at the eye (Camera::ray_at sets origin = position)"
                 );

@@ -37,7 +37,7 @@ trait Intersect {
 impl Intersect for Sphere {
     fn intersect(&self, r: &Ray, range: TRange, formula: SphereFormula) -> Option<ShapeHit> {
         let t = self.hit_t(r, range, formula)?;
-        let normal = self.surface_at(r.at(t), r.dir).normal;
+        let normal = self.surface_at(r.at(t), r.dir()).normal;
         Some(ShapeHit { t, normal })
     }
 }
@@ -77,12 +77,12 @@ fn a_unit_sphere_five_away_is_hit_at_4_and_6() {
         );
         // Starting past the near hit, the far side is next; its outward normal points away.
         let far = s
-            .intersect(&r, TRange::new(4.5, f32::INFINITY), formula)
+            .intersect(&r, TRange::FORWARD.after(4.5), formula)
             .expect("the far side is hit");
         assert_eq!((far.t, far.normal), (6.0, -Vec3::Z), "{formula:?}: far hit");
         // And nothing when t_max stops short of the sphere.
         assert_eq!(
-            s.intersect(&r, TRange::new(0.0, 3.9), formula),
+            s.intersect(&r, TRange::FORWARD.until(3.9), formula),
             None,
             "{formula:?}"
         );
@@ -227,20 +227,14 @@ fn planes_are_hit_where_the_formula_says_and_parallel_rays_miss() {
     );
     // Almost parallel: d·n = −1e-39, a subnormal, so t = 1 / 1e-39 overflows f32 (max 3.4e38)
     // to ∞, which the open range (0, ∞) rejects: no infinity escapes as a hit.
-    let r = Ray {
-        origin: Vec3::new(0.0, 1.0, 0.0),
-        dir: Vec3::new(1.0, -1e-39, 0.0),
-    };
+    let r = Ray::from_unit(Vec3::new(0.0, 1.0, 0.0), Vec3::new(1.0, -1e-39, 0.0));
     assert_eq!(
         floor.intersect(&r, TRange::FORWARD, SphereFormula::Stable),
         None,
         "t overflowed to infinity: the open range (0, ∞) must not accept it"
     );
     // At d·n = −1e-30 the plane really is hit, at the finite t = 1e30.
-    let r = Ray {
-        origin: Vec3::new(0.0, 1.0, 0.0),
-        dir: Vec3::new(1.0, -1e-30, 0.0),
-    };
+    let r = Ray::from_unit(Vec3::new(0.0, 1.0, 0.0), Vec3::new(1.0, -1e-30, 0.0));
     assert_eq!(
         floor
             .intersect(&r, TRange::FORWARD, SphereFormula::Stable)
@@ -258,7 +252,7 @@ fn non_finite_rays_never_hit() {
     for dir in [Vec3::NAN, Vec3::ZERO, Vec3::new(f32::INFINITY, 0.0, 0.0)] {
         let origin = Vec3::new(0.0, 1.0, 6.0);
         assert!(Ray::new(origin, dir).is_err(), "Ray::new must refuse {dir}");
-        let r = Ray { origin, dir };
+        let r = Ray::from_unit(origin, dir);
         assert_eq!(
             scene.closest_hit(&r, TRange::FORWARD),
             None,
@@ -305,8 +299,8 @@ fn the_closest_hit_wins_whatever_the_order_of_the_objects() {
 /// is about 1e-16 · |o − c|, far below anything f32 can show.
 fn oracle(s: &Sphere, r: &Ray) -> Option<f64> {
     let (o, d, c, rad) = (
-        r.origin.as_dvec3(),
-        r.dir.as_dvec3(),
+        r.origin().as_dvec3(),
+        r.dir().as_dvec3(),
         s.center().as_dvec3(),
         f64::from(s.radius()),
     );
@@ -347,8 +341,8 @@ fn rays_at_a_far_sphere(distance: f64, n: usize, seed: u64) -> (Sphere, Vec<Ray>
 /// that band, whatever the formula.
 fn undecidable_in_f32(s: &Sphere, r: &Ray) -> bool {
     let (f, d) = (
-        r.origin.as_dvec3() - s.center().as_dvec3(),
-        r.dir.as_dvec3(),
+        r.origin().as_dvec3() - s.center().as_dvec3(),
+        r.dir().as_dvec3(),
     );
     let closest = f.cross(d).length() / d.length();
     (closest - f64::from(s.radius())).abs() < 8.0 * f64::from(f32::EPSILON) * f.length()
@@ -530,7 +524,7 @@ fn sphere_hit_points_lie_on_the_sphere() {
         let c = sphere.center().as_dvec3();
         let residual = ((p - c).length() - f64::from(sphere.radius())).abs();
         let eps = f64::from(f32::EPSILON);
-        let bound = 8.0 * eps * ((r.origin.as_dvec3() - c).length() + f64::from(sphere.radius()))
+        let bound = 8.0 * eps * ((r.origin().as_dvec3() - c).length() + f64::from(sphere.radius()))
             + eps * p.length();
         assert!(
             residual <= bound,
@@ -569,8 +563,8 @@ fn probe_pixel_rays_are_as_reviewed() {
 /// the 2-ulp tolerance it checks.
 fn oracle_roots(s: &Sphere, r: &Ray) -> Option<(f64, f64)> {
     let (f, d) = (
-        r.origin.as_dvec3() - s.center().as_dvec3(),
-        r.dir.as_dvec3(),
+        r.origin().as_dvec3() - s.center().as_dvec3(),
+        r.dir().as_dvec3(),
     );
     let (rad, a) = (f64::from(s.radius()), d.dot(d));
     let disc = a * rad * rad - f.cross(d).length_squared();

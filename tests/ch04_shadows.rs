@@ -152,7 +152,7 @@ fn a_light_exactly_on_a_surface_is_not_hidden_by_it() {
         let origin = offset_ray_origin(&hit, light - hit.point);
         let ray = Ray::new(origin, light - origin).unwrap();
         strict_false_shadows += usize::from(
-            s.any_hit(&ray, TRange::new(0.0, (light - origin).length()))
+            s.any_hit(&ray, TRange::FORWARD.until((light - origin).length()))
                 .is_some(),
         );
     }
@@ -252,10 +252,13 @@ fn reintersect(radius: f32, distance: f32, policy: OffsetPolicy, n: usize, seed:
         }
         // Going inwards, the ray must meet the inner wall from outside (its front face);
         // meeting it from inside means the near wall was skipped and this is the far side.
-        let (r, range) = spawn_ray(&hit, ray.dir, policy);
-        let to_inner = inner
-            .hit_t(&r, range, SphereFormula::Stable)
-            .map(|t| (t, r.dir.dot(inner.surface_at(r.at(t), r.dir).normal) < 0.0));
+        let (r, range) = spawn_ray(&hit, ray.dir(), policy);
+        let to_inner = inner.hit_t(&r, range, SphereFormula::Stable).map(|t| {
+            (
+                t,
+                r.dir().dot(inner.surface_at(r.at(t), r.dir()).normal) < 0.0,
+            )
+        });
         let to_outer = outer.hit_t(&r, range, SphereFormula::Stable);
         match (to_inner, to_outer) {
             (Some((a, _)), Some(b)) if b < a => out.re_hits += 1,
@@ -425,7 +428,7 @@ fn a_ray_leaving_exactly_along_the_tangent_starts_outside() {
     let t = sphere
         .hit_t(&down, TRange::FORWARD, SphereFormula::Stable)
         .expect("the top of the sphere");
-    let s = sphere.surface_at(down.at(t), down.dir);
+    let s = sphere.surface_at(down.at(t), down.dir());
     let hit = Hit {
         t,
         point: s.point,

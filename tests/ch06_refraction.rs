@@ -437,7 +437,7 @@ fn a_bubble_in_glass_bends_light_as_its_four_interfaces_say() {
                 )
             });
     }
-    let got = log.nodes[node].ray.dir.as_dvec3();
+    let got = log.nodes[node].ray.dir().as_dvec3();
 
     // The oracle: the same four crossings in f64.
     let sphere_hit = |o: DVec3, d: DVec3, r: f64, inside: bool| {

@@ -51,7 +51,7 @@ fn trees_equal_list(list: &Scene, count: usize, seed: u64) {
         let closest = list
             .closest_hit(&r, TRange::FORWARD)
             .map(|h| (h.object, h.t.to_bits()));
-        let range = TRange::new(1e-4, 30.0 * rng.unit() as f32);
+        let range = TRange::FORWARD.after(1e-4).until(30.0 * rng.unit() as f32);
         let blocked = list.any_hit(&r, range).is_some();
         // Compared bit for bit, printed as numbers.
         let show = |a: Option<(usize, u32)>| {
@@ -178,7 +178,7 @@ fn the_slab_test_loses_no_grazing_hit_and_loses_some_without_its_factor() {
         }
         let o = p + Vec3::new(5.0, 3.0, 4.0) * (rng.unit_vector().as_vec3() * 2.0);
         let r = ray(o, p - o);
-        let inv = r.dir.recip();
+        let inv = r.dir().recip();
         let inside = |q: Vec3| q.cmpge(b.min).all() && q.cmple(b.max).all();
         if inside(o) {
             continue;
@@ -734,7 +734,10 @@ fn answers(list: &Scene, trees: &[(BvhKind, Scene)], r: &Ray, reach: f32) -> Opt
         s.closest_hit(r, TRange::FORWARD)
             .map(|h| (h.object, h.t.to_bits()))
     };
-    let blocked = |s: &Scene| s.any_hit(r, TRange::new(1e-4, reach)).is_some();
+    let blocked = |s: &Scene| {
+        s.any_hit(r, TRange::FORWARD.after(1e-4).until(reach))
+            .is_some()
+    };
     let (want, want_blocked) = (closest(list), blocked(list));
     let show = |a: Option<(usize, u32)>| {
         a.map_or("nothing".to_string(), |(o, t)| {
@@ -794,7 +797,7 @@ fn a_ray_enters_a_box_at_its_near_face_whichever_way_it_goes() {
             d[axis] = sign;
             let r = ray(o, d);
             let want = 10.0 - b.max[axis];
-            let got = b.enter::<true>(&r, r.dir.recip(), 0.0, f32::INFINITY);
+            let got = b.enter::<true>(&r, r.dir().recip(), 0.0, f32::INFINITY);
             assert!(
                 got.is_some_and(|t| (t - want).abs() < 1e-5),
                 "a ray from {o} along {d} enters the box at t = {want}, got {got:?}: going the \
@@ -824,7 +827,7 @@ fn a_ray_in_a_boxs_face_plane_is_inside_the_box_for_either_sign_of_zero() {
     ] {
         for (sx, sz) in [(0.0f32, 0.0f32), (-0.0, 0.0), (0.0, -0.0), (-0.0, -0.0)] {
             let r = ray(Vec3::new(x, 1.0, z), Vec3::new(sx, -1.0, sz));
-            let inv = r.dir.recip();
+            let inv = r.dir().recip();
             assert_eq!(
                 b.enter::<true>(&r, inv, 0.0, f32::INFINITY),
                 Some(0.75),
@@ -837,7 +840,7 @@ fn a_ray_in_a_boxs_face_plane_is_inside_the_box_for_either_sign_of_zero() {
     // Just outside the face, the same ray misses.
     let r = ray(Vec3::new((-1.0f32).next_down(), 1.0, 0.0), Vec3::NEG_Y);
     assert_eq!(
-        b.enter::<true>(&r, r.dir.recip(), 0.0, f32::INFINITY),
+        b.enter::<true>(&r, r.dir().recip(), 0.0, f32::INFINITY),
         None,
         "a ray parallel to the x slab one ulp outside it never enters the box"
     );
@@ -992,7 +995,8 @@ fn the_tree_equals_the_list_on_rays_in_face_planes_along_edges_and_through_corne
                 panic!(
                     "scene {scene_index}, ray {} → {:?}: {why}; the tree must find exactly what \
                      testing every object finds, also for rays in a box's face plane",
-                    r.origin, r.dir
+                    r.origin(),
+                    r.dir()
                 );
             }
             compared += 1;

@@ -220,15 +220,15 @@ fn the_chapters_prism_bends_each_wavelength_as_snells_law_says() {
         let n = f64::from(SF11.index(*lambda)) / air;
         let entry = nodes[0].hit.unwrap().normal.as_dvec3();
         let exit = inside.hit.unwrap().normal.as_dvec3();
-        let d = ray.dir.as_dvec3();
+        let d = ray.dir().as_dvec3();
         let expected = snell(snell(d, entry, 1.0 / n), -exit, n);
-        let gap = angle(out.ray.dir, expected.as_vec3()).to_degrees();
+        let gap = angle(out.ray.dir(), expected.as_vec3()).to_degrees();
         assert!(
             gap < 1e-3,
             "at {lambda} nm the ray leaves {gap:.5}° from where Snell's law sends it: is the \
              index taken at the ray's wavelength at both faces?"
         );
-        let want = angle(ray.dir, out.ray.dir).to_degrees();
+        let want = angle(ray.dir(), out.ray.dir()).to_degrees();
         assert!(
             (deviation.unwrap() - want).abs() < 1e-4,
             "{lambda} nm: δ {deviation:?}, {want}"
@@ -590,18 +590,18 @@ fn a_catalogue_index_is_relative_to_air_and_is_not_divided_by_it_again() {
     let mut r = Camera::new(&scene.camera, w, h)
         .expect("the chapter's camera")
         .ray_at(w as f32 / 2.0, h as f32 / 2.0);
-    let start = r.dir;
+    let start = r.dir();
     for face in ["in", "out"] {
         let hit = scene
-            .closest_hit(&r, whitted::ray::TRange::new(1e-3, f32::INFINITY))
+            .closest_hit(&r, whitted::ray::TRange::FORWARD.after(1e-3))
             .unwrap_or_else(|| panic!("the central ray must meet the prism's {face} face"));
         let m = &scene.objects()[hit.object].material;
         let (n, eta) =
             whitted::refraction::interface(hit.normal, hit.front_face, m.ior, m.outside_ior);
-        let d = refract(r.dir, n, eta).expect("no total internal reflection at δ_min");
+        let d = refract(r.dir(), n, eta).expect("no total internal reflection at δ_min");
         r = Ray::new(hit.point, d).expect("a direction");
     }
-    let deviation = f64::from(start.dot(r.dir).clamp(-1.0, 1.0))
+    let deviation = f64::from(start.dot(r.dir()).clamp(-1.0, 1.0))
         .acos()
         .to_degrees();
     assert!(

@@ -205,15 +205,15 @@ fn a_lens_of_no_aperture_is_the_pinhole_camera_bit_for_bit() {
     };
     let focus = {
         let r = cam.ray_at(20.5, 10.5);
-        r.at(4.0 / r.dir.dot(cam.w()))
+        r.at(4.0 / r.dir().dot(cam.w()))
     };
     for k in 0..32 {
         let r = lens.primary_ray(&cam, (20, 10), k, 32);
         assert!(
-            (r.origin - cam.position()).length() <= 0.25 + 1e-6,
+            (r.origin() - cam.position()).length() <= 0.25 + 1e-6,
             "on the lens"
         );
-        let t = (focus - r.origin).dot(r.dir);
+        let t = (focus - r.origin()).dot(r.dir());
         let miss = (r.at(t) - focus).length();
         assert!(miss < 1e-5, "sample {k} misses the focus point by {miss}");
     }

@@ -123,9 +123,9 @@ fn the_workbooks_camera_makes_the_cards_rays() {
         let ray =
             whitted::card::card_ray(&camera, (511 - x, 511 - y), (u, v), glam::DVec2::splat(0.5));
         assert!(
-            (ray.dir - card_dir).length() < 1e-5 && (ray.origin - EYE).length() < 1e-6,
+            (ray.dir() - card_dir).length() < 1e-5 && (ray.origin() - EYE).length() < 1e-6,
             "card pixel ({x}, {y}) + ({u}, {v}): {} against the card's {card_dir}",
-            ray.dir
+            ray.dir()
         );
     }
     // The field of view: 512 pixels of 0.002 at distance 1.

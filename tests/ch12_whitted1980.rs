@@ -83,10 +83,7 @@ fn at_a_lit_point_the_paper_sums_its_terms_with_the_half_way_highlight() {
     );
     let l = Vec3::new(light[0] as f32, light[1] as f32, light[2] as f32);
     let scene = one_sphere(material, &[(at, l)], Vec3::splat(ambient as f32));
-    let ray = Ray {
-        origin: Vec3::new(0.0, 0.0, 5.0),
-        dir: -Vec3::Z,
-    };
+    let ray = Ray::from_unit(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z);
     let expected = |highlight: f64| -> [f64; 3] {
         std::array::from_fn(|i| {
             k_a * c[i] * ambient + (k_d * c[i] * 0.5 + k_s * highlight) * light[i]
@@ -130,10 +127,7 @@ fn at_glass_the_papers_weights_are_constants_and_the_workbooks_are_fresnels() {
     let scene = one_sphere(GLASS, &[], Vec3::ZERO);
     for degrees in [0.0f64, 45.0, 80.0] {
         let theta = degrees.to_radians();
-        let ray = Ray {
-            origin: Vec3::new(theta.sin() as f32, 0.0, 5.0),
-            dir: -Vec3::Z,
-        };
+        let ray = Ray::from_unit(Vec3::new(theta.sin() as f32, 0.0, 5.0), -Vec3::Z);
         let r = fresnel(theta, 1.5);
         let cases = [
             (Model::Paper, 0.2, 0.8),
@@ -160,10 +154,7 @@ fn past_the_critical_angle_the_paper_loses_t_and_the_workbook_reflects_it_all() 
     // is no refracted direction P: the paper's T adds nothing and it reflects only
     // k_s = 0.2; the workbook reflects all of the transmitted light, 0.8.
     let scene = one_sphere(GLASS, &[], Vec3::ZERO);
-    let ray = Ray {
-        origin: Vec3::new(0.0, 0.8, 0.0),
-        dir: Vec3::X,
-    };
+    let ray = Ray::from_unit(Vec3::new(0.0, 0.8, 0.0), Vec3::X);
     for (model, want) in [(Model::Paper, 0.2), (Model::Workbook, 0.8)] {
         let (_, log) = traced(&scene, model, &ray);
         let reflected = child_weight(&log, RayKind::Reflection);

@@ -229,7 +229,7 @@ fn exercises() -> Vec<Exercise> {
             page: "ch02_intersection.md",
             number: 1,
             file: "src/scene.rs",
-            from: "                range.max = t;\n",
+            from: "                range = range.until(t);\n",
             to: "",
             // Only the order test fails: the chapter's image does not change.
             outcome: Outcome::FailsOnly(
@@ -315,8 +315,8 @@ fn exercises() -> Vec<Exercise> {
             page: "ch05_reflection.md",
             number: 2,
             file: "src/reflection.rs",
-            from: "let reflected = reflect(-ray.dir, hit.facing_normal());",
-            to: "let reflected = reflect(-ray.dir, hit.normal);",
+            from: "let reflected = reflect(-ray.dir(), hit.facing_normal());",
+            to: "let reflected = reflect(-ray.dir(), hit.normal);",
             outcome: Outcome::Passes("ch05_reflection"),
         },
         Exercise {

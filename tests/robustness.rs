@@ -135,7 +135,7 @@ fn a_grazing_chord_from_the_surface_of_a_big_sphere_is_found() {
             let along = tangent * psi.cos() + Vec3::Z * psi.sin();
             for theta in [1e-4f32, 2e-4, 3e-4] {
                 let ray = Ray::new(p, along * theta.cos() - n * theta.sin()).unwrap();
-                let (f, d) = (p.as_dvec3(), ray.dir.as_dvec3());
+                let (f, d) = (p.as_dvec3(), ray.dir().as_dvec3());
                 let expected = -2.0 * f.dot(d) / d.length_squared();
                 let got = sphere.hit_t(&ray, TRange::FORWARD, SphereFormula::Stable);
                 // 1e-3 relative: the f64 path's t is the f64 root rounded to f32 (a few
@@ -189,7 +189,7 @@ fn a_ray_with_a_huge_direction_from_inside_a_sphere_finds_the_far_wall() {
     let sphere = Sphere::new(Vec3::ZERO, 1.0).unwrap();
     for scale in [1e30, 1e-20, 1.0] {
         let ray = Ray::new(Vec3::new(0.1, 0.2, 0.3), Vec3::new(0.0, 0.0, -scale)).unwrap();
-        assert_eq!(ray.dir, -Vec3::Z, "direction of length {scale}");
+        assert_eq!(ray.dir(), -Vec3::Z, "direction of length {scale}");
         let t = sphere
             .hit_t(&ray, TRange::FORWARD, SphereFormula::Stable)
             .expect("the far wall");
@@ -297,8 +297,8 @@ fn cameras_planes_materials_and_lights_that_cannot_be_used_are_refused() {
 /// it, where hit or miss turns on which side the rounded origin fell). The near root's sign
 /// decides which hit, not whether there is one.
 fn oracle(sphere: &Sphere, ray: &Ray) -> Option<(f64, bool)> {
-    let f = ray.origin.as_dvec3() - sphere.center().as_dvec3();
-    let d = ray.dir.as_dvec3();
+    let f = ray.origin().as_dvec3() - sphere.center().as_dvec3();
+    let d = ray.dir().as_dvec3();
     let r = f64::from(sphere.radius());
     let a = d.dot(d);
     let disc = a * r * r - f.cross(d).length_squared();

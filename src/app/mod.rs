@@ -17,8 +17,9 @@ use crate::tracer::{TraceSettings, Tracer};
 mod summary;
 mod written;
 pub use crate::own::{HeatMap, Own, OwnFlag, Plain, SceneFn};
+use summary::report;
 pub use summary::summary_line;
-use written::{report, with_progress, write_failed, write_outputs};
+use written::{with_progress, write_failed, write_outputs};
 
 /// A scene a chapter can render: its name for `--scene`, and how it is made.
 pub type NamedScene<O> = (&'static str, SceneFn<O>);

@@ -7,7 +7,9 @@ use super::written::Written;
 use crate::bvh::{self, Bvh};
 use crate::cli::Options;
 use crate::query::ACNE;
+use crate::raylog;
 use crate::render::Render;
+use crate::scene::Scene;
 
 /// Rays per second, or 0 when the render was too quick to time.
 fn rays_per_second(render: &Render) -> f64 {
@@ -154,4 +156,43 @@ pub(super) fn summary_json(
         json_list(&w.legend_undrawn),
         json_list(&w.unexplained),
     )
+}
+
+/// Prints what `--explain`, `--json` and the summary line ask for.
+pub(super) fn report(chapter: &str, w: &Written, options: &Options, scene: &Scene, own_json: &str) {
+    let render = &w.render;
+    if options.explain.is_some() {
+        if let Some(p) = render.probes.first() {
+            let text = raylog::explain(p, scene);
+            // Keep stdout pure JSON when --json is given.
+            if options.json {
+                eprint!("{text}")
+            } else {
+                print!("{text}")
+            }
+        }
+    }
+    if options.json {
+        println!(
+            "{}",
+            summary_json(chapter, w, options, scene.tree(), own_json)
+        );
+    }
+    if !options.quiet {
+        eprintln!("{}", summary_line(chapter, render, w.nonfinite_pixels));
+        if let Some(bvh) = scene.tree() {
+            eprintln!("{}", accel_line(bvh, render));
+        }
+        eprintln!("  image:   {}", options.out.display());
+        eprintln!("  diagram: {}", options.diagram.display());
+        for path in &w.heat_maps {
+            eprintln!("  heat map: {}", path.display());
+        }
+        if w.nonfinite_pixels > 0 {
+            eprintln!(
+                "  warning: {} pixels were NaN or infinite (painted magenta)",
+                w.nonfinite_pixels
+            );
+        }
+    }
 }

@@ -1,19 +1,16 @@
-//! What a finished run writes and prints: the image, the diagram and the heat maps, then
-//! the report (`--explain`, `--json`, the summary line), and the progress line meanwhile.
+//! What a finished run writes: the image, the diagram and the heat maps (the report of
+//! what was written is [`super::summary`]'s), and the progress line meanwhile.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-use super::summary::{self, summary_json, summary_line};
 use crate::cli::{Options, beside};
 use crate::diagram;
 use crate::output::{self, PngColor};
 use crate::own::HeatMap;
-use crate::raylog;
 use crate::render::Render;
-use crate::scene::Scene;
 
 /// What a finished run wrote, for the report.
 pub(super) struct Written {
@@ -87,45 +84,6 @@ pub(super) fn write_outputs(
         unexplained,
         heat_maps,
     })
-}
-
-/// Prints what `--explain`, `--json` and the summary line ask for.
-pub(super) fn report(chapter: &str, w: &Written, options: &Options, scene: &Scene, own_json: &str) {
-    let render = &w.render;
-    if options.explain.is_some() {
-        if let Some(p) = render.probes.first() {
-            let text = raylog::explain(p, scene);
-            // Keep stdout pure JSON when --json is given.
-            if options.json {
-                eprint!("{text}")
-            } else {
-                print!("{text}")
-            }
-        }
-    }
-    if options.json {
-        println!(
-            "{}",
-            summary_json(chapter, w, options, scene.tree(), own_json)
-        );
-    }
-    if !options.quiet {
-        eprintln!("{}", summary_line(chapter, render, w.nonfinite_pixels));
-        if let Some(bvh) = scene.tree() {
-            eprintln!("{}", summary::accel_line(bvh, render));
-        }
-        eprintln!("  image:   {}", options.out.display());
-        eprintln!("  diagram: {}", options.diagram.display());
-        for path in &w.heat_maps {
-            eprintln!("  heat map: {}", path.display());
-        }
-        if w.nonfinite_pixels > 0 {
-            eprintln!(
-                "  warning: {} pixels were NaN or infinite (painted magenta)",
-                w.nonfinite_pixels
-            );
-        }
-    }
 }
 
 /// The one line and the exit status for an output that could not be written.

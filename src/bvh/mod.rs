@@ -161,9 +161,9 @@ impl Bvh {
             let max = match *best {
                 Some((b, t)) if i < b => t.next_up(),
                 Some((_, t)) => t,
-                None => range.max,
+                None => range.max(),
             };
-            let r = TRange::new(range.min, max);
+            let r = TRange::between(range.min(), max);
             if let Some(t) = shapes[i as usize].as_ref().hit_t(ray, r, formula) {
                 *best = Some((i, t));
             }
@@ -171,14 +171,14 @@ impl Bvh {
         for &i in &self.unbounded {
             test(i, &mut best, &mut tests);
         }
-        let inv = ray.dir.recip();
-        let limit = |best: &Option<(u32, f32)>| best.map_or(range.max, |(_, t)| t);
+        let inv = ray.dir().recip();
+        let limit = |best: &Option<(u32, f32)>| best.map_or(range.max(), |(_, t)| t);
         let mut stack = [(0u32, 0f32); STACK];
         let mut top = 0;
         let mut node = self.nodes.first().and_then(|root| {
             visited += 1;
             root.bounds
-                .enter::<true>(ray, inv, range.min, range.max)
+                .enter::<true>(ray, inv, range.min(), range.max())
                 .map(|_| 0u32)
         });
         while let Some(n) = node {
@@ -194,7 +194,7 @@ impl Bvh {
                 let max = limit(&best);
                 let enter = |c: u32| {
                     let b = &self.nodes[c as usize].bounds;
-                    b.enter::<true>(ray, inv, range.min, max)
+                    b.enter::<true>(ray, inv, range.min(), max)
                 };
                 match (enter(first), enter(first + 1)) {
                     (Some(a), Some(b)) => {
@@ -261,7 +261,7 @@ impl Bvh {
                 return Some(hit);
             }
         }
-        let inv = ray.dir.recip();
+        let inv = ray.dir().recip();
         let mut stack = [0u32; STACK];
         let mut top = 0;
         if !self.nodes.is_empty() {
@@ -274,7 +274,7 @@ impl Bvh {
             *visited += 1;
             if node
                 .bounds
-                .enter::<true>(ray, inv, range.min, range.max)
+                .enter::<true>(ray, inv, range.min(), range.max())
                 .is_none()
             {
                 continue;
@@ -298,8 +298,11 @@ impl Bvh {
     /// The boxes `ray` enters with `t` in `range` (where its search may go), with their
     /// depth and whether each is a leaf, root first (for the diagram).
     pub fn boxes_entered(&self, ray: &Ray, range: TRange) -> Vec<(Aabb, u32, bool)> {
-        let inv = ray.dir.recip();
-        self.walk(|b| b.enter::<true>(ray, inv, range.min, range.max).is_some())
+        let inv = ray.dir().recip();
+        self.walk(|b| {
+            b.enter::<true>(ray, inv, range.min(), range.max())
+                .is_some()
+        })
     }
 
     /// The boxes of the tree with their depth, root first (for the diagram).

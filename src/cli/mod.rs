@@ -21,6 +21,7 @@ pub use paths::beside;
 use paths::name_suffix;
 
 use crate::own::{Own, Run};
+pub use crate::own::{choice, in_range, number};
 use crate::tracer::TraceSettings;
 
 /// The largest image side accepted: 16384 pixels.
@@ -153,25 +154,6 @@ impl ChapterCli<'_> {
     }
 }
 
-/// `value` read as a `T`, or the one-line reason naming the flag `name` and `what` it
-/// expects.
-pub fn number<T: std::str::FromStr>(name: &str, value: &str, what: &str) -> Result<T, String> {
-    value
-        .trim()
-        .parse::<T>()
-        .map_err(|_| format!("{name} expects {what}, got \"{value}\""))
-}
-
-/// `value` as a whole number from `lo` to `hi`, or the reason.
-pub fn in_range(name: &str, value: &str, lo: u64, hi: u64) -> Result<u64, String> {
-    let what = format!("a whole number from {lo} to {hi}");
-    let n: i128 = number(name, value, &what)?;
-    if n < i128::from(lo) || n > i128::from(hi) {
-        return Err(format!("{name} expects {what}, got {n}"));
-    }
-    Ok(n as u64)
-}
-
 fn png_path(name: &str, value: &str) -> Result<PathBuf, String> {
     let path = PathBuf::from(value);
     let is_png = path
@@ -183,25 +165,6 @@ fn png_path(name: &str, value: &str) -> Result<PathBuf, String> {
         ));
     }
     Ok(path)
-}
-
-/// One of the words `choices` lists, as the value it stands for.
-pub fn choice<T: Copy>(name: &str, value: &str, choices: &[(&str, T)]) -> Result<T, String> {
-    choices
-        .iter()
-        .find(|(word, _)| *word == value)
-        .map(|(_, v)| *v)
-        .ok_or_else(|| {
-            let words: Vec<&str> = choices.iter().map(|(w, _)| *w).collect();
-            format!(
-                "{name} expects {}, got \"{value}\"",
-                match words.split_last() {
-                    Some((last, [])) => last.to_string(),
-                    Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
-                    None => String::new(),
-                }
-            )
-        })
 }
 
 /// The pixel `--explain X,Y` names, checked against the final image size.

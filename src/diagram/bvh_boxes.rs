@@ -70,7 +70,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
     let cut: Vec<_> = (bvh.boxes().into_iter())
         .filter(|(b, ..)| b.min.y <= height && height <= b.max.y)
         .collect();
-    let (min, max) = view(&section, &cut, primary.ray.origin, hit.point);
+    let (min, max) = view(&section, &cut, primary.ray.origin(), hit.point);
     canvas.set_view(min, max, PLOT);
     let deepest = cut.iter().map(|c| c.1).max().unwrap_or(0);
     // Boxes under 4 pixels across would only blur together (and with 10⁵ objects, drawing
@@ -86,7 +86,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
         }
     }
     draw_objects(&mut canvas, scene, &section);
-    let entered = bvh.boxes_entered(&primary.ray, TRange::new(primary.range.min, hit.t));
+    let entered = bvh.boxes_entered(&primary.ray, TRange::between(primary.range.min(), hit.t));
     // What the probe's search cost, counted as the render counts it.
     let before = crate::bvh::thread_counts();
     let _ = bvh.closest(
@@ -103,7 +103,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
         }
     }
     let (eye, at) = (
-        section.project(primary.ray.origin),
+        section.project(primary.ray.origin()),
         section.project(hit.point),
     );
     // The object hit, outlined, and the ray stopped short of it so that its arrowhead does

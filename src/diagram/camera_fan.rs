@@ -35,7 +35,7 @@ pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Figure {
         probe.x
     ));
     // The plane of the column: forward within it, and the camera's up.
-    let forward = Section::forward_within(probe_ray.dir, camera.v());
+    let forward = Section::forward_within(probe_ray.dir(), camera.v());
     let section = Section {
         origin: camera.position(),
         x: forward,
@@ -136,7 +136,7 @@ fn draw_fan_ray(
         return;
     };
     let reach = 1.45 * plane.x;
-    let dir = section.project(node.ray.origin + node.ray.dir);
+    let dir = section.project(node.ray.origin() + node.ray.dir());
     let pen = if probe {
         Pen::solid(palette::VERMILION, 3.0)
     } else {
@@ -275,7 +275,7 @@ fn draw_zoom(canvas: &mut Canvas, camera: &Camera, probe: &PixelLog) {
         .iter()
         .filter(|n| n.kind == RayKind::Primary)
     {
-        if let Some((px, py)) = camera.pixel_of(node.ray.dir) {
+        if let Some((px, py)) = camera.pixel_of(node.ray.dir()) {
             canvas.dot(at(px, py), 4.5, palette::VERMILION);
             if probe.samples <= 16 {
                 canvas.label(

@@ -2,6 +2,7 @@
 //! drawn on it (lines, arrows, polygons, circles, dots, arcs). Text and labels are in
 //! [`super::labels`].
 
+use crate::own::figure::Figure;
 use glam::Vec2;
 use tiny_skia::{
     Color, FillRule, LineCap, LineJoin, Mask, Paint, Path, PathBuilder, Pixmap, Rect, Stroke,
@@ -50,26 +51,6 @@ pub(super) struct LabelRequest {
     pub(super) offsets: Vec<(Vec2, Anchor)>,
     pub(super) color: Color,
     pub(super) view: Area,
-}
-
-/// A finished diagram, and how many of its labels found no clear spot.
-pub struct Figure {
-    pub pixmap: Pixmap,
-    /// Labels that sit on another label, a reserved area (title, legend) or a dot: text on
-    /// text, which no halo makes readable.
-    pub labels_on_marks: usize,
-    /// Labels with a line through them (their white halo keeps the letters readable).
-    pub labels_on_lines: usize,
-    /// Legend entries whose style (line or arrow colour and dash, dot colour) appears
-    /// nowhere in the drawing: a legend that explains what is not there. Fills (which stand
-    /// for objects of any colour) and text-only notes are not checked.
-    pub legend_undrawn: Vec<String>,
-    /// Styles drawn in one of the palette's ray colours (vermilion, blue, purple, sky
-    /// blue, green, orange) that no legend entry shows, when the figure has a legend.
-    pub unexplained: Vec<String>,
-    /// Texts placed (not labels, which are kept inside their view) that run past the
-    /// figure's edge, and are cut: a table longer than the figure, say.
-    pub texts_cut: usize,
 }
 
 fn paint(color: Color) -> Paint<'static> {

@@ -49,7 +49,7 @@ fn lens(canvas: &mut Canvas, d: &Drawing, faithful: bool, log: &RayLog) -> usize
     let primaries: Vec<Vec2> = (log.nodes.iter())
         .filter(|n| n.kind == RayKind::Primary)
         .map(|n| {
-            let o = n.ray.origin - d.camera.position();
+            let o = n.ray.origin() - d.camera.position();
             Vec2::new(o.dot(d.camera.u()), o.dot(d.camera.v()))
         })
         .collect();

@@ -33,7 +33,7 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
     let section = Section {
         origin: d.camera.position(),
         x: d.camera.u(),
-        y: Section::forward_within(primary.dir, d.camera.u()),
+        y: Section::forward_within(primary.dir(), d.camera.u()),
     };
     let nodes: Vec<&RayNode> = (probe.log.nodes.iter())
         .filter(|n| n.sample == 0 && n.kind != RayKind::Shadow)
@@ -62,7 +62,7 @@ pub fn draw(d: &Drawing, title: &str) -> Figure {
     draw_objects(&mut canvas, d, &section);
     let reach = (hi - lo).length() * 2.0;
     for n in &drawn {
-        let o = section.project(n.ray.origin);
+        let o = section.project(n.ray.origin());
         let end = match &n.hit {
             Some(h) => section.project(h.point),
             None => section.project(n.ray.at(reach)),
@@ -119,9 +119,9 @@ fn undeviated(
     ) else {
         return;
     };
-    let from = section.project(out.ray.origin);
+    let from = section.project(out.ray.origin());
     let (view_lo, view_hi) = canvas.view_bounds();
-    let to = section.project(out.ray.origin + white.ray.dir * (view_hi - view_lo).length());
+    let to = section.project(out.ray.origin() + white.ray.dir() * (view_hi - view_lo).length());
     canvas.line(from, to, UNDEVIATED);
     // Named a quarter of the view along the line, or nearer where the line leaves the view
     // sooner (a label whose point is outside the view would be drawn off the figure).
@@ -173,7 +173,7 @@ pub fn deviations(nodes: &[RayNode]) -> Vec<(f32, Option<f32>)> {
             .iter()
             .find(|c| c.parent == Some(i) && c.kind == RayKind::Refraction);
         let angle = out.map(|c| {
-            let (a, b) = (parent.ray.dir, c.ray.dir);
+            let (a, b) = (parent.ray.dir(), c.ray.dir());
             // atan2(|a × b|, a·b): accurate at small angles, unlike acos(a·b).
             a.cross(b).length().atan2(a.dot(b)).to_degrees()
         });

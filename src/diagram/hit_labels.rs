@@ -49,8 +49,8 @@ pub(super) fn draw_hits(
     let mut noted = Noted::default();
     let (view_min, view_max) = canvas.view_bounds();
     for &(i, node) in rays {
-        let o = section.project(node.ray.origin);
-        let dir = (section.project(node.ray.origin + node.ray.dir) - o).normalize_or_zero();
+        let o = section.project(node.ray.origin());
+        let dir = (section.project(node.ray.origin() + node.ray.dir()) - o).normalize_or_zero();
         let t_exit = exit_distance(o, dir, view_min, view_max);
         let shown = labels == Labels::HitDistances || i == 0;
         // Where the ray leaves the view, pulled back inside it.
@@ -142,9 +142,9 @@ fn weight_label(scene: &Scene, node: &RayNode, h: &Hit, noted: &mut Noted) -> Op
     if m.transmission != Vec3::ZERO {
         noted.angles = true;
         let (n, eta) = refraction::interface(h.normal, h.front_face, m.ior, m.outside_ior);
-        let cos_i = (-n.dot(node.ray.dir)).clamp(0.0, 1.0);
+        let cos_i = (-n.dot(node.ray.dir())).clamp(0.0, 1.0);
         let theta = cos_i.acos().to_degrees();
-        return Some(if refraction::refract(node.ray.dir, n, eta).is_none() {
+        return Some(if refraction::refract(node.ray.dir(), n, eta).is_none() {
             let critical = (1.0 / eta).asin().to_degrees();
             format!("θ {theta:.1}° > θc {critical:.1}°: TIR")
         } else {
@@ -168,10 +168,10 @@ fn paper_label(scene: &Scene, node: &RayNode, h: &Hit, noted: &mut Noted) -> Opt
     noted.paper = true;
     if m.transmission != Vec3::ZERO {
         let (n, eta) = refraction::interface(h.normal, h.front_face, m.ior, m.outside_ior);
-        let cos_i = (-n.dot(node.ray.dir)).clamp(0.0, 1.0);
+        let cos_i = (-n.dot(node.ray.dir())).clamp(0.0, 1.0);
         let theta = cos_i.acos().to_degrees();
         let k_t = m.transmission.max_element();
-        return Some(if refraction::refract(node.ray.dir, n, eta).is_none() {
+        return Some(if refraction::refract(node.ray.dir(), n, eta).is_none() {
             format!("θ {theta:.1}°: no P, T = 0; k_s {}", m.specular)
         } else {
             format!("θ {theta:.1}°: k_s {}, k_t {k_t}", m.specular)

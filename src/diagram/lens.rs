@@ -196,7 +196,7 @@ fn rays_drawn(
 ) {
     let end = |(ray, hit): &(Ray, Option<Vec3>)| section.project(hit.unwrap_or(ray.at(reach)));
     for r in rays {
-        canvas.line(section.project(r.0.origin), end(r), BUNDLE_PEN);
+        canvas.line(section.project(r.0.origin()), end(r), BUNDLE_PEN);
     }
     for r in rays.iter().filter(|r| r.1.is_some()) {
         canvas.dot(end(r), 2.5, HIT);
@@ -210,7 +210,7 @@ fn rays_drawn(
         {
             let stop = n.hit.map_or(n.ray.at(reach), |h| h.point);
             canvas.line(
-                section.project(n.ray.origin),
+                section.project(n.ray.origin()),
                 section.project(stop),
                 TRACED_PEN,
             );

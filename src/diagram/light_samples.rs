@@ -55,7 +55,7 @@ pub fn draw(canvas: &mut Canvas, d: &Drawing, top: f32) -> Vec<(Swatch, String)>
     // Where the hit's shadow rays start, and from which t (the offset policy's).
     let shadow =
         (probe.log.nodes.iter()).find(|n| n.kind == RayKind::Shadow && n.parent == Some(0));
-    let (origin, t_min) = shadow.map_or((hit.point, 1e-4), |s| (s.ray.origin, s.range.min));
+    let (origin, t_min) = shadow.map_or((hit.point, 1e-4), |s| (s.ray.origin(), s.range.min()));
     let areas = (d.scene.lights.iter().enumerate()).filter(|(_, l)| l.has_area());
     for (panel, (index, light)) in areas.take(PANELS).enumerate() {
         let left = 40.0 + (SIDE + GAP) * panel as f32;
@@ -221,13 +221,10 @@ fn draw_panel(
                 hi.y - (j as f32 + 0.5) / h as f32 * (hi.y - lo.y),
             );
             let dir = view.direction(p);
-            let ray = Ray { origin, dir };
+            let ray = Ray::from_unit(origin, dir);
             // As far as the plane through the light's centre across the view.
             let reach = view.distance / dir.dot(view.e[0]);
-            let range = TRange {
-                min: t_min,
-                max: reach,
-            };
+            let range = TRange::between(t_min, reach);
             let pixel = match d.scene.closest_hit(&ray, range) {
                 Some(hit) => color(d.scene.objects()[hit.object].material.color),
                 None if on_light(light, &ray, p) => light_rgb,
@@ -247,7 +244,7 @@ fn on_light(light: &Light, ray: &Ray, p: Vec2) -> bool {
         Light::Sphere(s) => p.length() <= s.radius,
         Light::Rect(r) => {
             let n = r.u.cross(r.v);
-            let t = (r.corner - ray.origin).dot(n) / ray.dir.dot(n);
+            let t = (r.corner - ray.origin()).dot(n) / ray.dir().dot(n);
             if !(t > 0.0) {
                 return false;
             }

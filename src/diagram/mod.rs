@@ -51,48 +51,10 @@ use crate::output::{PngColor, write_png_atomic};
 use crate::ray::Ray;
 use crate::raylog::{PixelLog, RayNode};
 use crate::scene::Scene;
-use crate::tracer::TraceSettings;
 
-pub use canvas::{Canvas, Figure};
+pub use crate::own::figure::{Diagram, Drawing, Figure, Pixel};
+pub use canvas::Canvas;
 pub use kit::*;
-
-/// A pixel `(x, y)` of the image.
-pub type Pixel = (u32, u32);
-
-/// A ray diagram a chapter can draw: which pixels' rays it needs, and how it draws them.
-/// Each chapter names one of the constants below (its `diagram`), so a new diagram costs a
-/// function and a constant, not a `match` arm per chapter.
-#[derive(Clone, Copy)]
-pub struct Diagram {
-    /// The pixels whose rays are logged besides the probe (which is always logged, first).
-    pub pixels: fn(&Scene, &Camera, Pixel) -> Vec<Pixel>,
-    /// Draws the diagram from the logs.
-    pub draw: fn(&Drawing) -> Figure,
-}
-
-/// What a diagram is drawn from: the chapter that draws it, its scene and camera, and the
-/// logs of the pixels it asked for (the probe first).
-pub struct Drawing<'a> {
-    /// The chapter binary's name, e.g. `ch05_reflection`.
-    pub chapter: &'a str,
-    pub scene: &'a Scene,
-    pub camera: &'a Camera,
-    /// The settings the rays were traced with.
-    pub settings: &'a TraceSettings,
-    pub probes: &'a [PixelLog],
-}
-
-impl Drawing<'_> {
-    /// The chapter as a title starts: `ch05 reflection`.
-    pub fn heading(&self) -> String {
-        self.chapter.replacen('_', " ", 1)
-    }
-
-    /// The probe pixel, `(0, 0)` when nothing was logged.
-    pub fn probe(&self) -> (u32, u32) {
-        self.probes.first().map_or((0, 0), |p| (p.x, p.y))
-    }
-}
 
 /// No pixel but the probe.
 fn probe_only(_: &Scene, _: &Camera, _: (u32, u32)) -> Vec<(u32, u32)> {

@@ -129,7 +129,7 @@ fn traced_points(d: &Drawing) -> Vec<DVec2> {
                 let focus = d.camera.on_plane_of_focus(&n.ray, lens.focus_distance);
                 (focus - d.camera.position()).normalize()
             } else {
-                n.ray.dir
+                n.ray.dir()
             };
             let (px, py) = d.camera.pixel_of(dir)?;
             Some(DVec2::new(f64::from(px - x), f64::from(py - y)))

@@ -43,7 +43,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Figure {
     // Bounds: the hit, the lights it cast rays to, the blockers.
     let (mut min, mut max) = (Vec2::splat(-0.5), Vec2::splat(0.5));
     for s in &shadow {
-        let end = section.project(s.ray.at(s.range.max));
+        let end = section.project(s.ray.at(s.range.max()));
         min = min.min(end);
         max = max.max(end);
     }
@@ -61,7 +61,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Figure {
     let notes: Vec<_> = probe.log.lights_at(0).collect();
     let offset = shadow
         .first()
-        .map_or(0.0, |s| (s.ray.origin - hit.point).length());
+        .map_or(0.0, |s| (s.ray.origin() - hit.point).length());
     draw_summary(&mut canvas, scene, &hit, &notes, offset);
     canvas.into_figure()
 }
@@ -71,10 +71,10 @@ fn section_plane(hit: &Hit, shadow: &[&RayNode]) -> Section {
     let n = hit.facing_normal();
     let x = shadow
         .first()
-        .map_or_else(|| n.any_orthonormal_vector(), |s| s.ray.dir);
+        .map_or_else(|| n.any_orthonormal_vector(), |s| s.ray.dir());
     let second = shadow
         .get(1)
-        .map(|s| s.ray.dir)
+        .map(|s| s.ray.dir())
         .filter(|d| (*d - d.dot(x) * x).length() > 1e-3);
     let toward = second.unwrap_or(n);
     let y = toward - toward.dot(x) * x;
@@ -158,8 +158,8 @@ fn draw_hit_point(canvas: &mut Canvas, section: &Section, hit: &Hit, probe: &Pix
 /// One shadow ray: clear to its light, or blocked (a cross at the blocker, named with its
 /// `t`, and dashed beyond it); the light at its end, with `t_max`.
 fn draw_shadow_ray(canvas: &mut Canvas, scene: &Scene, section: &Section, s: &RayNode) {
-    let o = section.project(s.ray.origin);
-    let target = s.ray.at(s.range.max);
+    let o = section.project(s.ray.origin());
+    let target = s.ray.at(s.range.max());
     let end = section.project(target);
     let light = scene
         .lights
@@ -191,7 +191,7 @@ fn draw_shadow_ray(canvas: &mut Canvas, scene: &Scene, section: &Section, s: &Ra
     canvas.dot(end, 11.0, light.map_or(palette::ORANGE, light_color));
     let name = light.map_or("light".to_string(), |i| format!("light {i}"));
     canvas.label(
-        &format!("{name}: t_max = {:.3}", s.range.max),
+        &format!("{name}: t_max = {:.3}", s.range.max()),
         end,
         &[
             (Vec2::new(0.0, -26.0), Anchor::Center),

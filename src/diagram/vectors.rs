@@ -62,7 +62,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Figure {
     };
     let notes: Vec<_> = probe.log.lights_at(0).collect();
     let n = hit.facing_normal();
-    let v = -primary.ray.dir;
+    let v = -primary.ray.dir();
     let along = v - v.dot(n) * n;
     let x = if along.length() > 1e-4 {
         along.normalize()

@@ -319,7 +319,7 @@ impl Dispersion {
 /// a hash of the ray's bits, so that neighbouring pixels place their wavelengths differently
 /// (noise instead of bands of colour) and every run places them alike, whatever the threads.
 pub fn jitter(ray: &crate::ray::Ray, sample: u32) -> f32 {
-    let bits = [ray.origin, ray.dir]
+    let bits = [ray.origin(), ray.dir()]
         .iter()
         .flat_map(|v| v.to_array())
         .fold(u64::from(sample), |h, x| {

@@ -96,8 +96,8 @@ impl Aabb {
         t_min: f32,
         t_max: f32,
     ) -> Option<f32> {
-        let t0 = (self.min - ray.origin) * inv_dir;
-        let t1 = (self.max - ray.origin) * inv_dir;
+        let t0 = (self.min - ray.origin()) * inv_dir;
+        let t1 = (self.max - ray.origin()) * inv_dir;
         // The near face by the sign of 1/d (so a NaN distance stays with its own face).
         let negative = inv_dir.cmplt(Vec3::ZERO);
         let near = Vec3::select(negative, t1, t0);

@@ -123,7 +123,7 @@ impl Shape {
     /// its error bound (see [`Sphere::surface_at`], [`Plane::surface_at`]).
     pub fn surface_at(&self, ray: &Ray, t: f32) -> SurfacePoint {
         match self {
-            Shape::Sphere(s) => s.surface_at(ray.at(t), ray.dir),
+            Shape::Sphere(s) => s.surface_at(ray.at(t), ray.dir()),
             Shape::Plane(p) => p.surface_at(ray.at(t)),
             Shape::Triangle(tri) => tri.surface_at(ray, t),
         }

@@ -77,12 +77,12 @@ impl Plane {
     /// The `t` of the hit strictly inside `range`, or `None` (parallel rays never hit).
     pub fn hit_t(&self, ray: &Ray, range: TRange) -> Option<f32> {
         // How fast the ray approaches the plane; zero when it runs parallel.
-        let denom = self.normal.dot(ray.dir);
+        let denom = self.normal.dot(ray.dir());
         if denom == 0.0 {
             return None;
         }
         // t = n·(p₀ − o) / (n·d).
-        let t = self.normal.dot(self.point - ray.origin) / denom;
+        let t = self.normal.dot(self.point - ray.origin()) / denom;
         range.surrounds(t).then_some(t)
     }
     // ANCHOR_END: plane_intersect

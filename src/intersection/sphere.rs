@@ -152,12 +152,12 @@ impl Sphere {
     /// is accurate for it, every other ray the closest-approach form.
     #[inline]
     pub fn roots_stable(&self, ray: &Ray) -> Option<(f32, f32)> {
-        let f = ray.origin - self.center;
-        let b = f.dot(ray.dir);
+        let f = ray.origin() - self.center;
+        let b = f.dot(ray.dir());
         let r2 = self.radius * self.radius;
         // A clear miss, the line farther from the centre than rounding can explain (the
         // f32 discriminant is good to a few ε·r² here): most tests end at this line.
-        let discriminant = r2 - (f - b * ray.dir).length_squared();
+        let discriminant = r2 - (f - b * ray.dir()).length_squared();
         if !(discriminant > -16.0 * f32::EPSILON * r2) {
             return None;
         }
@@ -181,11 +181,11 @@ impl Sphere {
     #[inline]
     pub fn roots_closest_approach(&self, ray: &Ray) -> Option<(f32, f32)> {
         // Vector from the centre to the ray origin.
-        let f = ray.origin - self.center;
+        let f = ray.origin() - self.center;
         // Half the textbook b (a = d·d = 1 for unit d).
-        let b = f.dot(ray.dir);
+        let b = f.dot(ray.dir());
         // Discriminant from the closest approach: Δ = r² − |f − (f·d)d|².
-        let closest = f - b * ray.dir;
+        let closest = f - b * ray.dir();
         let r2 = self.radius * self.radius;
         let discriminant = r2 - closest.length_squared();
         if !(discriminant >= 0.0) {
@@ -219,8 +219,8 @@ impl Sphere {
     // Kept out of line, so that the common tests above stay small enough to inline.
     #[inline(never)]
     pub fn roots_from_surface(&self, ray: &Ray) -> Option<(f32, f32)> {
-        let f = ray.origin.as_dvec3() - self.center.as_dvec3();
-        let d = ray.dir.as_dvec3();
+        let f = ray.origin().as_dvec3() - self.center.as_dvec3();
+        let d = ray.dir().as_dvec3();
         // a = d·d: 1 to within an ulp or two, but kept, since f64 can tell.
         let (a, b) = (d.dot(d), f.dot(d));
         let c = f.length_squared() - f64::from(self.radius).powi(2);
@@ -240,9 +240,9 @@ impl Sphere {
     // ANCHOR: roots_textbook
     /// Both roots `t0 ≤ t1`, textbook form; kept for comparison, not used by default.
     pub fn roots_textbook(&self, ray: &Ray) -> Option<(f32, f32)> {
-        let f = ray.origin - self.center;
-        let a = ray.dir.dot(ray.dir);
-        let b = 2.0 * f.dot(ray.dir);
+        let f = ray.origin() - self.center;
+        let a = ray.dir().dot(ray.dir());
+        let b = 2.0 * f.dot(ray.dir());
         let c = f.dot(f) - self.radius * self.radius;
         let discriminant = b * b - 4.0 * a * c;
         if !(discriminant >= 0.0) {

@@ -125,7 +125,7 @@ impl Triangle {
     pub fn hit(&self, ray: &Ray, range: TRange) -> Option<TriangleHit> {
         // 1. The triangle relative to the ray's origin, axes renamed so that z is the ray's
         //    largest component (so that the shear below divides by the largest number).
-        let d = ray.dir;
+        let d = ray.dir();
         //    (x, y, z) ← (v[kz + 1], v[kz + 2], v[kz]), indices mod 3, as swizzles.
         let kz = d.abs().max_position();
         let permute = |v: Vec3| match kz {
@@ -134,7 +134,7 @@ impl Triangle {
             _ => v,
         };
         let d = permute(d);
-        let [a, b, c] = self.p.map(|p| permute(p - ray.origin));
+        let [a, b, c] = self.p.map(|p| permute(p - ray.origin()));
         // 2. Shear so that the ray runs along z: a corner's (x, y) moves by −(d_x, d_y)/d_z
         //    per unit of its z.
         let (sx, sy, sz) = (-d.x / d.z, -d.y / d.z, 1.0 / d.z);
@@ -168,7 +168,7 @@ impl Triangle {
     /// The point where `ray` meets the triangle at `t`, from the barycentrics, with its error
     /// bound γ₇·Σ|bᵢpᵢ| (pbrt-v4 §6.8.5; `docs/numerics.md`).
     pub fn surface_at(&self, ray: &Ray, t: f32) -> SurfacePoint {
-        let Some(h) = self.hit(ray, TRange::new(f32::MIN, f32::INFINITY)) else {
+        let Some(h) = self.hit(ray, TRange::ALL) else {
             // Not reached for a t the test itself gave; a loose bound just in case.
             let point = ray.at(t);
             return SurfacePoint {
@@ -246,19 +246,19 @@ fn edge_f64(p: Vec3, q: Vec3) -> f32 {
 pub fn moller_trumbore(tri: &Triangle, ray: &Ray, range: TRange) -> Option<f32> {
     let [p0, p1, p2] = tri.p;
     let (e1, e2) = (p1 - p0, p2 - p0);
-    let pv = ray.dir.cross(e2);
+    let pv = ray.dir().cross(e2);
     let det = e1.dot(pv);
     if det == 0.0 {
         return None;
     }
     let inv = 1.0 / det;
-    let s = ray.origin - p0;
+    let s = ray.origin() - p0;
     let u = s.dot(pv) * inv;
     if !(0.0..=1.0).contains(&u) {
         return None;
     }
     let qv = s.cross(e1);
-    let v = ray.dir.dot(qv) * inv;
+    let v = ray.dir().dot(qv) * inv;
     if !(v >= 0.0 && u + v <= 1.0) {
         return None;
     }

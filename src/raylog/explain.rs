@@ -53,10 +53,10 @@ pub fn explain(pixel: &PixelLog, scene: &Scene) -> String {
             "{indent}{} {} ray from {} dir {}, t in ({}, {}){weight}",
             keys[index],
             node.kind.name(),
-            vec3(node.ray.origin),
-            vec3(node.ray.dir),
-            num(node.range.min),
-            num(node.range.max),
+            vec3(node.ray.origin()),
+            vec3(node.ray.dir()),
+            num(node.range.min()),
+            num(node.range.max()),
         );
         match &node.hit {
             Some(h) => {

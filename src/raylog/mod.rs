@@ -362,7 +362,7 @@ impl TraceLog {
         let Some(log) = self.rays.as_mut() else {
             return;
         };
-        let view = ray.map_or(Vec3::ZERO, |r| -log.nodes[r].ray.dir);
+        let view = ray.map_or(Vec3::ZERO, |r| -log.nodes[r].ray.dir());
         let normal = hit.facing_normal();
         let (target, share) = point;
         let to_light = (target - hit.point).normalize();

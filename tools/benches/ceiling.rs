@@ -139,11 +139,13 @@ fn ulps_origin(hit: &Hit, dir: Vec3) -> Vec3 {
 fn ray_to(origin: Vec3, target: Vec3, t_min: f32) -> (Ray, TRange) {
     let to_target = target - origin;
     let distance = to_target.length();
-    let ray = Ray {
-        origin,
-        dir: to_target / distance,
-    };
-    (ray, TRange::new(t_min, distance * SHADOW_T_MAX_FRACTION))
+    let ray = Ray::from_unit(origin, to_target / distance);
+    (
+        ray,
+        TRange::FORWARD
+            .after(t_min)
+            .until(distance * SHADOW_T_MAX_FRACTION),
+    )
 }
 
 /// The step that is the crate itself, which the others are compared with.
@@ -175,13 +177,13 @@ struct Lean<'a, const STEP: u8> {
 
 /// The smaller root of the sphere in `range`, or infinity. The stable form, in `f32`.
 fn lean_sphere(s: &LeanSphere, ray: &Ray, range: TRange) -> f32 {
-    let f = ray.origin - s.shape.center();
-    let b = f.dot(ray.dir);
+    let f = ray.origin() - s.shape.center();
+    let b = f.dot(ray.dir());
     let c = f.length_squared() - s.r2;
-    if c > 0.0 && b > 0.0 && range.min >= 0.0 {
+    if c > 0.0 && b > 0.0 && range.min() >= 0.0 {
         return f32::INFINITY; // outside the sphere and moving away: both roots are negative
     }
-    let discriminant = s.r2 - (f - b * ray.dir).length_squared();
+    let discriminant = s.r2 - (f - b * ray.dir()).length_squared();
     if !(discriminant >= 0.0) {
         return f32::INFINITY;
     }
@@ -198,7 +200,7 @@ fn lean_sphere(s: &LeanSphere, ray: &Ray, range: TRange) -> f32 {
 }
 
 fn lean_plane(p: &LeanPlane, ray: &Ray, range: TRange) -> f32 {
-    let t = (p.d - p.shape.normal().dot(ray.origin)) / p.shape.normal().dot(ray.dir);
+    let t = (p.d - p.shape.normal().dot(ray.origin())) / p.shape.normal().dot(ray.dir());
     if range.surrounds(t) { t } else { f32::INFINITY }
 }
 
@@ -250,14 +252,14 @@ impl<const STEP: u8> Lean<'_, STEP> {
         let (mut range, mut best) = (range, None);
         for p in &self.planes {
             let t = self.plane_t(p, ray, range);
-            if t < range.max {
-                (range.max, best) = (t, Some((p.object, t)));
+            if t < range.max() {
+                (range, best) = (range.until(t), Some((p.object, t)));
             }
         }
         for s in &self.spheres {
             let t = self.sphere_t(s, ray, range);
-            if t < range.max {
-                (range.max, best) = (t, Some((s.object, t)));
+            if t < range.max() {
+                (range, best) = (range.until(t), Some((s.object, t)));
             }
         }
         let (object, t) = best?;
@@ -285,7 +287,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
         } else {
             // A fixed t_min: the ray starts at the hit point, so it runs along l itself.
             let (ray, range) = ray_to(hit.point, light, FIXED_T_MIN);
-            (ray.dir, (ray, range))
+            (ray.dir(), (ray, range))
         }
     }
 
@@ -294,19 +296,10 @@ impl<const STEP: u8> Lean<'_, STEP> {
         if origins(STEP) == Origins::ErrorBound {
             spawn_ray(hit, dir, OffsetPolicy::ErrorBound)
         } else if origins(STEP) == Origins::Ulps {
-            (
-                Ray {
-                    origin: ulps_origin(hit, dir),
-                    dir,
-                },
-                TRange::FORWARD,
-            )
+            (Ray::from_unit(ulps_origin(hit, dir), dir), TRange::FORWARD)
         } else {
-            let ray = Ray {
-                origin: hit.point,
-                dir,
-            };
-            (ray, TRange::new(FIXED_T_MIN, f32::INFINITY))
+            let ray = Ray::from_unit(hit.point, dir);
+            (ray, TRange::FORWARD.after(FIXED_T_MIN))
         }
     }
 
@@ -327,7 +320,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
             normal,
             geometric: normal,
             error: Vec3::ZERO,
-            front_face: ray.dir.dot(normal) < 0.0,
+            front_face: ray.dir().dot(normal) < 0.0,
             object,
         }
     }
@@ -338,7 +331,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
         *rays += 1;
         let scene = self.scene;
         let Some(hit) = self.closest(ray, range) else {
-            return scene.sky.color(ray.dir);
+            return scene.sky.color(ray.dir());
         };
         let m = &scene.objects()[hit.object].material;
         let n = hit.facing_normal();
@@ -351,7 +344,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
             }
             *rays += 1;
             if !self.blocked(&shadow, shadow_range) {
-                color += lit(m, albedo, (n, l, -ray.dir), light.color());
+                color += lit(m, albedo, (n, l, -ray.dir()), light.color());
             }
         }
         for (k, dir) in children(m, ray, &hit, &self.settings) {
@@ -381,9 +374,9 @@ fn children(
     hit: &Hit,
     settings: &TraceSettings,
 ) -> [(Vec3, Option<Vec3>); 2] {
-    let split = m.split(hit, ray.dir, settings.fresnel, None);
+    let split = m.split(hit, ray.dir(), settings.fresnel, None);
     [
-        (split.k_r, Some(reflect(-ray.dir, hit.facing_normal()))),
+        (split.k_r, Some(reflect(-ray.dir(), hit.facing_normal()))),
         (split.k_t, split.refracted),
     ]
 }
@@ -414,10 +407,7 @@ impl Rays4 {
     /// Four empty lanes; [`Rays4::set`] fills them.
     fn empty() -> Rays4 {
         Rays4 {
-            rays: [Ray {
-                origin: Vec3::ZERO,
-                dir: Vec3::Z,
-            }; 4],
+            rays: [Ray::from_unit(Vec3::ZERO, Vec3::Z); 4],
             ox: Vec4::ZERO,
             oy: Vec4::ZERO,
             oz: Vec4::ZERO,
@@ -433,14 +423,14 @@ impl Rays4 {
     fn set(&mut self, i: usize, (ray, range): (Ray, TRange)) {
         (self.rays[i], self.active[i]) = (ray, true);
         let lanes = [
-            (&mut self.ox, ray.origin.x),
-            (&mut self.oy, ray.origin.y),
-            (&mut self.oz, ray.origin.z),
-            (&mut self.dx, ray.dir.x),
-            (&mut self.dy, ray.dir.y),
-            (&mut self.dz, ray.dir.z),
-            (&mut self.t_min, range.min),
-            (&mut self.t_max, range.max),
+            (&mut self.ox, ray.origin().x),
+            (&mut self.oy, ray.origin().y),
+            (&mut self.oz, ray.origin().z),
+            (&mut self.dx, ray.dir().x),
+            (&mut self.dy, ray.dir().y),
+            (&mut self.dz, ray.dir().z),
+            (&mut self.t_min, range.min()),
+            (&mut self.t_max, range.max()),
         ];
         for (v, x) in lanes {
             v.as_mut()[i] = x;
@@ -520,7 +510,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
         *rays += r.active.iter().filter(|&&a| a).count() as u64;
         let closest = self.closest4(r);
         let mut hits = [None; 4];
-        let sky = |i: usize| scene.sky.color(r.rays[i].dir);
+        let sky = |i: usize| scene.sky.color(r.rays[i].dir());
         let (mut color, mut albedo) = ([sky(0), sky(1), sky(2), sky(3)], [Vec3::ZERO; 4]);
         for i in 0..4 {
             let Some((object, t)) = closest[i] else {
@@ -546,7 +536,7 @@ impl<const STEP: u8> Lean<'_, STEP> {
             for i in 0..4 {
                 if let (Some(hit), true, false) = (&hits[i], shadow.active[i], blocked.test(i)) {
                     let m = &scene.objects()[hit.object].material;
-                    let (n, view) = (hit.facing_normal(), -r.rays[i].dir);
+                    let (n, view) = (hit.facing_normal(), -r.rays[i].dir());
                     color[i] += lit(m, albedo[i], (n, to_light[i], view), light.color());
                 }
             }

@@ -61,7 +61,7 @@ pub fn draw(d: &Drawing, labels: Labels, shadow_rays: bool, title: &str) -> Figu
         return canvas.into_figure();
     };
     canvas.title(title);
-    let section = section_plane(d.scene.diagram_cut, d.camera, probe_ray.dir);
+    let section = section_plane(d.scene.diagram_cut, d.camera, probe_ray.dir());
     let rays = drawn_rays(d.probes, labels);
     let cuts = sphere_cuts(d.scene, &section);
     frame_view(&mut canvas, d, &section, &cuts, &rays, labels);
@@ -101,8 +101,8 @@ fn draw_shadow_rays(
         .filter(|n| n.sample == 0 && n.kind == RayKind::Shadow)
         .filter(|n| n.parent.is_some_and(drawn));
     for node in shadow {
-        let o = section.project(node.ray.origin);
-        let light = section.project(node.ray.at(node.range.max));
+        let o = section.project(node.ray.origin());
+        let light = section.project(node.ray.at(node.range.max()));
         match &node.hit {
             None => {
                 canvas.line(o, light, SHADOW_CLEAR);
@@ -338,8 +338,8 @@ fn draw_plane(canvas: &mut Canvas, name: &str, foot: Vec2, dir: Vec2, color: Col
 fn draw_rays(canvas: &mut Canvas, section: &Section, rays: &[Drawn]) {
     let reach = reach(canvas);
     for &(i, node) in rays {
-        let o = section.project(node.ray.origin);
-        let dir = section.project(node.ray.origin + node.ray.dir) - o;
+        let o = section.project(node.ray.origin());
+        let dir = section.project(node.ray.origin() + node.ray.dir()) - o;
         let pen = pen_for(node.kind, i == 0, node.hit.is_none());
         match &node.hit {
             Some(h) => canvas.line(o, section.project(h.point), pen),

@@ -38,11 +38,11 @@ fn through_obvhs(
 ) -> Vec<Option<(usize, u32)>> {
     rays.iter()
         .map(|r| {
-            let ray = ObvhsRay::new_inf(r.origin.into(), r.dir.into());
+            let ray = ObvhsRay::new_inf(r.origin().into(), r.dir().into());
             let mut hit = RayHit::none();
             let mut test = |ray: &ObvhsRay, id: usize| {
                 let tri = &tris[indices[id] as usize];
-                let range = TRange::new(ray.tmin, ray.tmax);
+                let range = TRange::FORWARD.after(ray.tmin).until(ray.tmax);
                 tri.hit(r, range).map_or(f32::INFINITY, |h| h.t)
             };
             traverse(ray, &mut hit, &mut test).then(|| {

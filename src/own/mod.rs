@@ -12,12 +12,15 @@
 
 use glam::Vec3;
 
-use crate::diagram::{Diagram, Drawing, Figure};
+pub mod adaptive;
+pub mod figure;
+
 use crate::ray::Ray;
 use crate::render::PixelRule;
 use crate::scene::Scene;
 pub use crate::tally::HeatMap;
 use crate::tracer::{TraceSettings, Tracer};
+pub use figure::{Diagram, Drawing, Figure};
 
 /// What a chapter brings of its own. `Clone` and `Sync`: the chapter's value is copied
 /// once for the run, read its options into, and shared by the rendering threads.
@@ -126,4 +129,42 @@ impl Own for Plain {
     fn trace(&self, tracer: &mut Tracer, ray: &Ray) -> Vec3 {
         (self.0)(tracer, ray)
     }
+}
+
+/// `value` read as a `T`, or the one-line reason naming the flag `name` and `what` it
+/// expects.
+pub fn number<T: std::str::FromStr>(name: &str, value: &str, what: &str) -> Result<T, String> {
+    value
+        .trim()
+        .parse::<T>()
+        .map_err(|_| format!("{name} expects {what}, got \"{value}\""))
+}
+
+/// `value` as a whole number from `lo` to `hi`, or the reason.
+pub fn in_range(name: &str, value: &str, lo: u64, hi: u64) -> Result<u64, String> {
+    let what = format!("a whole number from {lo} to {hi}");
+    let n: i128 = number(name, value, &what)?;
+    if n < i128::from(lo) || n > i128::from(hi) {
+        return Err(format!("{name} expects {what}, got {n}"));
+    }
+    Ok(n as u64)
+}
+
+/// One of the words `choices` lists, as the value it stands for.
+pub fn choice<T: Copy>(name: &str, value: &str, choices: &[(&str, T)]) -> Result<T, String> {
+    choices
+        .iter()
+        .find(|(word, _)| *word == value)
+        .map(|(_, v)| *v)
+        .ok_or_else(|| {
+            let words: Vec<&str> = choices.iter().map(|(w, _)| *w).collect();
+            format!(
+                "{name} expects {}, got \"{value}\"",
+                match words.split_last() {
+                    Some((last, [])) => last.to_string(),
+                    Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+                    None => String::new(),
+                }
+            )
+        })
 }
