@@ -676,7 +676,7 @@ fn the_diagram_drawn_from_the_probe_rows_alone_is_the_binarys() {
             binary.to_rgb8().into_raw() == whitted::diagram::rgb_bytes(&figure.pixmap),
             "{name}: the diagram drawn from the probe rows alone differs from the full run's: \
              probe_rows_only traced other rows than the probes', or a row's rays depend on \
-             another row's (src/render.rs must keep rows independent)"
+             another row's (src/render/ must keep rows independent)"
         );
     }
 }

@@ -72,19 +72,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
         .collect();
     let (min, max) = view(&section, &cut, primary.ray.origin(), hit.point);
     canvas.set_view(min, max, PLOT);
-    let deepest = cut.iter().map(|c| c.1).max().unwrap_or(0);
-    // Boxes under 4 pixels across would only blur together (and with 10⁵ objects, drawing
-    // them all took a second): they are counted but not drawn.
-    let scale = canvas.scale();
-    let big = |b: &Aabb| (b.max.x - b.min.x).min(b.max.z - b.min.z) * scale >= 4.0;
-    let mut hidden = 0;
-    for (b, depth, _) in cut.iter().rev() {
-        if big(b) {
-            outline(&mut canvas, rect(&section, b), depth_pen(*depth, deepest));
-        } else {
-            hidden += 1;
-        }
-    }
+    let hidden = draw_cut(&mut canvas, &section, &cut);
     draw_objects(&mut canvas, scene, &section);
     let entered = bvh.boxes_entered(&primary.ray, TRange::between(primary.range.min(), hit.t));
     // What the probe's search cost, counted as the render counts it.
@@ -127,6 +115,24 @@ pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
         cost,
     );
     canvas.into_figure()
+}
+
+/// Outlines the boxes the section cuts, deepest last, each in its depth's pen; returns how
+/// many were too small to draw. Boxes under 4 pixels across would only blur together (and
+/// with 10⁵ objects, drawing them all took a second): they are counted but not drawn.
+fn draw_cut(canvas: &mut Canvas, section: &Section, cut: &[(Aabb, u32, bool)]) -> usize {
+    let deepest = cut.iter().map(|c| c.1).max().unwrap_or(0);
+    let scale = canvas.scale();
+    let big = |b: &Aabb| (b.max.x - b.min.x).min(b.max.z - b.min.z) * scale >= 4.0;
+    let mut hidden = 0;
+    for (b, depth, _) in cut.iter().rev() {
+        if big(b) {
+            outline(canvas, rect(section, b), depth_pen(*depth, deepest));
+        } else {
+            hidden += 1;
+        }
+    }
+    hidden
 }
 
 /// The view: every box drawn, the eye and the hit, with a margin.
