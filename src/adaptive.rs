@@ -10,7 +10,7 @@
 use glam::Vec3;
 
 use crate::camera::Camera;
-use crate::render::{PixelRule, RowRule, Trace};
+use crate::render::{PixelRays, PixelRule, RowRule, Trace};
 use crate::sampling::SampleIndex;
 use crate::tracer::Tracer;
 
@@ -120,8 +120,8 @@ impl PixelRule for Adaptive {
     }
 
     /// A pixel takes as many rays as its corners ask for: no fixed number.
-    fn reported_spp(&self, _: u32) -> u32 {
-        0
+    fn reported_spp(&self, _: u32) -> PixelRays {
+        PixelRays::AsNeeded
     }
 }
 

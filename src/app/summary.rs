@@ -8,7 +8,7 @@ use crate::bvh::{self, Bvh};
 use crate::cli::Options;
 use crate::query::ACNE;
 use crate::raylog;
-use crate::render::Render;
+use crate::render::{PixelRays, Render};
 use crate::scene::Scene;
 
 /// Rays per second, or 0 when the render was too quick to time.
@@ -31,12 +31,12 @@ pub fn summary_line(chapter: &str, render: &Render, nonfinite: usize) -> String 
     };
     let per_pixel = match render.spp {
         // A pixel rule whose pixels take as many as they need (adaptive supersampling).
-        0 => format!(
+        PixelRays::AsNeeded => format!(
             "adaptive, {:.2} primary rays/pixel",
             c.primary as f64 / (f64::from(render.width) * f64::from(render.height))
         ),
-        1 => "1 ray/pixel".to_string(),
-        n => format!("{n} rays/pixel"),
+        PixelRays::Each(1) => "1 ray/pixel".to_string(),
+        PixelRays::Each(n) => format!("{n} rays/pixel"),
     };
     format!(
         "{chapter}: {}×{}, {per_pixel}, {:.3} s on {} thread{}, rays: {} primary, {} shadow, {} reflection, {} refraction, {} total, {:.2} M rays/s, max depth {}, {} non-finite pixels{acne}",
@@ -136,7 +136,7 @@ pub(super) fn summary_json(
         json_string(chapter),
         render.width,
         render.height,
-        render.spp,
+        render.spp.json(),
         render.threads,
         render.seconds,
         c.primary,

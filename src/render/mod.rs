@@ -56,10 +56,29 @@ pub trait PixelRule: Sync {
     /// the pixel to its left traced.
     fn row(&self) -> Box<dyn RowRule + '_>;
 
-    /// The rays per pixel the render reports for `spp` asked: 0 for a rule whose pixels
-    /// take as many as they need.
-    fn reported_spp(&self, spp: u32) -> u32 {
-        spp
+    /// The rays per pixel the render reports for `spp` asked: [`PixelRays::AsNeeded`] for
+    /// a rule whose pixels take as many as they need.
+    fn reported_spp(&self, spp: u32) -> PixelRays {
+        PixelRays::Each(spp)
+    }
+}
+
+/// How many primary rays each pixel of a render took.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PixelRays {
+    /// `n` for every pixel (`n ≥ 1`).
+    Each(u32),
+    /// As many as each pixel needed (Whitted's adaptive supersampling).
+    AsNeeded,
+}
+
+impl PixelRays {
+    /// The number the `--json` summary gives: `n`, or 0 for as many as each needed.
+    pub fn json(self) -> u32 {
+        match self {
+            PixelRays::Each(n) => n,
+            PixelRays::AsNeeded => 0,
+        }
     }
 }
 
@@ -96,9 +115,9 @@ impl Default for RenderOptions<'_> {
 pub struct Render {
     pub width: u32,
     pub height: u32,
-    /// Rays per pixel; 0 under a [`PixelRule`] whose pixels take as many as they need
-    /// (adaptive supersampling).
-    pub spp: u32,
+    /// Rays per pixel: the same for each, or as many as each needs under a [`PixelRule`]
+    /// such as adaptive supersampling.
+    pub spp: PixelRays,
     /// Row-major, top row first, linear RGB.
     pub pixels: Vec<Vec3>,
     pub counts: RayCounts,
@@ -171,7 +190,9 @@ fn render_rows(camera: &Camera, tracer: &Tracer, options: &RenderOptions, trace:
         }
         tally
     });
-    let spp = options.pixels.map_or(spp, |rule| rule.reported_spp(spp));
+    let spp = options
+        .pixels
+        .map_or(PixelRays::Each(spp), |rule| rule.reported_spp(spp));
     image.finish(rows, spp, start.elapsed().as_secs_f64())
 }
 

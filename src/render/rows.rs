@@ -4,7 +4,7 @@
 use glam::Vec3;
 use rayon::prelude::*;
 
-use super::{PixelStats, Render, RenderOptions};
+use super::{PixelRays, PixelStats, Render, RenderOptions};
 use crate::raylog::{PixelLog, TraceLog};
 use crate::tally::{self, SLOTS};
 use crate::tracer::Tracer;
@@ -60,7 +60,12 @@ impl Image {
     }
 
     /// The finished render: the rows' tallies summed in row order.
-    pub(super) fn finish(self, rows: (Vec<RowTally>, usize), spp: u32, seconds: f64) -> Render {
+    pub(super) fn finish(
+        self,
+        rows: (Vec<RowTally>, usize),
+        spp: PixelRays,
+        seconds: f64,
+    ) -> Render {
         let (rows, threads) = rows;
         let (mut log, mut probes) = (TraceLog::counting(), Vec::new());
         let (mut tallies, mut tally_pixels) = ([0; SLOTS], [0; SLOTS]);
