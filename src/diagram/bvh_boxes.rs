@@ -8,9 +8,12 @@
 
 use glam::{Vec2, Vec3};
 
-use super::{Anchor, Area, Canvas, Figure, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
+use super::canvas::Canvas;
+use super::kit::{Anchor, Area, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
+use super::probe::probe_only;
 use crate::bvh::Bvh;
 use crate::intersection::{Aabb, Shape};
+use crate::own::figure::{Diagram, Figure};
 use crate::ray::TRange;
 use crate::raylog::PixelLog;
 use crate::scene::Scene;
@@ -47,7 +50,8 @@ fn outline(canvas: &mut Canvas, corners: [Vec2; 4], pen: Pen) {
 /// Draws the tree's boxes at the probe hit's height and the boxes the probe ray entered.
 pub fn draw(scene: &Scene, probes: &[PixelLog], title: &str) -> Figure {
     let mut canvas = Canvas::new();
-    let Some((_, primary, hit)) = super::probe_hit(&mut canvas, probes, |_| title.to_string())
+    let Some((_, primary, hit)) =
+        super::probe::probe_hit(&mut canvas, probes, |_| title.to_string())
     else {
         return canvas.into_figure();
     };
@@ -214,3 +218,17 @@ fn side_panel(
     ];
     canvas.legend(Vec2::new(830.0, 380.0), &entries);
 }
+
+/// Chapter 8: the tree's boxes at the height of the probe's hit, seen from above, and the
+/// boxes the probe ray entered.
+pub const BVH_BOXES: Diagram = Diagram {
+    pixels: probe_only,
+    draw: |d| {
+        let (x, y) = d.probe();
+        let title = format!(
+            "{} — the tree's boxes at the height where pixel ({x}, {y}) hits",
+            d.heading()
+        );
+        draw(d.scene, d.probes, &title)
+    },
+};

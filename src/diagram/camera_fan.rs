@@ -7,8 +7,10 @@
 
 use glam::Vec2;
 
-use super::{Anchor, Area, Canvas, Figure, LABEL_SIZE, Pen, Section, Swatch, palette};
+use super::canvas::Canvas;
+use super::kit::{Anchor, Area, LABEL_SIZE, Pen, Section, Swatch, palette};
 use crate::camera::Camera;
+use crate::own::figure::{Diagram, Figure};
 use crate::ray::RayKind;
 use crate::raylog::PixelLog;
 
@@ -27,7 +29,7 @@ pub fn fan_rows(height: u32) -> Vec<u32> {
 /// Draws the diagram from the logs of the probe pixel (`probes[0]`) and of the fan.
 pub fn draw(camera: &Camera, probes: &[PixelLog]) -> Figure {
     let mut canvas = Canvas::new();
-    let Some((probe, probe_ray)) = super::probe_and_ray(probes) else {
+    let Some((probe, probe_ray)) = super::probe::probe_and_ray(probes) else {
         return canvas.into_figure();
     };
     canvas.title(&format!(
@@ -291,3 +293,14 @@ fn draw_zoom(canvas: &mut Canvas, camera: &Camera, probe: &PixelLog) {
         }
     }
 }
+
+/// Chapter 1: the fan of primary rays down the probe's column.
+pub const CAMERA_FAN: Diagram = Diagram {
+    pixels: |_, camera, probe| {
+        fan_rows(camera.height())
+            .into_iter()
+            .map(|y| (probe.0, y))
+            .collect()
+    },
+    draw: |d| draw(d.camera, d.probes),
+};

@@ -6,10 +6,12 @@
 
 use glam::{Vec2, Vec3};
 
-use super::trim_number;
-use super::{Anchor, Area, Canvas, Drawing, Figure, LABEL_SIZE, Pen, Swatch, palette};
+use super::canvas::Canvas;
+use super::kit::{Anchor, Area, LABEL_SIZE, Pen, Swatch, palette, trim_number};
+use super::probe::probe_only;
 use crate::intersection::Shape;
 use crate::light::{Light, RectLight};
+use crate::own::figure::{Diagram, Drawing, Figure};
 use crate::ray::RayKind;
 use crate::raylog::RayLog;
 use crate::scene::Scene;
@@ -243,4 +245,20 @@ fn legend(canvas: &mut Canvas, log: &RayLog, rays: usize) {
 fn caption(canvas: &mut Canvas, text: &str, area: Area) {
     let at = Vec2::new(area.0, area.1 - 16.0);
     canvas.text_px(text, LABEL_SIZE, at, Anchor::Left, palette::BLACK);
+}
+
+/// Chapter 11: the probe pixel's lens points, its hits' light points, its first ray tree.
+pub const CARD: Diagram = Diagram {
+    pixels: probe_only,
+    draw: |d| card_figure(d, false),
+};
+
+/// [`CARD`], with the square lens of the card's own pixels when `faithful`.
+pub fn card_figure(d: &Drawing, faithful: bool) -> Figure {
+    let (x, y) = d.probe();
+    let title = format!(
+        "{} — pixel ({x}, {y}): its lens points, its light points, its rays",
+        d.heading()
+    );
+    draw(d, faithful, &title)
 }

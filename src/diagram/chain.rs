@@ -4,8 +4,9 @@
 
 use glam::Vec2;
 
+use super::canvas::Canvas;
+use super::kit::{Anchor, Pen, palette};
 use super::tree_nodes::{Counts, Item, PLOT, Placed, draw_node, weight_label};
-use super::{Anchor, Canvas, Pen, palette};
 use crate::raylog::{Pruned, RayLog};
 
 /// The plot's scales: depth from 0 to `last` across, weight from 1 down to `10^-decades`.

@@ -5,9 +5,12 @@
 use glam::{Vec2, Vec3};
 use tiny_skia::{Color, PathBuilder, Rect};
 
-use super::{Anchor, Area, Canvas, Drawing, Figure, Pen, Section, Swatch, palette, tint};
+use super::canvas::Canvas;
+use super::kit::{Anchor, Area, Pen, Section, Swatch, palette, tint};
+use super::probe::probe_only;
 use crate::dispersion::spectrum::display_color;
 use crate::intersection::Shape;
+use crate::own::figure::{Diagram, Drawing, Figure};
 use crate::ray::RayKind;
 use crate::raylog::RayNode;
 
@@ -26,7 +29,7 @@ const MIN_SHARE: f32 = 0.2;
 pub fn draw(d: &Drawing, title: &str) -> Figure {
     let mut canvas = Canvas::new();
     canvas.set_dark_plot(NIGHT);
-    let Some((probe, primary)) = super::probe_and_ray(d.probes) else {
+    let Some((probe, primary)) = super::probe::probe_and_ray(d.probes) else {
         return canvas.into_figure();
     };
     canvas.title(title);
@@ -357,3 +360,16 @@ fn side_panel(
         }
     }
 }
+
+/// Chapter 9: the probe pixel's ray split by wavelength, with each wavelength's deviation.
+pub const DISPERSION: Diagram = Diagram {
+    pixels: probe_only,
+    draw: |d| {
+        let (x, y) = d.probe();
+        let title = format!(
+            "{} — pixel ({x}, {y})'s ray, split by wavelength",
+            d.heading()
+        );
+        draw(d, &title)
+    },
+};

@@ -1,10 +1,11 @@
 //! A per-pixel count as a heat map, with a colour bar: chapter 7's depth reached and rays
 //! traced per pixel, beside the render.
 
+use super::canvas::Canvas;
+use super::kit::{Anchor, LABEL_SIZE, TITLE_SIZE, palette};
+use crate::own::figure::Figure;
 use glam::{Vec2, Vec3};
 use tiny_skia::Pixmap;
-
-use super::{Anchor, Canvas, Figure, LABEL_SIZE, TITLE_SIZE, palette};
 
 /// Margins around the map: room for the title above and below the bar for its mean.
 const TOP: u32 = 50;

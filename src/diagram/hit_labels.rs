@@ -3,7 +3,8 @@
 
 use glam::{Vec2, Vec3};
 
-use super::{Anchor, Canvas, Pen, Section, palette};
+use super::canvas::Canvas;
+use super::kit::{Anchor, Pen, Section, palette};
 use crate::intersection::Hit;
 use crate::ray::RayKind;
 use crate::raylog::RayNode;

@@ -4,7 +4,9 @@
 //! other, legend, frame and scale bar). Nothing here knows about rays or scenes.
 
 use glam::{Vec2, Vec3};
-use tiny_skia::Color;
+use tiny_skia::{Color, Pixmap};
+
+use crate::output::{PngColor, write_png_atomic};
 
 /// Width and height of every diagram, in pixels: 1200×800 reads well on a slide.
 pub const SIZE: (u32, u32) = (1200, 800);
@@ -151,3 +153,40 @@ pub enum Anchor {
 
 /// A pixel rectangle `(x0, y0, x1, y1)`.
 pub type Area = (f32, f32, f32, f32);
+
+/// A number with no trailing zeros: 0.5, 2, 0.001.
+pub fn trim_number(x: f32) -> String {
+    let s = format!("{x:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
+}
+
+/// A colour for an object in a diagram: its material colour, lightened, as tiny-skia wants it.
+pub fn tint(linear: Vec3, lighten: f32) -> Color {
+    let c = linear.clamp(Vec3::ZERO, Vec3::ONE);
+    let srgb = |x: f32| crate::output::linear_to_srgb(x) * (1.0 - lighten) + lighten;
+    Color::from_rgba(srgb(c.x), srgb(c.y), srgb(c.z), 1.0).unwrap_or(palette::GREY)
+}
+
+/// Writes a diagram as an RGB PNG, whole or not at all (its background is opaque white).
+pub fn write(pixmap: &Pixmap, path: &std::path::Path) -> std::io::Result<()> {
+    write_png_atomic(
+        path,
+        pixmap.width(),
+        pixmap.height(),
+        PngColor::Rgb8,
+        &rgb_bytes(pixmap),
+    )
+}
+
+/// The diagram as RGB bytes (for the image tests).
+pub fn rgb_bytes(pixmap: &Pixmap) -> Vec<u8> {
+    pixmap
+        .pixels()
+        .iter()
+        .flat_map(|p| {
+            let c = p.demultiply();
+            [c.red(), c.green(), c.blue()]
+        })
+        .collect()
+}

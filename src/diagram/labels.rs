@@ -5,8 +5,9 @@ use glam::Vec2;
 use tiny_skia::{Color, PathBuilder, Rect};
 
 use super::canvas::{Canvas, LabelRequest, overlaps};
+use super::kit::trim_number;
 use super::kit::{Anchor, Area, HEADING_SIZE, LABEL_SIZE, Pen, Swatch, TITLE_SIZE, palette};
-use super::{text, trim_number};
+use super::text;
 
 impl Canvas {
     /// The pixel box text would occupy with its anchor point at `p` (vertically centred).

@@ -8,10 +8,10 @@
 
 use glam::{Vec2, Vec3};
 
-use super::{
-    Anchor, Area, Canvas, Drawing, Pen, Section, Swatch, THIS_RUN, palette, tint, trim_number,
-};
+use super::canvas::Canvas;
+use super::kit::{Anchor, Area, Pen, Section, Swatch, THIS_RUN, palette, tint, trim_number};
 use crate::intersection::Shape;
+use crate::own::figure::Drawing;
 use crate::ray::{Ray, RayKind, TRange};
 use crate::sampling::{Lens, Sampling};
 

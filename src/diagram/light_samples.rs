@@ -9,8 +9,10 @@
 
 use glam::{Vec2, Vec3};
 
-use super::{Anchor, Area, Canvas, Drawing, Swatch, palette, tint};
+use super::canvas::Canvas;
+use super::kit::{Anchor, Area, Swatch, palette, tint};
 use crate::light::Light;
+use crate::own::figure::Drawing;
 use crate::ray::{Ray, RayKind, TRange};
 use crate::raylog::LightNote;
 

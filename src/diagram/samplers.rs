@@ -9,7 +9,10 @@
 
 use glam::{DVec2, Vec2};
 
-use super::{Anchor, Area, Canvas, Drawing, Figure, Pen, Swatch, THIS_RUN, palette};
+use super::canvas::Canvas;
+use super::kit::{Anchor, Area, Pen, Swatch, THIS_RUN, palette};
+use super::probe::probe_only;
+use crate::own::figure::{Diagram, Drawing, Figure};
 use crate::ray::RayKind;
 use crate::sampling::{SAMPLERS, SampleIndex};
 
@@ -136,3 +139,17 @@ fn traced_points(d: &Drawing) -> Vec<DVec2> {
         })
         .collect()
 }
+
+/// Chapter 10: where each sampler puts the probe pixel's rays (and where this run's went),
+/// the lens with a bundle through the pixel, and the lights' samples seen from its hit.
+pub const SAMPLING: Diagram = Diagram {
+    pixels: probe_only,
+    draw: |d| {
+        let (x, y) = d.probe();
+        let title = format!(
+            "{} — pixel ({x}, {y}): its samples, its lens, its light samples",
+            d.heading()
+        );
+        draw(d, &title)
+    },
+};

@@ -7,10 +7,13 @@
 
 use glam::Vec2;
 
+use super::canvas::Canvas;
+use super::kit::{Anchor, Area, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
+use super::probe::probe_only;
 use super::vectors::light_color;
-use super::{Anchor, Area, Canvas, Figure, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
 use crate::intersection::Hit;
 use crate::intersection::Shape;
+use crate::own::figure::{Diagram, Figure};
 use crate::ray::RayKind;
 use crate::raylog::{LightNote, PixelLog, RayNode};
 use crate::scene::{Object, Scene};
@@ -30,7 +33,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Figure {
             p.x, p.y
         )
     };
-    let Some((probe, _, hit)) = super::probe_hit(&mut canvas, probes, title) else {
+    let Some((probe, _, hit)) = super::probe::probe_hit(&mut canvas, probes, title) else {
         return canvas.into_figure();
     };
     let shadow: Vec<_> = probe
@@ -251,3 +254,9 @@ fn draw_summary(canvas: &mut Canvas, scene: &Scene, hit: &Hit, notes: &[&LightNo
     entries.push((Swatch::Arrow(Pen::solid(palette::GREEN, 2.0)), "normal N"));
     canvas.legend(Vec2::new(x0, 60.0), &entries);
 }
+
+/// Chapter 4: the shadow rays of the probe's hit, lit or blocked.
+pub const SHADOW_RAYS: Diagram = Diagram {
+    pixels: probe_only,
+    draw: |d| draw(d.scene, d.probes),
+};

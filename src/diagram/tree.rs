@@ -9,8 +9,11 @@
 
 use glam::Vec2;
 
+use super::canvas::Canvas;
+use super::kit::{Anchor, LABEL_SIZE, Pen, Swatch, palette};
+use super::probe::probe_only;
 use super::tree_nodes::{Counts, Item, PLOT, Placed, color_of, draw_node};
-use super::{Anchor, Canvas, Figure, LABEL_SIZE, Pen, Swatch, palette};
+use crate::own::figure::{Diagram, Figure};
 use crate::ray::RayKind;
 use crate::raylog::{PixelLog, RayLog};
 
@@ -171,3 +174,16 @@ fn draw_key(canvas: &mut Canvas, probe: &PixelLog, c: Counts, kinds: &[RayKind],
         canvas.legend(Vec2::new(420.0, 690.0), &cuts);
     }
 }
+
+/// Chapter 7: the probe's whole ray tree, with each node's weight and where it was cut.
+pub const RAY_TREE: Diagram = Diagram {
+    pixels: probe_only,
+    draw: |d| {
+        let (x, y) = d.probe();
+        let title = format!(
+            "{} — the ray tree of pixel ({x}, {y}), and where it was cut",
+            d.heading()
+        );
+        draw(d.probes, &title, d.settings.min_weight)
+    },
+};

@@ -4,7 +4,8 @@
 use glam::Vec2;
 use tiny_skia::Color;
 
-use super::{Anchor, Area, Canvas, Pen, palette};
+use super::canvas::Canvas;
+use super::kit::{Anchor, Area, Pen, palette};
 use crate::ray::RayKind;
 use crate::raylog::{Pruned, RayLog};
 

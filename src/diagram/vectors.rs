@@ -8,8 +8,11 @@
 use glam::{Vec2, Vec3};
 use tiny_skia::Color;
 
-use super::{Anchor, Area, Canvas, Figure, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
+use super::canvas::Canvas;
+use super::kit::{Anchor, Area, LABEL_SIZE, Pen, Section, Swatch, palette, tint};
+use super::probe::probe_only;
 use crate::intersection::Shape;
+use crate::own::figure::{Diagram, Figure};
 use crate::raylog::{LightNote, PixelLog, vec3};
 use crate::scene::{Object, Scene};
 
@@ -57,7 +60,7 @@ pub fn draw(scene: &Scene, probes: &[PixelLog]) -> Figure {
             p.x, p.y
         )
     };
-    let Some((probe, primary, hit)) = super::probe_hit(&mut canvas, probes, title) else {
+    let Some((probe, primary, hit)) = super::probe::probe_hit(&mut canvas, probes, title) else {
         return canvas.into_figure();
     };
     let notes: Vec<_> = probe.log.lights_at(0).collect();
@@ -307,6 +310,12 @@ fn superscript(power: f32) -> String {
         .map(|d| d.to_digit(10).map_or(d, |k| DIGITS[k as usize]))
         .collect()
 }
+
+/// Chapter 3: N, L, V and R at the probe's hit.
+pub const VECTORS: Diagram = Diagram {
+    pixels: probe_only,
+    draw: |d| draw(d.scene, d.probes),
+};
 
 #[cfg(test)]
 mod tests {

@@ -24,7 +24,7 @@
 /// The dimensions whose direction numbers the table holds: four pairs, `2 + j` for `j` in
 /// 0..2 after the pixel (pair 0) and the lens (pair 1). Who asks for pairs 2 and 3 is the
 /// chapter's trace: chapter 10's area lights take pair `2 + index`, the lights 0 and 1 at
-/// every bounce ([`crate::tracer::Tracer::light_point`]); chapter 11's card takes pair
+/// every bounce ([`crate::tracer::Tracer::light_points`]); chapter 11's card takes pair
 /// `2 + depth`, its one light at the first two hits. A pair past these (a third light, or
 /// the card's light three or more bounces deep) reuses dimensions 0 and 1 with its own
 /// scramble and its own order of the points.

@@ -4,7 +4,8 @@
 use glam::Vec2;
 
 use super::{Drawn, Labels, MIN_DRAWN_WEIGHT, Noted, SHADOW_BLOCKED, SHADOW_CLEAR, pen_for};
-use crate::diagram::{Canvas, Pen, Swatch, palette};
+use crate::diagram::canvas::Canvas;
+use crate::diagram::kit::{Pen, Swatch, palette};
 use crate::ray::RayKind;
 use crate::raylog::PixelLog;
 
