@@ -51,16 +51,22 @@
 //! | [`render`] | `compute_image`: one or more rays per pixel, in parallel | all |
 //! | [`scenes`] | the chapters' scenes | all |
 //!
-//! ## The workbook's machinery
+//! ## The workbook's machinery (in `workbook/`, beside `src/`)
 //! | module | what |
 //! |---|---|
 //! | [`raylog`] | the rays the tracer really traced, for `--explain` and the diagrams |
 //! | [`diagram`] | ray diagrams drawn with tiny-skia from a [`raylog::RayLog`] |
 //! | [`output`] | linear → sRGB, PNG written whole or not at all |
 //! | [`metrics`] | RMSE, PSNR and largest error of an image against a reference |
-//! | [`random`] | the hash behind every "random" choice, the square-to-disk map, and glibc's `rand()` (ch11) |
 //! | [`app`], [`cli`] | the runner and the command line every chapter binary shares |
 //! | [`own`] | what a chapter brings of its own to the runner: its `trace()`, options, pixels, pictures |
+//! | [`course`] | the one list of the course's chapters, with the options each brings |
+//! | [`tally`] | figures counted where they happen (acne, tree nodes), per pixel and in all |
+//!
+//! In `src/` beside the course's modules: [`query`], the calls through which the course
+//! functions ask the scene and the lights (each ray counted and logged there), and
+//! [`random`], the hash behind every "random" choice, the square-to-disk map, and glibc's
+//! `rand()` (ch11).
 //!
 //! The measuring tools (timing renders, the speed-against-error report and its plots, the
 //! research benches) are the `whitted-tools` crate in `tools/`, a workspace member that a
@@ -74,27 +80,19 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod adaptive;
-pub mod app;
 pub mod bvh;
 pub mod camera;
 pub mod card;
-pub mod cli;
-pub mod course;
-pub mod diagram;
 pub mod dispersion;
 pub mod dispersive;
 pub mod intersection;
 pub mod light;
 pub mod material;
 pub mod mesh;
-pub mod metrics;
 pub mod offset;
-pub mod output;
-pub mod own;
 pub mod query;
 pub mod random;
 pub mod ray;
-pub mod raylog;
 pub mod reflection;
 pub mod refraction;
 pub mod render;
@@ -103,8 +101,29 @@ pub mod scene;
 pub mod scenes;
 pub mod shading;
 pub mod shadows;
-pub mod tally;
 pub mod tracer;
 pub mod whitted1980;
+
+// The workbook's machinery, which the course does not teach, lives beside src/ in
+// workbook/ (one crate still, so one build for `cargo run` and `cargo test`): src/ is the
+// ray tracer a student reads and writes.
+#[path = "../workbook/app/mod.rs"]
+pub mod app;
+#[path = "../workbook/cli/mod.rs"]
+pub mod cli;
+#[path = "../workbook/course.rs"]
+pub mod course;
+#[path = "../workbook/diagram/mod.rs"]
+pub mod diagram;
+#[path = "../workbook/metrics.rs"]
+pub mod metrics;
+#[path = "../workbook/output.rs"]
+pub mod output;
+#[path = "../workbook/own/mod.rs"]
+pub mod own;
+#[path = "../workbook/raylog/mod.rs"]
+pub mod raylog;
+#[path = "../workbook/tally.rs"]
+pub mod tally;
 
 pub use glam::Vec3;

@@ -684,7 +684,7 @@ fn the_diagram_drawn_from_the_probe_rows_alone_is_the_binarys() {
 #[test]
 fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
     // Labels are placed when a diagram is finished, clear of every label, reserved area,
-    // dot and line drawn (docs: src/diagram/labels.rs). A label on another label or on a dot
+    // dot and line drawn (docs: workbook/diagram/labels.rs). A label on another label or on a dot
     // is unreadable, so there must be none; a line through a label is drawn under its white
     // halo and allowed, but counted, and the counts are a snapshot so a change shows. And
     // every legend entry names something the diagram drew (its colour and dash).
@@ -776,7 +776,7 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
         assert_eq!(
             figure.labels_on_marks, 0,
             "{name}: a diagram label sits on another label or a dot; the label placement in \
-             src/diagram/labels.rs found no clear spot among the offsets its caller gave"
+             workbook/diagram/labels.rs found no clear spot among the offsets its caller gave"
         );
         assert_eq!(
             figure.texts_cut, 0,
