@@ -51,12 +51,14 @@ mod ch12;
 
 /// The chapters' binaries, in the course's order (`whitted::course::CHAPTERS`): cargo
 /// builds them all into one folder, the one chapter 1's is in.
-static CHAPTERS: LazyLock<[&'static str; 12]> = LazyLock::new(|| {
+static CHAPTERS: LazyLock<Vec<&'static str>> = LazyLock::new(|| {
     let folder = Path::new(env!("CARGO_BIN_EXE_ch01_rays")).with_file_name("");
-    whitted::course::CHAPTERS.map(|c| {
-        let exe = folder.join(format!("{}{}", c.name, std::env::consts::EXE_SUFFIX));
-        &*Box::leak(exe.to_string_lossy().into_owned().into_boxed_str())
-    })
+    (whitted::course::CHAPTERS.iter())
+        .map(|c| {
+            let exe = folder.join(format!("{}{}", c.name, std::env::consts::EXE_SUFFIX));
+            &*Box::leak(exe.to_string_lossy().into_owned().into_boxed_str())
+        })
+        .collect()
 });
 
 /// Runs with outputs in `dir` plus `args`; returns (status, stdout, stderr).
@@ -111,7 +113,7 @@ fn bad_arguments_get_one_line_exit_2_and_no_file() {
         &["--spp", "2", "--spp", "2"],
         &["picture.png"],
     ];
-    for exe in *CHAPTERS {
+    for &exe in CHAPTERS.iter() {
         for args in cases {
             let dir = scratch_dir("bad_arguments");
             let (code, stdout, stderr) = run_in(exe, &dir, args);
@@ -228,7 +230,7 @@ fn an_option_a_chapter_does_not_use_is_rejected_not_ignored() {
 fn an_output_folder_that_is_missing_or_unwritable_is_an_argument_error() {
     // /proc/self is a folder nobody can create files in, not even root (tests may run as
     // root, for whom file permissions are no obstacle).
-    for exe in *CHAPTERS {
+    for &exe in CHAPTERS.iter() {
         for (case, expected) in [
             ("missing", "does not exist"),
             ("unwritable", "cannot write"),
@@ -264,7 +266,7 @@ fn an_output_folder_that_is_missing_or_unwritable_is_an_argument_error() {
 
 #[test]
 fn help_lists_the_options_this_chapter_uses_and_exits_0() {
-    for exe in *CHAPTERS {
+    for &exe in CHAPTERS.iter() {
         let run = run_chapter(exe, &["--help"]);
         let text = String::from_utf8_lossy(&run.stdout);
         assert_eq!(run.status.code(), Some(0), "--help must succeed (exit 0)");
@@ -290,26 +292,21 @@ fn help_lists_the_options_this_chapter_uses_and_exits_0() {
             .and_then(|s| s.get(..2))
             .and_then(|s| s.parse().ok())
             .expect("chNN in the name");
-        assert_eq!(
-            text.contains("--offset"),
-            chapter >= 4,
-            "{exe}: --offset belongs to the chapters with shadow rays"
-        );
-        assert_eq!(
-            text.contains("--max-depth"),
-            chapter >= 5,
-            "{exe}: --max-depth belongs to the chapters that recurse"
-        );
-        assert_eq!(
-            text.contains("--fresnel"),
-            (6..=10).contains(&chapter),
-            "{exe}: --fresnel belongs to the chapters with refraction (the card has none)"
-        );
-        assert_eq!(
-            text.contains("--min-weight"),
-            chapter >= 7,
-            "{exe}: --min-weight belongs to chapter 7 and the recursive chapters after it"
-        );
+        // A shared option is not listed before the chapter that brings it, and is listed
+        // by that chapter (whether a later one leaves it out is its own: chapter 11's card
+        // has no glass, so no --fresnel, which tests/ch11_card.rs checks).
+        for flag in ["--offset", "--max-depth", "--fresnel", "--min-weight"] {
+            let arrives = whitted::course::bringing(flag)
+                .expect("a shared option")
+                .number;
+            if chapter <= arrives {
+                assert_eq!(
+                    text.contains(flag),
+                    chapter == arrives,
+                    "{exe}: {flag} arrives in chapter {arrives}: listed there, not before"
+                );
+            }
+        }
     }
 }
 
@@ -807,52 +804,77 @@ fn diagram_labels_never_sit_on_each_other_or_on_a_dot() {
 
 #[test]
 fn the_course_list_names_each_chapter_and_where_each_option_arrives() {
-    // whitted::course::CHAPTERS is the one list of chapters. Each chapter program's name
-    // and number must be its entry's, and the list must say where every option arrives
-    // (for the "arrives in" messages): a chapter's own option in the first chapter whose
-    // own part takes it (adaptive sampling arrives in chapter 10; chapter 12 takes it too),
-    // a shared one in the first chapter that accepts it; and it names nothing else.
-    fn own<O: Own>(c: &Chapter<O>) -> (u32, &'static str, Vec<&'static str>, Vec<&'static str>) {
-        let cli = whitted::cli::ChapterCli {
-            name: c.name,
-            number: c.number,
-            title: c.title,
-            leaves_out: c.leaves_out,
-            scenes: &[],
-            settings: &c.settings,
-            frame: c.frame,
-        };
-        let shared = (whitted::cli::LATER.iter())
-            .filter(|l| cli.accepts(l))
-            .map(|l| l.flag)
-            .collect();
-        let own = O::flags().iter().map(|f| f.flag).collect();
-        (c.number, c.name, own, shared)
-    }
-    let chapters = [
-        own(&ch01::chapter()),
-        own(&ch02::chapter()),
-        own(&ch03::chapter()),
-        own(&ch04::chapter()),
-        own(&ch05::chapter()),
-        own(&ch06::chapter()),
-        own(&ch07::chapter()),
-        own(&ch08::chapter()),
-        own(&ch09::chapter()),
-        own(&ch10::chapter()),
-        own(&ch11::chapter()),
-        own(&ch12::chapter()),
+    // whitted::course::CHAPTERS is the one list of chapters. Each binary's --help lists the
+    // options it takes; the list must say where every one that is not common to all
+    // arrives (for the "arrives in" messages): in the first chapter that takes it
+    // (adaptive sampling arrives in chapter 10; chapter 12 takes it too). And it names
+    // nothing that no chapter takes.
+    const COMMON: [&str; 11] = [
+        "--width",
+        "--height",
+        "--spp",
+        "--out",
+        "--diagram",
+        "--explain",
+        "--scene",
+        "--threads",
+        "--json",
+        "--quiet",
+        "--help",
     ];
-    let course = &whitted::course::CHAPTERS;
-    assert_eq!(
-        chapters.len(),
-        course.len(),
-        "tests/cli.rs reads {} chapter programs, whitted::course::CHAPTERS lists {}: \
-         add the new chapter's program to this test",
-        chapters.len(),
-        course.len()
-    );
-    for ((number, name, own, shared), entry) in chapters.iter().zip(course) {
+    let taken: Vec<(u32, Vec<String>)> = (whitted::course::CHAPTERS.iter())
+        .zip(CHAPTERS.iter())
+        .map(|(entry, exe)| {
+            let (code, help, _) = run_in(exe, &scratch_dir("course-help"), &["--help"]);
+            assert_eq!(code, Some(0), "{} --help", entry.name);
+            let flags = (help.lines())
+                .filter_map(|l| l.trim_start().strip_prefix("--"))
+                .map(|l| format!("--{}", l.split_whitespace().next().unwrap_or("")))
+                .filter(|f| !COMMON.contains(&f.as_str()))
+                .collect();
+            (entry.number, flags)
+        })
+        .collect();
+    for (number, flags) in &taken {
+        for flag in flags {
+            let first = taken.iter().find(|(_, f)| f.contains(flag)).map(|c| c.0);
+            let listed = whitted::course::bringing(flag).map(|c| c.number);
+            assert_eq!(
+                listed, first,
+                "chapter {number} takes {flag}: whitted::course::CHAPTERS says it arrives in \
+                 chapter {listed:?}, but the first chapter that takes it is {first:?}"
+            );
+        }
+    }
+    for entry in &whitted::course::CHAPTERS {
+        for flag in entry.brings {
+            assert!(
+                taken.iter().any(|(_, f)| f.iter().any(|g| g == flag)),
+                "whitted::course::CHAPTERS says chapter {} brings {flag}, which no chapter takes",
+                entry.number
+            );
+        }
+    }
+}
+
+#[test]
+fn each_chapter_program_is_its_entry_in_the_course_list() {
+    // The programs tests/cli.rs reads as library data are the course's chapters, in order.
+    let programs = [
+        (ch01::chapter().number, ch01::chapter().name),
+        (ch02::chapter().number, ch02::chapter().name),
+        (ch03::chapter().number, ch03::chapter().name),
+        (ch04::chapter().number, ch04::chapter().name),
+        (ch05::chapter().number, ch05::chapter().name),
+        (ch06::chapter().number, ch06::chapter().name),
+        (ch07::chapter().number, ch07::chapter().name),
+        (ch08::chapter().number, ch08::chapter().name),
+        (ch09::chapter().number, ch09::chapter().name),
+        (ch10::chapter().number, ch10::chapter().name),
+        (ch11::chapter().number, ch11::chapter().name),
+        (ch12::chapter().number, ch12::chapter().name),
+    ];
+    for ((number, name), entry) in programs.iter().zip(&whitted::course::CHAPTERS) {
         assert_eq!(
             (*number, *name),
             (entry.number, entry.name),
@@ -861,29 +883,6 @@ fn the_course_list_names_each_chapter_and_where_each_option_arrives() {
             entry.number,
             entry.name
         );
-        for flag in own.iter().chain(shared) {
-            let first = chapters
-                .iter()
-                .find(|(_, _, o, s)| o.contains(flag) || s.contains(flag))
-                .map(|c| c.0);
-            let listed = whitted::course::bringing(flag).map(|c| c.number);
-            assert_eq!(
-                listed, first,
-                "whitted::course::CHAPTERS says {flag} arrives in chapter {listed:?}; the first \
-                 chapter that takes it is {first:?}"
-            );
-        }
-    }
-    for entry in course {
-        for flag in entry.brings {
-            assert!(
-                chapters
-                    .iter()
-                    .any(|(_, _, o, s)| o.contains(flag) || s.contains(flag)),
-                "whitted::course::CHAPTERS says chapter {} brings {flag}, which no chapter takes",
-                entry.number
-            );
-        }
     }
 }
 
