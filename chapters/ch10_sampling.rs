@@ -19,6 +19,7 @@ use whitted::app::SceneFn::Fixed;
 use whitted::cli::Frame;
 use whitted::diagram;
 use whitted::own::adaptive::{self, AdaptiveArgs, WithAdaptive};
+use whitted::own::sampling::{self, SamplingArgs, WithSampling};
 use whitted::own::{Own, OwnFlag, Run};
 use whitted::ray::Ray;
 use whitted::render::PixelRule;
@@ -33,50 +34,59 @@ pub fn chapter() -> Chapter<Supersampling> {
         number: 10,
         title: "sampling: where a pixel's rays go, soft shadows, a lens",
         scenes: &[("garden", Fixed(garden))],
-        // Chapter 6's tracer; each area light lights a hit from 16 of its points, placed
-        // by Halton's sequence; a pinhole until --aperture opens the lens.
-        settings: TraceSettings {
-            max_depth: 6,
-            light_samples: 16,
-            sampling: Sampling {
-                sampler: Sampler::Halton,
-                seed: 0,
-                lens: Lens {
-                    aperture: 0.0,
-                    focus_distance: FOCUS_DISTANCE,
-                },
-                filter: Filter::Box,
-            },
-            ..TraceSettings::DEFAULT
-        },
+        settings: SETTINGS,
         // Pixel (300, 330) at 640×480: the floor in the middle sphere's soft shadow.
         probe: (0.47, 0.69),
         leaves_out: &[],
         frame: Frame::VGA,
         diagram: diagram::SAMPLING,
         // trace(): chapter 6's, whose direct illumination now samples area lights; its own
-        // option: Whitted's adaptive supersampling (--adaptive, --max-level).
-        own: Supersampling::OFF,
+        // options: the sampling knobs, and Whitted's adaptive supersampling.
+        own: Supersampling {
+            sampling: SamplingArgs::of(&SETTINGS),
+            adaptive: AdaptiveArgs::OFF,
+        },
     }
 }
+
+/// Chapter 6's tracer; each area light lights a hit from 16 of its points, placed by
+/// Halton's sequence; a pinhole until --aperture opens the lens.
+const SETTINGS: TraceSettings = TraceSettings {
+    max_depth: 6,
+    light_samples: 16,
+    sampling: Sampling {
+        sampler: Sampler::Halton,
+        seed: 0,
+        lens: Lens {
+            aperture: 0.0,
+            focus_distance: FOCUS_DISTANCE,
+        },
+        filter: Filter::Box,
+    },
+    ..TraceSettings::DEFAULT
+};
 
 fn main() -> ExitCode {
     chapter().run()
 }
 
 /// What chapter 10 brings of its own: chapter 6's `trace()` (whose direct illumination
-/// now samples area lights, and whose primary rays the sampling places), and Whitted's
-/// adaptive supersampling when `--adaptive` asks for it.
+/// now samples area lights, and whose primary rays the sampling places), the sampling
+/// knobs (sampler, seed, light samples, lens, filter), and Whitted's adaptive
+/// supersampling when `--adaptive` asks for it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Supersampling {
+    pub sampling: SamplingArgs,
     pub adaptive: AdaptiveArgs,
 }
 
-impl Supersampling {
-    /// No adaptive sampling unless `--adaptive` asks.
-    pub const OFF: Supersampling = Supersampling {
-        adaptive: AdaptiveArgs::OFF,
-    };
+impl WithSampling for Supersampling {
+    fn sampling(&self) -> &SamplingArgs {
+        &self.sampling
+    }
+    fn sampling_mut(&mut self) -> &mut SamplingArgs {
+        &mut self.sampling
+    }
 }
 
 impl WithAdaptive for Supersampling {
@@ -85,7 +95,10 @@ impl WithAdaptive for Supersampling {
     }
 }
 
-static FLAGS: LazyLock<[OwnFlag<Supersampling>; 2]> = LazyLock::new(adaptive::flags);
+static FLAGS: LazyLock<Vec<OwnFlag<Supersampling>>> = LazyLock::new(|| {
+    let (knobs, adaptive) = (sampling::flags(), adaptive::flags());
+    knobs.into_iter().chain(adaptive).collect()
+});
 
 impl Own for Supersampling {
     #[inline]
@@ -94,10 +107,11 @@ impl Own for Supersampling {
     }
 
     fn flags() -> &'static [OwnFlag<Self>] {
-        &*FLAGS
+        &FLAGS
     }
 
-    fn finish(&mut self, run: Run, _: &dyn Fn(&str) -> bool) -> Result<(), String> {
+    fn finish(&mut self, mut run: Run, _: &dyn Fn(&str) -> bool) -> Result<(), String> {
+        self.sampling.finish(&mut run)?;
         self.adaptive.finish(&run)
     }
 

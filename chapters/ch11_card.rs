@@ -11,6 +11,7 @@
 //!     cargo run --bin ch11_card -- --faithful
 
 use std::process::ExitCode;
+use std::sync::LazyLock;
 
 use whitted::Vec3;
 use whitted::app::Chapter;
@@ -18,6 +19,7 @@ use whitted::app::SceneFn::Fixed;
 use whitted::card::{self, Faithful};
 use whitted::cli::{Frame, Opt};
 use whitted::diagram::{self, Diagram, Drawing, Figure};
+use whitted::own::sampling::{self, SamplingArgs, WithSampling};
 use whitted::own::{Own, OwnFlag, Run};
 use whitted::ray::Ray;
 use whitted::raylog::Shade;
@@ -37,13 +39,9 @@ pub fn chapter() -> Chapter<Card> {
         settings: card::settings(),
         // Pixel (266, 397) at 512×512: the floor in the soft edge of the "e"'s shadow.
         probe: (0.52, 0.777),
-        // The card has no glass, one point of its light per hit and a box filter.
-        leaves_out: &[
-            Opt::Fresnel,
-            Opt::MaterialStop,
-            Opt::LightSamples,
-            Opt::Filter,
-        ],
+        // The card has no glass (and one point of its light per hit, and a box filter: it
+        // takes four of chapter 10's sampling knobs, not --light-samples or --filter).
+        leaves_out: &[Opt::Fresnel, Opt::MaterialStop],
         // The card's image: 512×512, 64 rays per pixel.
         frame: Frame {
             width: 512,
@@ -52,7 +50,10 @@ pub fn chapter() -> Chapter<Card> {
         },
         diagram: diagram::CARD,
         // trace(): the card's; its own option: --faithful, the card's own pixels.
-        own: Card { faithful: false },
+        own: Card {
+            faithful: false,
+            sampling: SamplingArgs::of(&card::settings()),
+        },
     }
 }
 
@@ -62,12 +63,28 @@ fn main() -> ExitCode {
 
 /// What chapter 11 brings of its own: the card's `trace()`, and `--faithful`, which makes
 /// each pixel the card's way and draws the card's square lens.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Card {
     pub faithful: bool,
+    pub sampling: SamplingArgs,
 }
 
-const FLAGS: &[OwnFlag<Card>] = &[OwnFlag {
+impl WithSampling for Card {
+    fn sampling(&self) -> &SamplingArgs {
+        &self.sampling
+    }
+    fn sampling_mut(&mut self) -> &mut SamplingArgs {
+        &mut self.sampling
+    }
+}
+
+/// Four of chapter 10's sampling knobs, then `--faithful`.
+static FLAGS: LazyLock<[OwnFlag<Card>; 5]> = LazyLock::new(|| {
+    let [sampler, seed, _, aperture, focus, _] = sampling::flags();
+    [sampler, seed, aperture, focus, FAITHFUL]
+});
+
+const FAITHFUL: OwnFlag<Card> = OwnFlag {
     flag: "--faithful",
     value: "",
     help: "the card's own choices: C's rand(), a square lens, bytes that wrap past 255",
@@ -76,7 +93,7 @@ const FLAGS: &[OwnFlag<Card>] = &[OwnFlag {
         o.faithful = true;
         Ok(())
     },
-}];
+};
 
 impl Own for Card {
     #[inline]
@@ -89,11 +106,12 @@ impl Own for Card {
     }
 
     fn flags() -> &'static [OwnFlag<Self>] {
-        FLAGS
+        &*FLAGS
     }
 
     /// The card's own choices leave nothing for the workbook's to choose.
-    fn finish(&mut self, _: Run, given: &dyn Fn(&str) -> bool) -> Result<(), String> {
+    fn finish(&mut self, mut run: Run, given: &dyn Fn(&str) -> bool) -> Result<(), String> {
+        self.sampling.finish(&mut run)?;
         let own = [
             "--sampler",
             "--seed",

@@ -38,12 +38,9 @@ pub fn chapter() -> Chapter<Whitted1980> {
         // Pixel (258, 240) at 640×480: the mirror sphere, where it reflects the glass
         // sphere, which sends S back to the mirror and T through itself.
         probe: (0.404, 0.5),
-        // The paper's model has no Fresnel split and point lights through a pinhole.
-        #[rustfmt::skip]
-        leaves_out: &[
-            Opt::Fresnel, Opt::MaterialStop, Opt::Sampler, Opt::Seed, Opt::LightSamples,
-            Opt::Aperture, Opt::FocusDistance, Opt::Filter,
-        ],
+        // The paper's model has no Fresnel split (and point lights through a pinhole: it
+        // takes none of chapter 10's sampling knobs).
+        leaves_out: &[Opt::Fresnel, Opt::MaterialStop],
         frame: Frame::VGA,
         diagram: diagram::WHITTED1980,
         // trace(): the paper's model, or with --model workbook chapter 6's; and Whitted's

@@ -6,11 +6,7 @@ use super::{MAX_DEPTH, choice, in_range, number};
 use crate::bvh::BvhKind;
 use crate::offset::{FIXED_T_MIN, OffsetPolicy};
 use crate::refraction::Fresnel;
-use crate::sampling::{Filter, SAMPLERS, Sampler};
 use crate::tracer::TraceSettings;
-
-/// The most points of an area light `--light-samples` accepts.
-pub const MAX_LIGHT_SAMPLES: u32 = 4096;
 
 /// A shared option that arrives in a later chapter: a knob of the tracer's settings. A
 /// chapter accepts those that have arrived by it, except those it leaves out; the others
@@ -23,12 +19,6 @@ pub enum Opt {
     MinWeight,
     MaterialStop,
     Bvh,
-    Sampler,
-    Seed,
-    LightSamples,
-    Aperture,
-    FocusDistance,
-    Filter,
 }
 
 /// What the help and the error messages say about a later option.
@@ -42,7 +32,7 @@ pub struct Later {
 }
 
 /// Every option that arrives after chapter 1, in the order `--help` lists them.
-pub const LATER: [Later; 12] = [
+pub const LATER: [Later; 6] = [
     Later {
         opt: Opt::Offset,
         flag: "--offset",
@@ -79,42 +69,6 @@ pub const LATER: [Later; 12] = [
         value: "KIND",
         help: "the tree over the objects: sah, midpoint, none (test every object)",
     },
-    Later {
-        opt: Opt::Sampler,
-        flag: "--sampler",
-        value: "NAME",
-        help: "where a pixel's rays go: center, grid, jitter, random, r2, halton, sobol",
-    },
-    Later {
-        opt: Opt::Seed,
-        flag: "--seed",
-        value: "N",
-        help: "another, equally good, set of random points (0..=2^64-1)",
-    },
-    Later {
-        opt: Opt::LightSamples,
-        flag: "--light-samples",
-        value: "N",
-        help: "points of each area light a hit is lit from (1..=4096)",
-    },
-    Later {
-        opt: Opt::Aperture,
-        flag: "--aperture",
-        value: "A",
-        help: "the lens opening's diameter, scene units (0 = a pinhole; at most 2F)",
-    },
-    Later {
-        opt: Opt::FocusDistance,
-        flag: "--focus-distance",
-        value: "F",
-        help: "distance along the view at which the lens is in focus (> 0)",
-    },
-    Later {
-        opt: Opt::Filter,
-        flag: "--filter",
-        value: "F",
-        help: "how a pixel's rays are weighted: box (its own square), tent (2 × 2 pixels)",
-    },
 ];
 
 impl Later {
@@ -127,12 +81,6 @@ impl Later {
             Opt::MinWeight => settings.min_weight.to_string(),
             Opt::MaterialStop => if settings.material_stop { "on" } else { "off" }.to_string(),
             Opt::Bvh => settings.bvh.map_or("none", |k| k.name()).to_string(),
-            Opt::Sampler => settings.sampling.sampler.name().to_string(),
-            Opt::Seed => settings.sampling.seed.to_string(),
-            Opt::LightSamples => settings.light_samples.to_string(),
-            Opt::Aperture => settings.sampling.lens.aperture.to_string(),
-            Opt::FocusDistance => settings.sampling.lens.focus_distance.to_string(),
-            Opt::Filter => settings.sampling.filter.name().to_string(),
         }
     }
 }
@@ -179,36 +127,6 @@ pub(super) fn apply(
             ];
             s.bvh = Some(choice(flag, value, &kinds)?)
         }
-        Opt::Sampler => {
-            let choices: Vec<(&str, Sampler)> = SAMPLERS.iter().map(|&k| (k.name(), k)).collect();
-            s.sampling.sampler = choice(flag, value, &choices)?
-        }
-        Opt::Seed => s.sampling.seed = number(flag, value, "a whole number from 0 to 2^64-1")?,
-        Opt::LightSamples => {
-            s.light_samples = in_range(flag, value, 1, u64::from(MAX_LIGHT_SAMPLES))? as u32
-        }
-        // Whether the lens is one the tracer can use is `Lens::check`'s to say, once every
-        // option is read (the two depend on each other).
-        Opt::Aperture => s.sampling.lens.aperture = number(flag, value, "a number of 0 or more")?,
-        Opt::FocusDistance => {
-            s.sampling.lens.focus_distance = number(flag, value, "a positive number")?
-        }
-        Opt::Filter => {
-            s.sampling.filter =
-                choice(flag, value, &[("box", Filter::Box), ("tent", Filter::Tent)])?
-        }
     }
     Ok(())
-}
-
-/// The check that needs every shared option read: the lens is the library's to judge
-/// (`Lens::check`); the command line names its flags.
-pub(super) fn finish(s: &TraceSettings) -> Result<(), String> {
-    let lens = s.sampling.lens;
-    lens.check().map_err(|reason| {
-        format!(
-            "--aperture {} --focus-distance {}: {reason}",
-            lens.aperture, lens.focus_distance
-        )
-    })
 }

@@ -15,8 +15,9 @@ mod flags;
 mod later;
 mod paths;
 
+pub use crate::own::sampling::MAX_LIGHT_SAMPLES;
 use flags::{Flag, apply, flag_of};
-pub use later::{LATER, Later, MAX_LIGHT_SAMPLES, Opt};
+pub use later::{LATER, Later, Opt};
 pub use paths::beside;
 use paths::name_suffix;
 
@@ -269,7 +270,6 @@ fn finish<O: Own>(
     o.explain = explain
         .map(|t| explain_pixel(&t, o.width, o.height))
         .transpose()?;
-    later::finish(&o.settings)?;
     let given = |flag: &str| seen.iter().any(|f| f == flag);
     let scene = o.scene.clone();
     let scene = scene.as_deref().or(chapter.scenes.first().copied());

@@ -14,6 +14,7 @@ use glam::Vec3;
 
 pub mod adaptive;
 pub mod figure;
+pub mod sampling;
 
 use crate::ray::Ray;
 use crate::render::PixelRule;
