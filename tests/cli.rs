@@ -61,6 +61,21 @@ static CHAPTERS: LazyLock<Vec<&'static str>> = LazyLock::new(|| {
         .collect()
 });
 
+/// The options every chapter takes (`--scene` where it has several scenes).
+const COMMON: [&str; 11] = [
+    "--width",
+    "--height",
+    "--spp",
+    "--out",
+    "--diagram",
+    "--explain",
+    "--scene",
+    "--threads",
+    "--json",
+    "--quiet",
+    "--help",
+];
+
 /// Runs with outputs in `dir` plus `args`; returns (status, stdout, stderr).
 fn run_in(exe: &str, dir: &Path, args: &[&str]) -> (Option<i32>, String, String) {
     let run = run_into(exe, dir, args);
@@ -270,17 +285,7 @@ fn help_lists_the_options_this_chapter_uses_and_exits_0() {
         let run = run_chapter(exe, &["--help"]);
         let text = String::from_utf8_lossy(&run.stdout);
         assert_eq!(run.status.code(), Some(0), "--help must succeed (exit 0)");
-        for option in [
-            "--width",
-            "--height",
-            "--spp",
-            "--out",
-            "--diagram",
-            "--explain",
-            "--threads",
-            "--json",
-            "--quiet",
-        ] {
+        for option in COMMON.iter().filter(|o| !["--scene", "--help"].contains(o)) {
             assert!(
                 text.contains(option),
                 "--help should list {option}:\n{text}"
@@ -809,19 +814,6 @@ fn the_course_list_names_each_chapter_and_where_each_option_arrives() {
     // arrives (for the "arrives in" messages): in the first chapter that takes it
     // (adaptive sampling arrives in chapter 10; chapter 12 takes it too). And it names
     // nothing that no chapter takes.
-    const COMMON: [&str; 11] = [
-        "--width",
-        "--height",
-        "--spp",
-        "--out",
-        "--diagram",
-        "--explain",
-        "--scene",
-        "--threads",
-        "--json",
-        "--quiet",
-        "--help",
-    ];
     let taken: Vec<(u32, Vec<String>)> = (whitted::course::CHAPTERS.iter())
         .zip(CHAPTERS.iter())
         .map(|(entry, exe)| {
