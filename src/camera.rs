@@ -158,6 +158,38 @@ impl Camera {
 /// about 1e-6 the right vector is mostly rounding noise.
 const PARALLEL_TOLERANCE: f32 = 1e-6;
 
+// ANCHOR: basis
+/// The camera's basis from its view `direction` and its `up` hint: `w` forward, `u` to the
+/// right and `v` the true up, all unit length and at right angles (`u = w × up`, `v = u ×
+/// w`); refused when the direction has none, or `up` has none or runs along it.
+pub fn basis(direction: Vec3, up: Vec3) -> Result<(Vec3, Vec3, Vec3), CameraError> {
+    // Forward, right and true up, from the view direction and the up hint (each made
+    // unit length, or refused when it has no direction).
+    let w = unit(direction).ok_or(CameraError::BadDirection)?;
+    let up = unit(up).ok_or(CameraError::UpParallelToDirection)?;
+    let right = w.cross(up);
+    if !(right.length() > PARALLEL_TOLERANCE) {
+        return Err(CameraError::UpParallelToDirection);
+    }
+    let u = right.normalize();
+    let v = u.cross(w);
+    Ok((w, u, v))
+}
+// ANCHOR_END: basis
+
+// ANCHOR: half_extent
+/// Half the width and half the height of the image plane at distance 1 from the eye, for
+/// a vertical field of view of `vfov_degrees` and a `width × height` image of square
+/// pixels: `tan(φ/2)` and that times `width / height`.
+pub fn half_extent(vfov_degrees: f32, width: u32, height: u32) -> (f32, f32) {
+    // tan(φ/2) in f64, then rounded: an f32 `tan` of a constant can be folded at compile
+    // time in release one ulp away from the run-time result in debug, and move pixels.
+    let half_height = (f64::from(vfov_degrees).to_radians() / 2.0).tan() as f32;
+    let half_width = half_height * width as f32 / height as f32;
+    (half_width, half_height)
+}
+// ANCHOR_END: half_extent
+
 impl Camera {
     /// Builds the camera basis, or says why it cannot.
     pub fn new(settings: &CameraSettings, width: u32, height: u32) -> Result<Camera, CameraError> {
@@ -171,22 +203,8 @@ impl Camera {
         if !settings.position.is_finite() {
             return Err(CameraError::BadPosition);
         }
-        // ANCHOR: basis
-        // Forward, right and true up, from the view direction and the up hint (each made
-        // unit length, or refused when it has no direction).
-        let w = unit(settings.direction).ok_or(CameraError::BadDirection)?;
-        let up = unit(settings.up).ok_or(CameraError::UpParallelToDirection)?;
-        let right = w.cross(up);
-        if !(right.length() > PARALLEL_TOLERANCE) {
-            return Err(CameraError::UpParallelToDirection);
-        }
-        let u = right.normalize();
-        let v = u.cross(w);
-        // ANCHOR_END: basis
-        // tan(φ/2) in f64, then rounded: an f32 `tan` of a constant can be folded at compile
-        // time in release one ulp away from the run-time result in debug, and move pixels.
-        let half_height = (f64::from(fov).to_radians() / 2.0).tan() as f32;
-        let half_width = half_height * width as f32 / height as f32;
+        let (w, u, v) = basis(settings.direction, settings.up)?;
+        let (half_width, half_height) = half_extent(fov, width, height);
         Ok(Camera {
             position: settings.position,
             w,

@@ -89,7 +89,7 @@ fn pixels_are_square_for_any_aspect_ratio() {
             (across / down - 1.0).abs() < 1e-4,
             "{width}×{height}: a pixel is {across} wide and {down} tall on the image plane: \
              pixels must be square, so the image plane's half width is its half height times \
-             the aspect width/height (Camera::new's half_width)"
+             the aspect width/height (camera::half_extent)"
         );
         // And so the horizontal field of view is 2·atan(aspect · tan(φ/2)).
         let hfov = angle_degrees(
