@@ -189,16 +189,30 @@ impl TraceSettings {
     };
 
     // ANCHOR: stops
-    /// Chapter 7's depth and weight rules for a ray that would have `weight` and be spawned
-    /// from a ray at `depth`: `Some(rule)` when one of them stops it.
+    /// The depth rule (chapter 5) and the weight rule (chapter 7) for a ray that would have
+    /// `weight` and be spawned from a ray at `depth`: `Some(rule)` when one of them stops
+    /// it. A weight limit of 0 turns the weight rule off (chapters 5 and 6 run without it).
     pub fn stops(&self, depth: u32, weight: Vec3) -> Option<Pruned> {
-        if depth >= self.max_depth {
+        if self.too_deep(depth) {
             Some(Pruned::Depth)
-        } else if weight.max_element() < self.min_weight {
+        } else if self.min_weight > 0.0 && self.too_light(weight) {
             Some(Pruned::Weight)
         } else {
             None
         }
+    }
+
+    /// Chapter 5's fixed depth: a ray spawned from a ray at `depth` would be deeper than
+    /// `max_depth` allows (the primary ray is depth 0, so depth N allows N bounces).
+    pub fn too_deep(&self, depth: u32) -> bool {
+        depth >= self.max_depth
+    }
+
+    /// Chapter 7's weight rule: a ray of `weight` (the product of the `k`s from the eye)
+    /// can change the pixel too little to be worth tracing — its largest channel is below
+    /// `min_weight`.
+    pub fn too_light(&self, weight: Vec3) -> bool {
+        weight.max_element() < self.min_weight
     }
     // ANCHOR_END: stops
 

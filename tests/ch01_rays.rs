@@ -24,6 +24,36 @@ fn angle_degrees(a: Vec3, b: Vec3) -> f64 {
 }
 
 #[test]
+fn the_lab_is_under_way_only_after_cargo_lab_start() {
+    // During the lab (docs/lab.md) some course functions are blanks, and src/lib.rs holds
+    // the line `cargo lab start` adds. This says so first, before any chapter's failure,
+    // written straight to the terminal (past the test harness's capture of print!).
+    let blanks = common::lab_blanks();
+    let lib = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/src/lib.rs"))
+        .expect("src/lib.rs");
+    let started = lib.contains("the lab is under way");
+    if let Some((chapter, name, file)) = blanks.first() {
+        use std::io::Write;
+        let line = format!(
+            "\nThe lab is under way: chapter {chapter} is next, and its first blank is `{name}` \
+             in {file} ({} blanks left). `cargo lab` runs that chapter's tests and says what to \
+             write; `cargo lab reset` ends the lab.\n\n",
+            blanks.len()
+        );
+        let _ = std::io::stderr().write_all(line.as_bytes());
+    }
+    assert!(
+        blanks.is_empty() || started,
+        "{} course functions are lab blanks (the first: `{}` in {}), but src/lib.rs lacks the \
+         line `cargo lab start` adds: run `cargo lab start` to go on with the lab, or \
+         `cargo lab reset` to put the reference back (docs/lab.md)",
+        blanks.len(),
+        blanks[0].1,
+        blanks[0].2
+    );
+}
+
+#[test]
 fn the_centre_ray_points_along_the_view_direction() {
     // The centre of the image is the point s = t = 0 of the image plane, so its ray is w.
     // With an odd size that is the centre of pixel (50, 50); tolerance: a few f32 roundings

@@ -305,7 +305,12 @@ fn a_coloured_light_tints_the_diffuse_term_once_per_channel() {
     let light = Vec3::new(1.0, 0.5, 0.25);
     let (ball, at) = common::unlit_ball();
     let scene = ball.with_light(at, light);
-    let mut tracer = Tracer::new(&scene, TraceSettings::DEFAULT);
+    // Chapter 3's settings: no shadows yet (chapter 4's in_shadow is not needed here).
+    let settings = TraceSettings {
+        shadows: false,
+        ..TraceSettings::DEFAULT
+    };
+    let mut tracer = Tracer::new(&scene, settings);
     let color = tracer.trace_local(&common::straight_down());
     let expected = 0.9 * 0.5 * light;
     assert!(

@@ -323,7 +323,7 @@ fn exercises() -> Vec<Exercise> {
             page: "ch05_reflection.md",
             number: 4,
             file: "src/tracer.rs",
-            from: "if depth >= self.max_depth {\n            Some(Pruned::Depth)\n        } else if",
+            from: "if self.too_deep(depth) {\n            Some(Pruned::Depth)\n        } else if",
             to: "if",
             outcome: Outcome::Fails("ch05_reflection", &["has overflowed its stack"]),
         },

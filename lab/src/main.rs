@@ -77,6 +77,11 @@ fn chapter_number(n: &str) -> Result<u32, String> {
     }
 }
 
+/// The crate root, and the line the lab adds to it while it is under way.
+const LIB: &str = "src/lib.rs";
+const QUIET: &str =
+    "#![allow(unused_imports, dead_code)] // the lab is under way: a blank leaves these unused";
+
 /// The workbook the lab works on, and its state folder.
 struct Lab {
     root: PathBuf,
@@ -208,6 +213,7 @@ impl Lab {
                 std::fs::write(&path, reference).map_err(|e| format!("{}: {e}", path.display()))?;
             }
         }
+        self.quiet_unused(true)?;
         let mut blanked = 0;
         for b in BLANKS.iter().filter(|b| b.chapter >= from) {
             if self.state(b)? != State::Blank {
@@ -221,6 +227,23 @@ impl Lab {
         );
         println!("Run `cargo lab` to see what to write first (docs/lab.md says how it goes).");
         Ok(())
+    }
+
+    /// Adds (or, when the lab is over, removes) the line at the top of `src/lib.rs` that
+    /// keeps the compiler quiet about imports and helpers a blank leaves unused until the
+    /// student writes the function.
+    fn quiet_unused(&self, on: bool) -> Result<(), String> {
+        let text = self.read(LIB)?;
+        let has = text.contains(QUIET);
+        let text = match (on, has) {
+            (true, false) => match text.find("\n#![") {
+                Some(at) => format!("{}\n{QUIET}{}", &text[..at], &text[at..]),
+                None => format!("{QUIET}\n{text}"),
+            },
+            (false, true) => text.replacen(&format!("{QUIET}\n"), "", 1),
+            _ => return Ok(()),
+        };
+        self.write(LIB, &text)
     }
 
     fn restore(&self, what: &str) -> Result<(), String> {
@@ -246,6 +269,7 @@ impl Lab {
                 self.replace(b, |_| reference)?;
             }
         }
+        self.quiet_unused(false)?;
         // The references kept are the repository's: without them the lab is not under way.
         let _ = std::fs::remove_dir_all(self.state_dir().join("reference"));
         println!("Every function is the reference again; what you wrote is in .lab/saved/.");
@@ -432,30 +456,40 @@ fn id(b: &Blank) -> String {
     format!("{}-{}", b.file.replace('/', "-"), b.name)
 }
 
-/// The first failure in a `cargo test` output: the panic message of the first test that
-/// failed (or, when the build failed, the first error).
+/// The first failure in a `cargo test` output: the first failing test's name and panic
+/// message, or, when the build failed, its first error.
 fn first_failure(text: &str) -> String {
-    if let Some(at) = text.find("error[").or_else(|| text.find("error:")) {
-        return text[at..].lines().take(12).collect::<Vec<_>>().join("\n");
-    }
-    let Some(at) = text.find("panicked at") else {
-        return text
-            .lines()
-            .rev()
-            .take(8)
-            .collect::<Vec<_>>()
-            .into_iter()
-            .rev()
+    let lines: Vec<&str> = text.lines().collect();
+    if let Some(at) = lines.iter().position(|l| l.contains("panicked at")) {
+        let header = lines[..at].iter().rposition(|l| l.starts_with("---- "));
+        let from = header.unwrap_or(at);
+        return lines[from..]
+            .iter()
+            .enumerate()
+            .take_while(|(k, l)| {
+                *k == 0
+                    || !(l.starts_with("stack backtrace")
+                        || l.starts_with("note: ")
+                        || l.starts_with("---- "))
+            })
+            .map(|(_, l)| *l)
+            .take(14)
             .collect::<Vec<_>>()
             .join("\n");
-    };
-    let start = text[..at].rfind('\n').map_or(0, |i| i + 1);
-    text[start..]
-        .lines()
-        .take_while(|l| !l.starts_with("note: run with") && !l.starts_with("stack backtrace"))
-        .take(12)
-        .collect::<Vec<_>>()
-        .join("\n")
+    }
+    if let Some(at) = lines
+        .iter()
+        .position(|l| l.starts_with("error[") || l.starts_with("error: could not compile"))
+    {
+        return lines[at..]
+            .iter()
+            .take(14)
+            .copied()
+            .collect::<Vec<_>>()
+            .join("\n");
+    }
+    let tail = lines.len().saturating_sub(8);
+    lines[tail..].join("\n")
 }
 
 fn indent(text: &str, prefix: &str) -> String {

@@ -403,3 +403,41 @@ pub fn before_snapshot(name: &str, new: &str) {
         );
     }
 }
+
+/// The lab's blanks in `src/` (docs/lab.md): each one's chapter, function and file, in
+/// chapter order. Empty when the lab is not under way.
+#[allow(dead_code)]
+pub fn lab_blanks() -> Vec<(u32, String, String)> {
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for entry in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                walk(&path, out);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                out.push(path);
+            }
+        }
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    walk(&root.join("src"), &mut files);
+    let mut blanks = Vec::new();
+    for file in files {
+        let text = std::fs::read_to_string(&file).unwrap_or_default();
+        for (at, _) in text.match_indices("todo!(\"lab: chapter ") {
+            let rest = &text[at + "todo!(\"lab: chapter ".len()..];
+            let chapter = rest.split(',').next().and_then(|n| n.parse().ok());
+            let name = rest.split('`').nth(1).unwrap_or("?").to_string();
+            let shown = file
+                .strip_prefix(root)
+                .unwrap_or(&file)
+                .display()
+                .to_string();
+            if let Some(chapter) = chapter {
+                blanks.push((chapter, name, shown));
+            }
+        }
+    }
+    blanks.sort();
+    blanks
+}
