@@ -38,6 +38,12 @@ fn anchored(file: &str, name: &str) -> Option<String> {
     )
 }
 
+/// Whether `cargo lab start` has put the lab's line in `src/lib.rs` (docs/lab.md).
+fn lab_under_way() -> bool {
+    std::fs::read_to_string(Path::new(ROOT).join("src/lib.rs"))
+        .is_ok_and(|lib| lib.contains("the lab is under way"))
+}
+
 fn pages() -> Vec<(String, String)> {
     let mut pages: Vec<(String, String)> = std::fs::read_dir(Path::new(ROOT).join("docs"))
         .expect("docs/ exists")
@@ -109,6 +115,16 @@ fn quoted_code_matches_the_source() {
                      one the page quotes"
                 );
                 eprintln!("{page}: my_scene is yours now; the page quotes the one it started as");
+                quotes += 1;
+                continue;
+            }
+            // During the lab (docs/lab.md) the course's functions are the student's own:
+            // the pages quote the reference, which `cargo lab solution` prints.
+            if lab_under_way() && quoted.join("\n") != code {
+                eprintln!(
+                    "{page}: the lab is under way, and {file}:{name} is yours; the page quotes \
+                     the reference (`cargo lab solution`)"
+                );
                 quotes += 1;
                 continue;
             }

@@ -54,7 +54,8 @@ struct Exercise {
 /// same folder: Cargo then sees one package whose sources changed a little, and rebuilds
 /// incrementally, where a folder per exercise was a new package each time, rebuilt from
 /// scratch (8 of CI's 11 minutes with 18 exercises).
-fn scratch_copy(name: &str, file: &str, from: &str, to: &str) -> PathBuf {
+/// A fresh copy of the workbook to change, in the one scratch folder.
+fn scratch_workbook() -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
         .join("exercises")
         .join("workbook");
@@ -63,19 +64,27 @@ fn scratch_copy(name: &str, file: &str, from: &str, to: &str) -> PathBuf {
     for entry in [
         "Cargo.toml",
         "Cargo.lock",
+        ".cargo",
         "src",
+        "workbook",
         "chapters",
         "tests",
         "examples",
         "benches",
         "assets",
         "docs",
+        "lab",
         // A workspace member: Cargo loads its manifest, though the workbook's own
         // `cargo test` builds none of it.
         "tools",
     ] {
         copy(&Path::new(ROOT).join(entry), &dir.join(entry));
     }
+    dir
+}
+
+fn scratch_copy(name: &str, file: &str, from: &str, to: &str) -> PathBuf {
+    let dir = scratch_workbook();
     let path = dir.join(file);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{file}: {e}"));
     assert_eq!(
@@ -584,4 +593,124 @@ fn the_exercises_do_what_their_pages_say() {
     for e in &exercises() {
         carry_out(e);
     }
+}
+
+/// The chapters the lab covers, with their test files, as `lab/src/blanks.rs` lists them.
+fn lab_chapters() -> Vec<(u32, String)> {
+    let table = std::fs::read_to_string(Path::new(ROOT).join("lab/src/blanks.rs"))
+        .expect("lab/src/blanks.rs");
+    let mut chapters: Vec<(u32, String)> = Vec::new();
+    for entry in table.split("Blank {").skip(2) {
+        let field = |key: &str| {
+            entry
+                .lines()
+                .find_map(|l| l.trim().strip_prefix(key))
+                .map(|v| v.trim().trim_end_matches(',').trim_matches('"').to_string())
+                .unwrap_or_default()
+        };
+        let chapter: u32 = field("chapter:").parse().expect("a chapter number");
+        if chapters.last().map(|c| c.0) != Some(chapter) {
+            chapters.push((chapter, field("test:")));
+        }
+    }
+    chapters
+}
+
+#[test]
+#[ignore = "builds the workbook once per chapter of the lab: cargo test --test exercises -- --ignored"]
+fn in_the_lab_chapter_n_needs_only_chapters_1_to_n_and_fails_first_at_its_blank() {
+    // docs/lab.md: with chapters N and on blank (`cargo lab start N`), chapters 1 to N - 1
+    // pass their tests, and chapter N's tests fail first at one of its own blanks, whose
+    // message names chapter N. `cargo lab reset` then gives back the workbook as it was.
+    let chapters = lab_chapters();
+    let last = chapters.last().map_or(0, |c| c.0);
+    for n in 1..=last + 1 {
+        let dir = scratch_workbook();
+        let lab = |args: &[&str]| {
+            cargo(
+                &dir,
+                &[&["run", "--quiet", "-p", "whitted-lab", "--"], args].concat(),
+            )
+        };
+        if n <= last {
+            let start = lab(&["start", &n.to_string()]);
+            assert!(
+                start.status.success(),
+                "cargo lab start {n}: {}",
+                String::from_utf8_lossy(&start.stderr)
+            );
+        }
+        let before: Vec<&str> = (chapters.iter())
+            .filter(|(c, _)| *c < n)
+            .flat_map(|(_, t)| ["--test", t.as_str()])
+            .collect();
+        if !before.is_empty() {
+            let run = cargo(&dir, &[&["test", "--quiet"], before.as_slice()].concat());
+            assert!(
+                run.status.success(),
+                "with chapters {n}-{last} blank, chapters 1-{} must pass:\n{}",
+                n - 1,
+                String::from_utf8_lossy(&run.stdout)
+            );
+        }
+        if let Some((_, test)) = chapters.iter().find(|(c, _)| *c == n) {
+            let run = cargo(&dir, &["test", "--quiet", "--test", test]);
+            let out = String::from_utf8_lossy(&run.stdout);
+            let first = out.lines().find(|l| l.contains("panicked at")).map(|_| {
+                let at = out.find("panicked at").unwrap_or(0);
+                out[at..].lines().nth(1).unwrap_or("").to_string()
+            });
+            assert!(
+                !run.status.success(),
+                "chapter {n}'s tests must fail while its functions are blank"
+            );
+            let first = first.unwrap_or_default();
+            assert!(
+                first.contains(&format!("lab: chapter {n},")),
+                "with chapter {n} blank, its tests' first failure must be one of its blanks, got: {first}"
+            );
+            println!(
+                "lab, chapter {n}: 1-{} pass; the first failure: {first}",
+                n - 1
+            );
+            let reset = lab(&["reset"]);
+            assert!(
+                reset.status.success(),
+                "cargo lab reset: {}",
+                String::from_utf8_lossy(&reset.stderr)
+            );
+            let changed = changed_files(&dir);
+            assert!(
+                changed.is_empty(),
+                "after cargo lab reset, these differ from the workbook's: {changed:?}"
+            );
+        }
+    }
+}
+
+/// The files of `src/` in the scratch copy that differ from the workbook's.
+fn changed_files(dir: &Path) -> Vec<String> {
+    fn walk(root: &Path, rel: &Path, out: &mut Vec<PathBuf>) {
+        for entry in std::fs::read_dir(root.join(rel))
+            .into_iter()
+            .flatten()
+            .flatten()
+        {
+            let rel = rel.join(entry.file_name());
+            if entry.path().is_dir() {
+                walk(root, &rel, out);
+            } else {
+                out.push(rel);
+            }
+        }
+    }
+    let mut files = Vec::new();
+    walk(dir, Path::new("src"), &mut files);
+    files
+        .into_iter()
+        .filter(|rel| {
+            std::fs::read(dir.join(rel)).ok() != std::fs::read(Path::new(ROOT).join(rel)).ok()
+        })
+        .map(|rel| rel.display().to_string())
+        .collect()
 }

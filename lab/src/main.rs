@@ -144,8 +144,20 @@ impl Lab {
         self.body(b)
     }
 
-    /// `file` as the repository's HEAD has it, when git can say.
+    /// `file` as the repository's HEAD has it, when git can say and the workbook is the
+    /// repository's top (a copy inside another repository is not).
     fn at_head(&self, file: &str) -> Option<String> {
+        let top = Command::new("git")
+            .arg("-C")
+            .arg(&self.root)
+            .args(["rev-parse", "--show-toplevel"])
+            .output()
+            .ok()?;
+        let top = PathBuf::from(String::from_utf8_lossy(&top.stdout).trim());
+        let same = |a: &Path, b: &Path| a.canonicalize().ok() == b.canonicalize().ok();
+        if !same(&top, &self.root) {
+            return None;
+        }
         let out = Command::new("git")
             .arg("-C")
             .arg(&self.root)
