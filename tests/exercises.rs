@@ -600,7 +600,9 @@ fn lab_chapters() -> Vec<(u32, String)> {
     let table = std::fs::read_to_string(Path::new(ROOT).join("lab/src/blanks.rs"))
         .expect("lab/src/blanks.rs");
     let mut chapters: Vec<(u32, String)> = Vec::new();
-    for entry in table.split("Blank {").skip(2) {
+    // Each entry of BLANKS opens with `Blank {` (so do the struct and its impl, which
+    // hold no `chapter: N,` line).
+    for entry in table.split("Blank {").filter(|e| e.contains("        chapter: ")) {
         let field = |key: &str| {
             entry
                 .lines()

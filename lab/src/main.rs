@@ -351,6 +351,8 @@ impl Lab {
                     mine.len() - blank,
                     mine.len()
                 )
+            } else if self.passed(chapter) {
+                "done".to_string()
             } else if next.is_none() {
                 // Written: done once its tests pass, which the first such chapter finds out.
                 next = Some((chapter, test));
@@ -391,17 +393,14 @@ impl Lab {
             .iter()
             .find(|b| b.chapter == chapter && self.state(b) == Ok(State::Blank));
         if out.status.success() {
+            self.record_pass(chapter);
             println!(
                 "\nChapter {chapter}: `cargo test --test {test}` passes ({seconds:.1} s). Chapter {chapter} is done."
             );
-            if let Some((c, t)) = blanks::chapters().into_iter().find(|(c, _)| *c > chapter) {
-                let left = BLANKS
-                    .iter()
-                    .filter(|b| b.chapter == c)
-                    .any(|b| self.state(b) != Ok(State::Reference));
-                if left {
-                    return self.run_chapter(c, t);
-                }
+            let later =
+                (blanks::chapters().into_iter()).find(|(c, _)| *c > chapter && !self.passed(*c));
+            if let Some((c, t)) = later {
+                return self.run_chapter(c, t);
             }
             return Ok(());
         }
@@ -409,9 +408,8 @@ impl Lab {
             "\nNext: chapter {chapter}. `cargo test --test {test}` ({seconds:.1} s) fails first with:"
         );
         println!("{}", indent(&first_failure(&text), "  | "));
-        let b = next_fn.or_else(|| BLANKS.iter().find(|b| b.chapter == chapter));
-        if let Some(b) = b {
-            println!(
+        match next_fn {
+            Some(b) => println!(
                 "\nWrite next: `{}` in {} — {}.\nRead {}, \"{}\".  Stuck? `cargo lab hint {}`",
                 b.name,
                 b.file,
@@ -419,9 +417,62 @@ impl Lab {
                 b.page(),
                 b.section,
                 b.name
-            );
+            ),
+            None => {
+                // Every function of the chapter is written: which one is wrong is the
+                // failure's to say, not the lab's to guess.
+                let mine: Vec<String> = (BLANKS.iter())
+                    .filter(|b| b.chapter == chapter)
+                    .map(|b| format!("`{}` ({})", b.name, b.file))
+                    .collect();
+                let page = BLANKS
+                    .iter()
+                    .find(|b| b.chapter == chapter)
+                    .map(Blank::page);
+                println!(
+                    "\nYour functions of chapter {chapter}: {}. The failure above says which idea broke; \
+                     the chapter's page is {}. `cargo lab hint NAME` for a function, \
+                     `cargo lab restore NAME` to put the reference back in one.",
+                    mine.join(", "),
+                    page.unwrap_or_default()
+                );
+            }
         }
         Ok(())
+    }
+
+    /// A fingerprint of the functions of chapters 1 to `chapter` as they are now: a chapter
+    /// whose tests passed stays done while it does not change.
+    fn fingerprint(&self, chapter: u32) -> Option<u64> {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        for b in BLANKS.iter().filter(|b| b.chapter <= chapter) {
+            self.body(b).ok()?.hash(&mut h);
+        }
+        Some(h.finish())
+    }
+
+    fn done_file(&self, chapter: u32) -> PathBuf {
+        self.state_dir().join("done").join(chapter.to_string())
+    }
+
+    /// Whether chapter `chapter`'s tests passed with its functions (and the earlier
+    /// chapters') as they are now.
+    fn passed(&self, chapter: u32) -> bool {
+        let Some(now) = self.fingerprint(chapter) else {
+            return false;
+        };
+        std::fs::read_to_string(self.done_file(chapter)).is_ok_and(|f| f.trim() == now.to_string())
+    }
+
+    fn record_pass(&self, chapter: u32) {
+        if let Some(now) = self.fingerprint(chapter) {
+            let path = self.done_file(chapter);
+            if let Some(dir) = path.parent() {
+                let _ = std::fs::create_dir_all(dir);
+            }
+            let _ = std::fs::write(path, now.to_string());
+        }
     }
 
     /// The files whose saving `watch` waits for: every file that holds a blank.
