@@ -602,7 +602,10 @@ fn lab_chapters() -> Vec<(u32, String)> {
     let mut chapters: Vec<(u32, String)> = Vec::new();
     // Each entry of BLANKS opens with `Blank {` (so do the struct and its impl, which
     // hold no `chapter: N,` line).
-    for entry in table.split("Blank {").filter(|e| e.contains("        chapter: ")) {
+    for entry in table
+        .split("Blank {")
+        .filter(|e| e.contains("        chapter: "))
+    {
         let field = |key: &str| {
             entry
                 .lines()
