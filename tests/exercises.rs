@@ -674,10 +674,11 @@ fn in_the_lab_chapter_n_needs_only_chapters_1_to_n_and_fails_first_at_its_blank(
                 first.contains(&format!("lab: chapter {n},")),
                 "with chapter {n} blank, its tests' first failure must be one of its blanks, got: {first}"
             );
-            println!(
-                "lab, chapter {n}: 1-{} pass; the first failure: {first}",
-                n - 1
-            );
+            let before = match n {
+                1 => "no chapter before it".to_string(),
+                _ => format!("chapters 1-{} pass", n - 1),
+            };
+            println!("lab, chapter {n}: {before}; its first failure: {first}");
             let reset = lab(&["reset"]);
             assert!(
                 reset.status.success(),
