@@ -334,6 +334,14 @@ impl Lab {
     /// Prints every chapter's progress, runs the tests of the first chapter not done and
     /// prints its first failure; returns the files to watch.
     fn status(&self) -> Result<Vec<PathBuf>, String> {
+        if !self.state_dir().join("reference").is_dir() {
+            println!(
+                "The lab is not under way: every function is the reference. `cargo lab start` \
+                 blanks the course's functions of chapters 1-{} for you to write (docs/lab.md).",
+                BLANKS.last().map_or(1, |b| b.chapter)
+            );
+            return Ok(self.watched());
+        }
         let mut next: Option<(u32, &str)> = None;
         println!("The lab, chapter by chapter:");
         for (chapter, test) in blanks::chapters() {
