@@ -138,45 +138,30 @@ fn split_top(list: &str) -> Vec<String> {
     parts
 }
 
-/// The `)` that closes the `(` at `open`.
+/// The `)` that closes the `(` at `open`, with `open`.
 fn close_of(text: &str, code: &[bool], open: usize) -> Option<(usize, usize)> {
-    let bytes = text.as_bytes();
-    let mut depth = 0;
-    for i in open..bytes.len() {
-        if !code[i] {
-            continue;
-        }
-        match bytes[i] {
-            b'(' => depth += 1,
-            b')' => {
-                depth -= 1;
-                if depth == 0 {
-                    return Some((open, i));
-                }
-            }
-            _ => {}
-        }
-    }
-    None
+    closing(text, code, open, (b'(', b')')).map(|end| (open, end - 1))
 }
 
 /// One past the `}` that closes the `{` at `open`.
 fn matching(text: &str, code: &[bool], open: usize) -> Option<usize> {
-    let bytes = text.as_bytes();
+    closing(text, code, open, (b'{', b'}'))
+}
+
+/// One past the bracket `close` that closes the `open` bracket at `at`, counting only code.
+fn closing(text: &str, code: &[bool], at: usize, (open, close): (u8, u8)) -> Option<usize> {
     let mut depth = 0;
-    for i in open..bytes.len() {
+    for (i, &b) in text.as_bytes().iter().enumerate().skip(at) {
         if !code[i] {
             continue;
         }
-        match bytes[i] {
-            b'{' => depth += 1,
-            b'}' => {
-                depth -= 1;
-                if depth == 0 {
-                    return Some(i + 1);
-                }
+        if b == open {
+            depth += 1;
+        } else if b == close {
+            depth -= 1;
+            if depth == 0 {
+                return Some(i + 1);
             }
-            _ => {}
         }
     }
     None
