@@ -661,9 +661,13 @@ fn in_the_lab_chapter_n_needs_only_chapters_1_to_n_and_fails_first_at_its_blank(
         if let Some((_, test)) = chapters.iter().find(|(c, _)| *c == n) {
             let run = cargo(&dir, &["test", "--quiet", "--test", test]);
             let out = String::from_utf8_lossy(&run.stdout);
-            let first = out.lines().find(|l| l.contains("panicked at")).map(|_| {
-                let at = out.find("panicked at").unwrap_or(0);
-                out[at..].lines().nth(1).unwrap_or("").to_string()
+            // The first failure's message: from the first "panicked at" to the backtrace
+            // (a chapter binary's failure carries the binary's own message in it).
+            let first = out.find("panicked at").map(|at| {
+                (out[at..].lines().skip(1))
+                    .take_while(|l| !l.starts_with("stack backtrace") && !l.starts_with("note: "))
+                    .collect::<Vec<_>>()
+                    .join(" ")
             });
             assert!(
                 !run.status.success(),

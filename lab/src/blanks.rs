@@ -9,10 +9,12 @@
 #[derive(Clone, Copy, Debug)]
 pub struct Blank {
     pub chapter: u32,
-    /// The chapter's test file, `tests/<test>.rs`, and its page, `docs/<test>.md`.
+    /// The chapter's test file, `tests/<test>.rs`.
     pub test: &'static str,
-    /// The file, from the workbook's root, and the function's name in it (one `fn` of that
-    /// name in the file).
+    /// The page that teaches it (a chapter's page, or one of chapter 10's parts).
+    pub page: &'static str,
+    /// The file, from the workbook's root, and the function's name in it: one `fn` of that
+    /// name in the file, or `Type::name` for the first `fn name` after `impl Type`.
     pub file: &'static str,
     pub name: &'static str,
     /// What the function must do, in one line.
@@ -26,7 +28,7 @@ pub struct Blank {
 impl Blank {
     /// The page that teaches it.
     pub fn page(&self) -> String {
-        format!("docs/{}.md", self.test)
+        self.page.to_string()
     }
 }
 
@@ -35,6 +37,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 1,
         test: "ch01_rays",
+        page: "docs/ch01_rays.md",
         file: "src/camera.rs",
         name: "basis",
         what: "the camera's unit vectors w (forward), u (right) and v (true up) from the view direction and the up hint",
@@ -44,6 +47,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 1,
         test: "ch01_rays",
+        page: "docs/ch01_rays.md",
         file: "src/camera.rs",
         name: "half_extent",
         what: "half the width and half the height of the image plane at distance 1, for a vertical field of view in degrees",
@@ -53,6 +57,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 1,
         test: "ch01_rays",
+        page: "docs/ch01_rays.md",
         file: "src/camera.rs",
         name: "ray_at",
         what: "the primary ray from the eye through the point (x, y) of the image, y counted from the top",
@@ -62,6 +67,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 2,
         test: "ch02_intersection",
+        page: "docs/ch02_intersection.md",
         file: "src/intersection/sphere.rs",
         name: "roots_closest_approach",
         what: "both roots t0 ≤ t1 of the ray–sphere quadratic, from the ray's closest approach to the centre; None when the line misses",
@@ -71,6 +77,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 2,
         test: "ch02_intersection",
+        page: "docs/ch02_intersection.md",
         file: "src/intersection/plane.rs",
         name: "hit_t",
         what: "the t at which the ray meets the plane, when it lies strictly inside the range; None for a ray parallel to it",
@@ -80,6 +87,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 2,
         test: "ch02_intersection",
+        page: "docs/ch02_intersection.md",
         file: "src/scene.rs",
         name: "closest_in_list",
         what: "the nearest hit among all objects with t in the range, and its surface point (hit_on)",
@@ -89,6 +97,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 3,
         test: "ch03_shading",
+        page: "docs/ch03_shading.md",
         file: "src/shading.rs",
         name: "reflect",
         what: "the mirror image of l about the unit normal n, r = 2(n·l)n − l",
@@ -98,6 +107,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 3,
         test: "ch03_shading",
+        page: "docs/ch03_shading.md",
         file: "src/shading.rs",
         name: "phong",
         what: "one light's Lambert term k_d·C·I·(n·l) and highlight k_s·I·(r·v)^shininess, and r·v",
@@ -107,6 +117,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 3,
         test: "ch03_shading",
+        page: "docs/ch03_shading.md",
         file: "src/shading.rs",
         name: "direct_illumination",
         what: "ambient plus, for each light point in front of the surface (and, with shadows on, not in shadow), Phong's two terms",
@@ -116,6 +127,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 4,
         test: "ch04_shadows",
+        page: "docs/ch04_shadows.md",
         file: "src/shadows.rs",
         name: "in_shadow",
         what: "whether anything lies between the hit and the light: one shadow ray, any hit short of the light",
@@ -125,6 +137,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 4,
         test: "ch04_shadows",
+        page: "docs/ch04_shadows.md",
         file: "src/offset.rs",
         name: "offset_ray_origin",
         what: "where a ray leaving the hit along dir starts: the hit point moved off the surface, to the side dir goes, by its error bound",
@@ -134,6 +147,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 5,
         test: "ch05_reflection",
+        page: "docs/ch05_reflection.md",
         file: "src/reflection.rs",
         name: "trace",
         what: "the colour seen along the ray: the first hit's direct light, plus k_r times what the reflected ray sees, plus k_t times what the refracted ray sees",
@@ -143,6 +157,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 5,
         test: "ch05_reflection",
+        page: "docs/ch05_reflection.md",
         file: "src/reflection.rs",
         name: "secondary",
         what: "the ray leaving the hit along dir and its branch, unless the material gives it nothing or the stopping rules stop it",
@@ -152,6 +167,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 5,
         test: "ch05_reflection",
+        page: "docs/ch05_reflection.md",
         file: "src/tracer.rs",
         name: "too_deep",
         what: "the fixed depth: whether a ray spawned from a ray at this depth would be deeper than max_depth allows",
@@ -161,6 +177,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 5,
         test: "ch05_reflection",
+        page: "docs/ch05_reflection.md",
         file: "src/ray.rs",
         name: "child",
         what: "the branch of a ray of kind `kind` spawned from this one with the factor k: one level deeper, and its weight the product of the k's from the eye",
@@ -170,6 +187,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 6,
         test: "ch06_refraction",
+        page: "docs/ch06_refraction.md",
         file: "src/refraction.rs",
         name: "refract",
         what: "the refracted direction for a unit incident i, a unit normal n against it and η = η1/η2; None past the critical angle",
@@ -179,6 +197,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 6,
         test: "ch06_refraction",
+        page: "docs/ch06_refraction.md",
         file: "src/refraction.rs",
         name: "fresnel_exact",
         what: "the share of light reflected at an interface, from Fresnel's equations for unpolarised light",
@@ -188,6 +207,7 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 6,
         test: "ch06_refraction",
+        page: "docs/ch06_refraction.md",
         file: "src/refraction.rs",
         name: "schlick",
         what: "Schlick's approximation of the reflected share",
@@ -197,11 +217,132 @@ pub const BLANKS: &[Blank] = &[
     Blank {
         chapter: 7,
         test: "ch07_termination",
+        page: "docs/ch07_termination.md",
         file: "src/tracer.rs",
         name: "too_light",
         what: "chapter 7's weight rule: whether a ray of this weight could change the pixel too little to be traced",
         section: "The three rules in `trace`",
         hint: "The weight is the product of the k's from the eye, per channel; compare its largest channel with min_weight (below it: too light).",
+    },
+    Blank {
+        chapter: 8,
+        test: "ch08_acceleration",
+        page: "docs/ch08_acceleration.md",
+        file: "src/intersection/aabb.rs",
+        name: "enter",
+        what: "the slab test: the t at which the ray enters the box, when it meets it with some t in (t_min, t_max)",
+        section: "Boxes",
+        hint: "Per axis the slabs give t = (min − o)·(1/d) and (max − o)·(1/d); the near one is the min face where 1/d ≥ 0 and the max face where it is negative. The entry is the largest near t (and t_min), the exit the smallest far t (and t_max); ROBUST widens the exit by 1 + 2γ₃; a hit when entry ≤ exit. Narrow only by comparisons that hold, so a NaN narrows nothing.",
+    },
+    Blank {
+        chapter: 8,
+        test: "ch08_acceleration",
+        page: "docs/ch08_acceleration.md",
+        file: "src/bvh/build.rs",
+        name: "split_cost",
+        what: "the surface area heuristic's cost of a split, in object tests: one node visit, then each child's objects weighted by its share of the parent's area",
+        section: "How the tree is built: the midpoint split and the SAH",
+        hint: "NODE_COST + (A_left·n_left + A_right·n_right) / A_parent: the chance that a ray through the parent passes through a child is the ratio of their surface areas.",
+    },
+    Blank {
+        chapter: 8,
+        test: "ch08_acceleration",
+        page: "docs/ch08_acceleration.md",
+        file: "src/intersection/triangle.rs",
+        name: "hit",
+        what: "the watertight ray–triangle test: t strictly inside the range and the barycentrics",
+        section: "Triangles and meshes",
+        hint: "Move the corners to the ray's origin, rename the axes so that z is d's largest component, shear so that the ray runs along z, then the three edge functions (edge, and edge_f64 when one is 0); inside when all have one sign; t from the corners' z weighted by them, over their sum, and only where t > t_error.",
+    },
+    Blank {
+        chapter: 9,
+        test: "ch09_dispersion",
+        page: "docs/ch09_dispersion.md",
+        file: "src/dispersion/mod.rs",
+        name: "Formula::index",
+        what: "the index at wavelength λ nm by Cauchy's or Sellmeier's formula",
+        section: "The index as a function of the wavelength",
+        hint: "Both formulas take λ in micrometres (λ/1000), in f64. Cauchy (two terms here): A + B/λ². Sellmeier: √(1 + Σ Bᵢλ²/(λ² − Cᵢ)), four terms (unused ones 0).",
+    },
+    Blank {
+        chapter: 9,
+        test: "ch09_dispersion",
+        page: "docs/ch09_dispersion.md",
+        file: "src/dispersive.rs",
+        name: "trace_dispersed",
+        what: "at the first dispersive surface, one refracted ray per band with its wavelength and weight, and one white reflected ray with the bands' reflected shares added up",
+        section: "Three ways to trace it",
+        hint: "For each band (mode.band(i, u)): its split with the branch carrying its wavelength; k_r adds band.weight·k_r into one white mirror ray; each refracted ray gets k_t = band.weight·split.k_t and keeps its wavelength (trace_secondary).",
+    },
+    Blank {
+        chapter: 10,
+        test: "ch10_sampling",
+        page: "docs/ch10_sampling.md",
+        file: "src/sampling/mod.rs",
+        name: "grid_cell",
+        what: "sample k's cell of the grid of n equal cells that tile the pixel: its lower corner and size",
+        section: "Samplers",
+        hint: "r = round(√n) rows; n = r·q + e: the first r − e rows hold q cells and the last e rows q + 1; a row of c cells is c/n high and each cell 1/c wide, so every cell has area 1/n (for n = m² the m × m grid).",
+    },
+    Blank {
+        chapter: 10,
+        test: "ch10_sampling",
+        page: "docs/ch10_sampling.md",
+        file: "src/sampling/halton.rs",
+        name: "radical_inverse",
+        what: "the radical inverse of k in base b: k's digits mirrored about the point",
+        section: "Samplers",
+        hint: "Take k's digits in base b from the lowest, each worth b⁻¹, b⁻², …: 6 = 110₂ → 0.011₂ = 0.375.",
+    },
+    Blank {
+        chapter: 10,
+        test: "ch10_sampling",
+        page: "docs/ch10_soft_shadows.md",
+        file: "src/light.rs",
+        name: "point",
+        what: "the point of the light that sample u ∈ [0, 1)² stands for, seen from a point",
+        section: "Chapter 10, part 3 — Area lights and soft shadows",
+        hint: "A point light: its position. A ball: a point of the disk through its centre, of its radius, facing the point (concentric_disk(u)·r on any orthonormal pair of the axis). A rectangle: corner + u.x·u + u.y·v.",
+    },
+    Blank {
+        chapter: 10,
+        test: "ch10_sampling",
+        page: "docs/ch10_lens.md",
+        file: "src/sampling/mod.rs",
+        name: "lens_ray",
+        what: "the thin lens's ray: from the lens point a sample stands for to where the pinhole ray crosses the plane of focus",
+        section: "Chapter 10, part 4 — A thin lens",
+        hint: "focus = camera.on_plane_of_focus(pinhole, F); the lens point is the eye + (concentric_disk(u)·A/2) along u and v; the ray goes from it to focus (Ray::new; if it has no direction, the pinhole ray).",
+    },
+    Blank {
+        chapter: 10,
+        test: "ch10_sampling",
+        page: "docs/ch10_adaptive.md",
+        file: "src/adaptive.rs",
+        name: "square",
+        what: "Whitted's adaptive split: a square's colour from its corners, split into four where they differ by more than the threshold",
+        section: "Chapter 10, part 2 — Whitted's adaptive supersampling",
+        hint: "If the level is the last or the corners' channels differ by no more than the threshold, the corners' mean; else trace the edges' midpoints and the centre and return the mean of the four quarters, each one level deeper.",
+    },
+    Blank {
+        chapter: 11,
+        test: "ch11_card",
+        page: "docs/ch11_card.md",
+        file: "src/card.rs",
+        name: "trace_card",
+        what: "the card's trace(): its one light point and Lambert term, the checker floor, and the spheres' highlight plus half of what the mirror sees",
+        section: "From the workbook's parts",
+        hint: "first_hit_by(…, card_hit), else the sky; one point of the light (light_point_at); b = n·l when in front and not in shadow; the floor is checker(p)·(0.2·b + 0.1); a sphere adds (l·r)^99 and 0.5 × the mirror ray (trace_secondary_with, recursing into trace_card).",
+    },
+    Blank {
+        chapter: 12,
+        test: "ch12_whitted1980",
+        page: "docs/ch12_whitted1980.md",
+        file: "src/whitted1980.rs",
+        name: "trace_whitted1980",
+        what: "Whitted's 1980 model: I = I_a + k_d Σ(N·L_j) + k_s Σ(N·L'_j)^n + k_s S + k_t T",
+        section: "The equation, term by term",
+        hint: "Lights only from outside (front_face); S along R = reflect(V, N) weighted by k_s; T along P (refract, normalised) weighted by k_t, and nothing past the critical angle; both through trace_secondary_with into trace_whitted1980.",
     },
 ];
 

@@ -79,8 +79,7 @@ fn chapter_number(n: &str) -> Result<u32, String> {
 
 /// The crate root, and the line the lab adds to it while it is under way.
 const LIB: &str = "src/lib.rs";
-const QUIET: &str =
-    "#![allow(unused_imports, dead_code)] // the lab is under way: a blank leaves these unused";
+const QUIET: &str = "#![allow(unused_imports, unused_mut, dead_code)] // the lab is under way: a blank leaves these unused";
 
 /// The workbook the lab works on, and its state folder.
 struct Lab {
@@ -332,18 +331,28 @@ impl Lab {
     }
 }
 
-/// The blank of function `name`.
+/// The blank of function `name` (`Formula::index` may be asked for as `index`, when no
+/// other blank has that name).
 fn named(name: &str) -> Result<&'static Blank, String> {
-    BLANKS.iter().find(|b| b.name == name).ok_or_else(|| {
-        let names: Vec<&str> = BLANKS.iter().map(|b| b.name).collect();
-        format!(
-            "no lab function is named {name}; they are: {}",
-            names.join(", ")
-        )
-    })
+    let last = |b: &Blank| b.name.rsplit("::").next() == Some(name);
+    let found: Vec<&Blank> = BLANKS.iter().filter(|b| b.name == name).collect();
+    let found = match found.as_slice() {
+        [] => BLANKS.iter().filter(|b| last(b)).collect(),
+        _ => found,
+    };
+    match found.as_slice() {
+        [one] => Ok(one),
+        _ => {
+            let names: Vec<&str> = BLANKS.iter().map(|b| b.name).collect();
+            Err(format!(
+                "no one lab function is named {name}; they are: {}",
+                names.join(", ")
+            ))
+        }
+    }
 }
 
 /// Where a blank's reference is kept: `src-shading.rs-direct_illumination`.
 fn id(b: &Blank) -> String {
-    format!("{}-{}", b.file.replace('/', "-"), b.name)
+    format!("{}-{}", b.file.replace('/', "-"), b.name.replace("::", "."))
 }

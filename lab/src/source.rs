@@ -20,22 +20,36 @@ pub struct Body {
 /// The marker every blank's `todo!` starts with: how the lab and the tests tell a blank.
 pub const MARKER: &str = "lab: chapter ";
 
-/// The body of function `name` in `text`: exactly one `fn name` must stand there.
+/// The body of function `name` in `text`: exactly one `fn name` must stand there, or, for
+/// `Type::name`, the first `fn name` after `impl Type`.
 pub fn find(text: &str, name: &str) -> Result<Body, String> {
-    let needle = format!("fn {name}");
     let code = code_mask(text);
+    let (after, name) = match name.split_once("::") {
+        Some((ty, name)) => {
+            let at = text
+                .match_indices(&format!("impl {ty} "))
+                .map(|(i, _)| i)
+                .find(|&i| code[i])
+                .ok_or(format!("no impl {ty}"))?;
+            (at, name)
+        }
+        None => (0, name),
+    };
+    let needle = format!("fn {name}");
     let starts: Vec<usize> = text
         .match_indices(&needle)
         .map(|(i, _)| i)
-        .filter(|&i| code[i])
+        .filter(|&i| i >= after && code[i])
         .filter(|&i| i == 0 || !is_ident(text.as_bytes()[i - 1]))
         .filter(|&i| {
             let rest = text[i + needle.len()..].trim_start();
             rest.starts_with('(') || rest.starts_with('<')
         })
         .collect();
-    let &[at] = starts.as_slice() else {
-        return Err(format!("{} functions named {name}, not one", starts.len()));
+    let at = match starts.as_slice() {
+        [at] => *at,
+        [at, ..] if after > 0 => *at,
+        _ => return Err(format!("{} functions named {name}, not one", starts.len())),
     };
     let line_start = text[..at].rfind('\n').map_or(0, |i| i + 1);
     let indent: String = text[line_start..]
@@ -120,12 +134,16 @@ fn parameters(list: &str) -> Vec<String> {
 /// inside a part's type do not matter: only the first one splits pattern from type.
 fn split_top(list: &str) -> Vec<String> {
     let (mut parts, mut cur, mut depth) = (Vec::new(), String::new(), 0i32);
+    let mut previous = ' ';
     for c in list.chars() {
         match c {
             '(' | '[' | '<' | '{' => depth += 1,
+            // The `>` of `->` (in `impl Fn(A) -> B`) closes nothing.
+            '>' if previous == '-' => {}
             ')' | ']' | '>' | '}' => depth -= 1,
             _ => {}
         }
+        previous = c;
         if c == ',' && depth == 0 {
             parts.push(std::mem::take(&mut cur));
         } else {
@@ -247,11 +265,17 @@ mod tests {
         assert_eq!(body.indent, "    ");
         assert_eq!(body.params, ["x", "(p, q)"]);
         assert!(find(text, "h").is_err(), "no h");
+        let two = "impl A {\n    fn f() { 1 }\n}\nimpl B {\n    fn f() { 2 }\n}\n";
+        assert!(find(two, "f").is_err(), "two f: which one?");
+        let b = find(two, "B::f").expect("B's f");
+        assert_eq!(&two[b.start..b.end], "{ 2 }");
     }
 
     #[test]
     fn self_and_mut_are_left_out_of_the_parameters() {
         let text = "fn f(&mut self, mut a: u8, _: u8) {}";
         assert_eq!(find(text, "f").expect("f").params, ["a"]);
+        let closure = "fn g(at: &mut impl FnMut(f32, f32) -> u8, (x, y): (f32, f32), n: u8) {}";
+        assert_eq!(find(closure, "g").expect("g").params, ["at", "(x, y)", "n"]);
     }
 }

@@ -375,17 +375,29 @@ impl Sampling {
         if !(self.lens.aperture > 0.0) {
             return (pinhole, weight);
         }
-        // The thin lens: every ray of this pixel point meets the pinhole ray where it
-        // crosses the plane of focus, at distance F along the view direction w.
-        let focus = camera.on_plane_of_focus(&pinhole, self.lens.focus_distance);
-        let d = concentric_disk(self.sampler.point(s, 1)) * f64::from(self.lens.aperture / 2.0);
+        (
+            self.lens
+                .lens_ray(camera, &pinhole, self.sampler.point(s, 1)),
+            weight,
+        )
+    }
+    // ANCHOR_END: primary_ray
+}
+
+impl Lens {
+    // ANCHOR: lens_ray
+    /// The thin lens's ray for the pinhole ray `pinhole` and the lens sample `u ∈ [0, 1)²`:
+    /// from the point of the lens disk (diameter `aperture`, across the view at the eye)
+    /// that `u` stands for, to where the pinhole ray crosses the plane of focus.
+    pub fn lens_ray(&self, camera: &Camera, pinhole: &Ray, u: DVec2) -> Ray {
+        // Every ray of this pixel point meets the pinhole ray where it crosses the plane of
+        // focus, at distance F along the view direction w.
+        let focus = camera.on_plane_of_focus(pinhole, self.focus_distance);
+        let d = concentric_disk(u) * f64::from(self.aperture / 2.0);
         let origin = camera.position() + d.x as f32 * camera.u() + d.y as f32 * camera.v();
         // A lens point that rounds onto the point in focus (a focus distance below the
         // spacing of f32 at the camera) has no direction to it: that ray is the pinhole's.
-        match Ray::new(origin, focus - origin) {
-            Ok(ray) => (ray, weight),
-            Err(_) => (pinhole, weight),
-        }
+        Ray::new(origin, focus - origin).unwrap_or(*pinhole)
     }
-    // ANCHOR_END: primary_ray
+    // ANCHOR_END: lens_ray
 }
