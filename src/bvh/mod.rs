@@ -28,6 +28,8 @@
 //! list, as it does in the list's own loop: an object before the best so far may also hit
 //! at the best `t`, one after it must beat it.
 
+use glam::Vec3;
+
 use crate::intersection::{Aabb, Shape, SphereFormula, gamma};
 use crate::ray::{Ray, TRange};
 use crate::tally::{self, HeatMap, PixelStats, Tally};
@@ -137,6 +139,83 @@ pub(crate) fn count(nodes: u64, tests: u64) {
 
 mod build;
 
+/// The bookkeeping of [`Bvh::closest`]'s walk down the tree: the objects tested (an object
+/// before the best may tie with it, one after must beat it), the best hit so far, and the
+/// nodes entered and objects tested, counted for the summary and the heat map when the
+/// walk is done.
+pub struct Walk<'a, S> {
+    shapes: &'a [S],
+    ray: &'a Ray,
+    inv: Vec3,
+    range: TRange,
+    formula: SphereFormula,
+    best: Option<(u32, f32)>,
+    visited: u64,
+    tests: u64,
+}
+
+impl<'a, S: AsRef<Shape>> Walk<'a, S> {
+    fn new(shapes: &'a [S], ray: &'a Ray, range: TRange, formula: SphereFormula) -> Self {
+        Walk {
+            shapes,
+            ray,
+            inv: ray.dir().recip(),
+            range,
+            formula,
+            best: None,
+            visited: 0,
+            tests: 0,
+        }
+    }
+
+    /// Tests object `i`, which becomes the best hit when it is nearer (or ties from a
+    /// lower index).
+    #[inline]
+    pub fn test(&mut self, i: u32) {
+        self.tests += 1;
+        let max = match self.best {
+            Some((b, t)) if i < b => t.next_up(),
+            Some((_, t)) => t,
+            None => self.range.max(),
+        };
+        let r = TRange::between(self.range.min(), max);
+        if let Some(t) = self.shapes[i as usize]
+            .as_ref()
+            .hit_t(self.ray, r, self.formula)
+        {
+            self.best = Some((i, t));
+        }
+    }
+
+    /// Where the ray enters `node`'s box with `t` short of `max` (the slab test, widened
+    /// against rounding), counted as one node visited.
+    #[inline]
+    fn enter(&mut self, node: &Node, max: f32) -> Option<f32> {
+        self.visited += 1;
+        (node.bounds).enter::<true>(self.ray, self.inv, self.range.min(), max)
+    }
+
+    /// How far a hit can still count: the best hit's `t` so far, or the range's end.
+    #[inline]
+    pub fn limit(&self) -> f32 {
+        self.best.map_or(self.range.max(), |(_, t)| t)
+    }
+
+    /// Whether a box the ray enters at `entry` can still hold the closest hit. Widened as
+    /// the slab test widens its exit: an entry rounded up past the best hit must not drop a
+    /// box that holds a tie.
+    #[inline]
+    pub fn worth_entering(&self, entry: f32) -> bool {
+        entry <= self.limit() * (1.0 + 2.0 * gamma(3))
+    }
+
+    /// The best hit, `(object, t)`, with the walk's nodes and tests counted.
+    fn finish(self) -> Option<(usize, f32)> {
+        count(self.visited, self.tests);
+        self.best.map(|(i, t)| (i as usize, t))
+    }
+}
+
 impl Bvh {
     /// Nodes in the tree.
     pub fn node_count(&self) -> usize {
@@ -146,6 +225,8 @@ impl Bvh {
     // ANCHOR: closest
     /// The closest hit among the scene's objects: `(object, t)` of the smallest `t` in
     /// `range`, ties to the lower index (the same answer as testing every object in order).
+    /// The nearer child first, the farther kept on a stack and dropped when a hit already
+    /// lies before it; [`Walk`] tests the objects, keeps the best hit and counts.
     pub fn closest<S: AsRef<Shape>>(
         &self,
         shapes: &[S],
@@ -153,62 +234,42 @@ impl Bvh {
         range: TRange,
         formula: SphereFormula,
     ) -> Option<(usize, f32)> {
-        let mut best: Option<(u32, f32)> = None;
-        let (mut visited, mut tests) = (0u64, 0u64);
-        // An object before the best may tie with it; one after must beat it.
-        let test = |i: u32, best: &mut Option<(u32, f32)>, tests: &mut u64| {
-            *tests += 1;
-            let max = match *best {
-                Some((b, t)) if i < b => t.next_up(),
-                Some((_, t)) => t,
-                None => range.max(),
-            };
-            let r = TRange::between(range.min(), max);
-            if let Some(t) = shapes[i as usize].as_ref().hit_t(ray, r, formula) {
-                *best = Some((i, t));
-            }
-        };
+        let mut walk = Walk::new(shapes, ray, range, formula);
+        // Objects with no box (planes): every ray tests them.
         for &i in &self.unbounded {
-            test(i, &mut best, &mut tests);
+            walk.test(i);
         }
-        let inv = ray.dir().recip();
-        let limit = |best: &Option<(u32, f32)>| best.map_or(range.max(), |(_, t)| t);
         let mut stack = [(0u32, 0f32); STACK];
         let mut top = 0;
-        let mut node = self.nodes.first().and_then(|root| {
-            visited += 1;
-            root.bounds
-                .enter::<true>(ray, inv, range.min(), range.max())
-                .map(|_| 0u32)
-        });
+        let root = self.nodes.first();
+        let mut node = root.and_then(|root| walk.enter(root, range.max()).map(|_| 0u32));
         while let Some(n) = node {
             let Node { first, count, .. } = self.nodes[n as usize];
             node = None;
             if count > 0 {
                 for &i in &self.items[first as usize..(first + count) as usize] {
-                    test(i, &mut best, &mut tests);
+                    walk.test(i);
                 }
             } else {
-                // Both children: the nearer first, the farther kept for later.
-                visited += 2;
-                let max = limit(&best);
-                let enter = |c: u32| {
-                    let b = &self.nodes[c as usize].bounds;
-                    b.enter::<true>(ray, inv, range.min(), max)
-                };
-                match (enter(first), enter(first + 1)) {
-                    (Some(a), Some(b)) => {
-                        let (near, far) = if b < a {
-                            ((first + 1, b), (first, a))
+                // Both children, entered short of the best hit so far: the nearer first, the
+                // farther kept for later.
+                let (a, b) = (first, first + 1);
+                let max = walk.limit();
+                let enter_a = walk.enter(&self.nodes[a as usize], max);
+                let enter_b = walk.enter(&self.nodes[b as usize], max);
+                match (enter_a, enter_b) {
+                    (Some(ta), Some(tb)) => {
+                        let (near, far) = if tb < ta {
+                            ((b, tb), (a, ta))
                         } else {
-                            ((first, a), (first + 1, b))
+                            ((a, ta), (b, tb))
                         };
                         stack[top] = far;
                         top += 1;
                         node = Some(near.0);
                     }
-                    (Some(_), None) => node = Some(first),
-                    (None, Some(_)) => node = Some(first + 1),
+                    (Some(_), None) => node = Some(a),
+                    (None, Some(_)) => node = Some(b),
                     (None, None) => {}
                 }
             }
@@ -216,15 +277,12 @@ impl Bvh {
             while node.is_none() && top > 0 {
                 top -= 1;
                 let (kept, entry) = stack[top];
-                // Widened as the slab test widens its exit: an entry rounded up past the
-                // best hit must not drop a box that holds a tie.
-                if entry <= limit(&best) * (1.0 + 2.0 * gamma(3)) {
+                if walk.worth_entering(entry) {
                     node = Some(kept);
                 }
             }
         }
-        count(visited, tests);
-        best.map(|(i, t)| (i as usize, t))
+        walk.finish()
     }
     // ANCHOR_END: closest
 
