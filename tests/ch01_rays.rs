@@ -234,7 +234,10 @@ fn the_camera_basis_is_orthonormal_and_u_v_minus_w_is_right_handed() {
         );
         assert!(
             cam.v().dot(Vec3::Y) > 0.0,
-            "v should lean the way up points"
+            "v (the camera's true up) leans away from the up hint: with u = w × up and \
+             v = u × w it leans the way up points, and swapping the operands of a cross \
+             product flips its result — docs/ch01_rays.md, \"The camera, as the course gives \
+             it\""
         );
     }
 }

@@ -284,10 +284,17 @@ fn the_closest_hit_wins_whatever_the_order_of_the_objects() {
             );
         }
         let hit = scene.closest_hit(&r, TRange::FORWARD).unwrap();
+        let got = (hit.t, scene.objects()[hit.object].name.as_str());
         assert_eq!(
-            (hit.t, scene.objects()[hit.object].name.as_str()),
+            got,
             (3.0, "z-4"),
-            "order {rotation}"
+            "spheres at z = -8, -4, -12 (listed in rotation {rotation}): the closest hit is the \
+             near side of z-4 at t = 3, got t = {} on {}. Either a later object's hit replaced a \
+             nearer one (after a hit, only nearer hits may win: the range ends at it), or a \
+             sphere gave its far root (t0 ≤ t1, the nearer first) — docs/ch02_intersection.md, \
+             \"The closest hit, and which face\"",
+            got.0,
+            got.1
         );
     }
 }

@@ -69,7 +69,10 @@ fn a_shadow_needs_something_between_the_point_and_the_light() {
     let s = floor_scene(None);
     assert!(
         !shadowed(&s, &floor_hit(&s, 0.0, 0.0), light),
-        "nothing between point and light"
+        "a floor point with nothing between it and the light is lit, but in_shadow said it \
+         is hidden: in_shadow is true only when the shadow ray finds some hit in \
+         (t_min, t_max) (and a hit at t ≈ 0 is the floor itself, shadow acne: \"Where it \
+         starts\") — docs/ch04_shadows.md, \"Where it ends: `t_max`\""
     );
     // A ball at height 5, on the segment: shadowed.
     let s = floor_scene(Some(Vec3::new(0.0, 5.0, 0.0)));
