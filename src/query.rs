@@ -46,9 +46,10 @@ impl Tracer<'_> {
         hit
     }
 
-    /// Whether chapter 7's depth and weight rules ([`TraceSettings::stops`](crate::tracer::TraceSettings::stops)) stop the ray
-    /// on branch `child`, spawned from the ray on `parent`; for a probe pixel, a stopped
-    /// ray is noted in the ray log with the rule that stopped it.
+    /// Whether the depth rule (chapter 5) or the weight rule (chapter 7) stops the ray on
+    /// branch `child`, spawned from the ray on `parent`
+    /// ([`TraceSettings::stops`](crate::tracer::TraceSettings::stops)); for a probe pixel, a
+    /// stopped ray is noted in the ray log with the rule that stopped it.
     #[inline]
     pub fn stopped(&mut self, parent: Branch, child: Branch) -> bool {
         match self.settings.stops(parent.depth, child.weight) {
